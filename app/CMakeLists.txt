@@ -22,6 +22,11 @@ add_library(tailsim_cli STATIC
   tuning_parameters.cpp
   tuning_model.cpp
   tune_command.cpp
+  toml_reader.cpp
+  pipeline_campaign.cpp
+  pipeline_run.cpp
+  pipeline_report.cpp
+  pipeline_command.cpp
 )
 target_include_directories(tailsim_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tailsim_cli

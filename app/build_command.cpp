@@ -17,6 +17,7 @@
 
 #include "app/campaign_estimation.h"
 #include "app/exit_code.h"
+#include "app/toml_reader.h"
 #include "database_builder/sha256.h"
 #include "core/input_error.h"
 #include "core/units.h"
@@ -33,72 +34,7 @@ using namespace database_builder;
 using units::kDegree;
 using units::kFoot;
 
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const toml::source_region& where, const std::string& key,
-                         const std::string& problem, const std::string& fix) const {
-    InputLocation at;
-    at.file = file_;
-    if (where.begin.line > 0) at.line = where.begin.line;
-    if (where.begin.column > 0) at.column = where.begin.column;
-    at.channel = key;
-    throw InputError(at, problem, fix);
-  }
-
-  void known(const toml::table& t, const std::vector<std::string_view>& keys,
-             const std::string& where) const {
-    for (const auto& [key, node] : t) {
-      if (std::find(keys.begin(), keys.end(), key.str()) != keys.end()) continue;
-      std::string list;
-      for (const auto k : keys) list.append(list.empty() ? "" : ", ").append(k);
-      fail(key.source(), std::string(key.str()),
-           fmt::format("unknown key '{}' in {}", key.str(), where), fmt::format("use only {}", list));
-    }
-  }
-
-  const toml::table& table(const toml::table& t, const char* key, bool required = true) const {
-    static const toml::table empty;
-    const toml::node* n = t.get(key);
-    if (!n) {
-      if (required)
-        fail(t.source(), key, fmt::format("missing table [{}]", key), "add it (docs/database-build.md)");
-      return empty;
-    }
-    if (!n->is_table()) fail(n->source(), key, fmt::format("{} is not a table", key), "write a table");
-    return *n->as_table();
-  }
-
-  std::optional<double> number(const toml::table& t, const char* key, bool required = false) const {
-    const toml::node* n = t.get(key);
-    if (!n) {
-      if (required) fail(t.source(), key, fmt::format("missing key '{}'", key), "add it");
-      return std::nullopt;
-    }
-    const auto v = n->value<double>();
-    if (!v || !std::isfinite(*v)) fail(n->source(), key, fmt::format("{} is not a finite number", key), "write a number");
-    return *v;
-  }
-
-  double need(const toml::table& t, const char* key) const { return *number(t, key, true); }
-
-  std::optional<std::string> text(const toml::table& t, const char* key, bool required = false) const {
-    const toml::node* n = t.get(key);
-    if (!n) {
-      if (required) fail(t.source(), key, fmt::format("missing key '{}'", key), "add it");
-      return std::nullopt;
-    }
-    const auto v = n->value<std::string>();
-    if (!v) fail(n->source(), key, fmt::format("{} is not a string", key), "write a quoted string");
-    return *v;
-  }
-
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
-};
+using Reader = TomlReader;
 
 std::vector<DeflectionConstants> constants(const Reader& r, const toml::table& t, const char* key,
                                            const char* fallback) {
@@ -123,21 +59,11 @@ EstimatedTotals estimate_totals(const std::vector<std::filesystem::path>& files,
 
 }  // namespace
 
-Campaign read_campaign(const std::filesystem::path& path) {
-  const Reader r(path.string());
-  toml::table root;
-  try {
-    root = toml::parse_file(path.string());
-  } catch (const toml::parse_error& e) {
-    r.fail(e.source(), {}, std::string(e.description()),
-           "fix the TOML syntax (docs/database-build.md shows a campaign)");
-  }
+Campaign read_campaign(const std::filesystem::path& path, const EstimatedTotals* totals) {
+  const Reader r(path);
+  const toml::table root = r.parse("docs/database-build.md");
   r.known(root, {"campaign", "inputs", "tail", "geometry", "options", "flaps"}, "the campaign");
-  const std::filesystem::path base = path.parent_path();
-  const auto relative = [&](const std::string& p) {
-    const std::filesystem::path f(p);
-    return f.is_absolute() ? f : base / f;
-  };
+  const auto relative = [&](const std::string& p) { return r.relative(p); };
 
   const toml::table& c = r.table(root, "campaign");
   r.known(c, {"name", "description", "notes"}, "[campaign]");
@@ -157,7 +83,9 @@ Campaign read_campaign(const std::filesystem::path& path) {
            "write totals = \"FILE.csv\" or maneuvers = [\"a.csv\", ...]");
   std::filesystem::path totals_path;
   std::vector<std::filesystem::path> maneuver_paths;
-  if (maneuvers_node) {
+  if (totals) {
+    // Given by the caller: neither the totals file nor the maneuvers are read.
+  } else if (maneuvers_node) {
     const toml::array* list = maneuvers_node->as_array();
     if (!list || list->empty())
       r.fail(maneuvers_node->source(), "maneuvers", "maneuvers is not a non-empty array",
@@ -267,8 +195,9 @@ Campaign read_campaign(const std::filesystem::path& path) {
   return Campaign{BuildInputs{std::move(identity),
                            wing,
                            tail,
-                           maneuver_paths.empty() ? read_estimated_totals_csv(totals_path)
-                                                  : estimate_totals(maneuver_paths, path),
+                           totals                   ? *totals
+                           : maneuver_paths.empty() ? read_estimated_totals_csv(totals_path)
+                                                    : estimate_totals(maneuver_paths, path),
                            section("clean_ice", "baseline"),
                            section("iced_ice", "LEWICE"),
                            std::move(clean),

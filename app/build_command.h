@@ -31,7 +31,10 @@ struct Campaign {
   /// [inputs] maneuvers: files the totals were estimated from (campaign_estimation.h).
   std::vector<std::filesystem::path> maneuver_paths;
 };
-Campaign read_campaign(const std::filesystem::path& path);
+/// With `totals`, those are the build's totals and [inputs] totals / maneuvers are not read
+/// (the pipeline estimates them itself).
+Campaign read_campaign(const std::filesystem::path& path,
+                       const database_builder::EstimatedTotals* totals = nullptr);
 
 /// Adds the `build` subcommand to `app`; it stores its exit code in `result` when it runs.
 void add_build_command(CLI::App& app, int& result);

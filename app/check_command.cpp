@@ -32,28 +32,12 @@ struct CheckOptions {
   bool json = false;
 };
 
-double standard_deviation(std::span<const double> x) {
-  const double mean = std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());
-  double ss = 0.0;
-  for (const double v : x) ss += (v - mean) * (v - mean);
-  return std::sqrt(ss / static_cast<double>(x.size()));
-}
-
-// A scale factor is separable from the initial state and the rate biases only on channels
-// the maneuver moves (docs/conditioning.md; estimating all four on the NASA maneuvers gives
-// k_theta = -0.22 on the lateral f1_017). "auto" reads the maneuver's axis from its rates:
-// longitudinal when pitch rate varies most (k_alpha, k_theta), lateral otherwise (k_beta,
-// k_phi).
+// "auto": the scale factors the maneuver excites (estimation::excited_scale_factors).
 CompatibilityOptions compatibility_options(const Maneuver& m, const CheckOptions& o) {
-  CompatibilityOptions c;
-  if (o.scale_factors == "all") return c;
-  const bool none = o.scale_factors == "none";
-  const double sp = standard_deviation(m.values("p")), sq = standard_deviation(m.values("q")),
-               sr = standard_deviation(m.values("r"));
-  const bool longitudinal = sq > sp && sq > sr;
-  c.alpha_scale = c.theta_scale = !none && longitudinal;
-  c.beta_scale = c.phi_scale = !none && !longitudinal;
-  return c;
+  if (o.scale_factors == "all") return {};
+  if (o.scale_factors == "none")
+    return {.alpha_scale = false, .beta_scale = false, .phi_scale = false, .theta_scale = false};
+  return estimation::excited_scale_factors(m);
 }
 
 // Display units an engineer expects for each estimate: biases of accelerometers in g, of

@@ -13,6 +13,7 @@
 #include "app/estimate_command.h"
 #include "app/exit_code.h"
 #include "app/linear_command.h"
+#include "app/pipeline_command.h"
 #include "app/pushover_command.h"
 #include "app/trim_command.h"
 #include "app/vn_command.h"
@@ -36,6 +37,7 @@ int run(int argc, char** argv) {
   add_check_command(app, result);
   add_estimate_command(app, result);
   add_build_command(app, result);
+  add_pipeline_command(app, result);
   add_trim_command(app, result);
   add_linear_command(app, result);
   add_vn_command(app, result);

@@ -126,9 +126,8 @@ bool is_output_error_model(const std::string& model) {
   return model == "sidpac-lat" || model == "sidpac-lon" || model == "lat" || model == "lon";
 }
 
-int run_output_error(const std::vector<flight_data::Maneuver>& maneuvers,
-                     const std::vector<std::string>& files, const std::string& model_name,
-                     bool json) {
+OutputErrorFit fit_output_error(const std::vector<flight_data::Maneuver>& maneuvers,
+                                const std::string& model_name, const estimation::OeOptions& options) {
   if (!is_output_error_model(model_name)) {
     throw InputError({.channel = "--model"},
                      fmt::format("output error offers the models sidpac-lat, sidpac-lon, lat "
@@ -136,12 +135,28 @@ int run_output_error(const std::vector<flight_data::Maneuver>& maneuvers,
                      "choose one of them (model files are for --method ls|swr)");
   }
   const auto model = make_model(model_name);
-  std::vector<estimation::OeRecord> records;
-  for (const auto& m : maneuvers) records.push_back(model->prepare(m));
+  OutputErrorFit fit;
+  for (const auto& m : maneuvers) fit.records.push_back(model->prepare(m));
   // Maneuvers with the same id (e.g. two files of one maneuver) get distinct names.
-  for (std::size_t i = 0; i < records.size(); ++i)
+  for (std::size_t i = 0; i < fit.records.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
-      if (records[j].id == records[i].id) records[i].id.append(fmt::format("#{}", i));
+      if (fit.records[j].id == fit.records[i].id) fit.records[i].id.append(fmt::format("#{}", i));
+  fit.outputs = model->output_names();
+  fit.result = estimation::output_error(*model, fit.records, model->shared_start(maneuvers), options);
+  if (!fit.result.ok()) {
+    throw InputError({.channel = model_name},
+                     fmt::format("output error did not succeed: {}: {}",
+                                 estimation::to_string(fit.result.status), fit.result.message),
+                     fit.result.status == estimation::OeStatus::singular
+                         ? "use maneuvers that excite every parameter, or a model with fewer"
+                         : "check the data (units, inputs) or add maneuvers");
+  }
+  return fit;
+}
+
+int run_output_error(const std::vector<flight_data::Maneuver>& maneuvers,
+                     const std::vector<std::string>& files, const std::string& model_name,
+                     bool json) {
   estimation::OeOptions options;
   options.progress = [](const estimation::OeProgress& p) {
     if (p.r_update) {
@@ -152,16 +167,7 @@ int run_output_error(const std::vector<flight_data::Maneuver>& maneuvers,
                    p.relaxation, p.iteration, p.cost, p.step_norm, p.relative_decrease);
     }
   };
-  const auto result =
-      estimation::output_error(*model, records, model->shared_start(maneuvers), options);
-  if (!result.ok()) {
-    throw InputError({.channel = model_name},
-                     fmt::format("output error did not succeed: {}: {}",
-                                 estimation::to_string(result.status), result.message),
-                     result.status == estimation::OeStatus::singular
-                         ? "use maneuvers that excite every parameter, or a model with fewer"
-                         : "check the data (units, inputs) or add maneuvers");
-  }
+  const OeResult result = fit_output_error(maneuvers, model_name, options).result;
   if (json) {
     std::puts(result_json(result, model_name, files).dump(2).c_str());
   } else {

@@ -75,22 +75,24 @@ ManeuverReplay replay_record(const flight_data::Maneuver& m, double wing_area) {
   return r;
 }
 
+std::optional<std::vector<double>> simulated_channel(const std::string& name,
+                                                     const simulator::SimulationHistory<double>& h) {
+  if (const auto out = simulator::output_channel(name)) return h.channel(*out);
+  if (name != "ax" && name != "ay" && name != "az") return std::nullopt;
+  const double g = units::kStandardGravity;
+  std::vector<double> sim;
+  sim.reserve(h.outputs.size());
+  for (const auto& o : h.outputs)
+    sim.push_back(name == "ax" ? o.nx * g : name == "ay" ? o.ny * g : -o.nz * g);
+  return sim;
+}
+
 std::vector<ChannelFit> replay_fit(const flight_data::Maneuver& m,
                                    const simulator::SimulationHistory<double>& h) {
   std::vector<ChannelFit> fits;
-  const double g = units::kStandardGravity;
-  for (const flight_data::Channel& c : m.channels()) {
-    std::vector<double> sim;
-    if (const auto out = simulator::output_channel(c.name)) {
-      sim = h.channel(*out);
-    } else if (c.name == "ax" || c.name == "ay" || c.name == "az") {
-      for (const auto& o : h.outputs)
-        sim.push_back(c.name == "ax" ? o.nx * g : c.name == "ay" ? o.ny * g : -o.nz * g);
-    } else {
-      continue;
-    }
-    fits.push_back({c.name, simulator::fit_metrics(h.time, c.si, sim)});
-  }
+  for (const flight_data::Channel& c : m.channels())
+    if (const auto sim = simulated_channel(c.name, h))
+      fits.push_back({c.name, simulator::fit_metrics(h.time, c.si, *sim)});
   return fits;
 }
 

@@ -13,6 +13,7 @@
 /// Compared channels: every maneuver channel that is an output (V, alpha, beta, p, q, r,
 /// phi, theta, psi, alt) and ax, ay, az as specific forces (nx g, ny g, -nz g).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,11 @@ struct ChannelFit {
   std::string channel;
   simulator::FitMetrics fit;
 };
+
+/// The simulated history of maneuver channel `name` in SI (ax, ay, az as specific forces),
+/// or nothing when the channel is not a simulator output.
+std::optional<std::vector<double>> simulated_channel(const std::string& name,
+                                                     const simulator::SimulationHistory<double>& h);
 
 /// Fit metrics of every compared channel, in the maneuver's channel order.
 std::vector<ChannelFit> replay_fit(const flight_data::Maneuver& m,

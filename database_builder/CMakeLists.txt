@@ -17,6 +17,7 @@ add_library(tailsim_database_builder STATIC
   registry_lock.cpp
   registry.cpp
   table_diff.cpp
+  truth_recovery.cpp
   jsbsim_export.cpp
 )
 find_package(OpenSSL REQUIRED)

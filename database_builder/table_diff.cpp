@@ -51,7 +51,8 @@ std::string_view to_string(DiffStatus status) {
   return "compared";
 }
 
-TableDifference diff_tables(std::string path, const GriddedTable& a, const GriddedTable& b) {
+TableDifference diff_tables(std::string path, const GriddedTable& a, const GriddedTable& b,
+                            const PointFilter& include) {
   TableDifference d;
   d.path = std::move(path);
   d.unit = a.unit();
@@ -74,6 +75,7 @@ TableDifference diff_tables(std::string path, const GriddedTable& a, const Gridd
   const std::vector<std::size_t> shape = a.grid().shape();
   std::vector<std::size_t> index(rank, 0);
   std::vector<double> query(rank);
+  std::vector<AxisCoordinate> point(rank);
   double sum_sq = 0.0;
   for (std::size_t k = 0; k < a.values().size(); ++k) {
     // Row-major index of point k (last axis fastest).
@@ -82,20 +84,21 @@ TableDifference diff_tables(std::string path, const GriddedTable& a, const Gridd
       index[i] = rest % shape[i];
       rest /= shape[i];
       query[i] = ax[i].breakpoints[index[i]];
+      point[i] = {ax[i].name, ax[i].unit, query[i]};
     }
+    if (include && !include(point)) continue;
     const double vb = same_breakpoints ? b.values()[k] : b_lookup(std::span<const double>(query));
     const double change = std::abs(vb - a.values()[k]);
     sum_sq += change * change;
-    if (change > d.max_abs || k == 0) {
+    if (change > d.max_abs || d.points == 0) {
       d.max_abs = change;
       d.value_a = a.values()[k];
       d.value_b = vb;
-      d.where.clear();
-      for (std::size_t i = 0; i < rank; ++i) d.where.push_back({ax[i].name, ax[i].unit, query[i]});
+      d.where = point;
     }
+    ++d.points;
   }
-  d.points = a.values().size();
-  d.rms = std::sqrt(sum_sq / static_cast<double>(d.points));
+  d.rms = d.points == 0 ? 0.0 : std::sqrt(sum_sq / static_cast<double>(d.points));
   return d;
 }
 

@@ -11,6 +11,8 @@
 /// point in row-major order wins ties for the maximum, so output is deterministic.
 
 #include <filesystem>
+#include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -40,8 +42,13 @@ struct TableDifference {
   std::string detail;                   ///< why incomparable
 };
 
-/// Compares two tables (path only labels the result).
-TableDifference diff_tables(std::string path, const GriddedTable& a, const GriddedTable& b);
+/// Which of A's grid points a comparison covers, from their coordinates (A's axis order).
+using PointFilter = std::function<bool(std::span<const AxisCoordinate>)>;
+
+/// Compares two tables (path only labels the result) over A's grid points that `include`
+/// accepts (all when empty); `points` is 0 when it accepts none.
+TableDifference diff_tables(std::string path, const GriddedTable& a, const GriddedTable& b,
+                            const PointFilter& include = {});
 
 /// Every table of two database files, sorted by path. InputError for an unreadable file.
 std::vector<TableDifference> diff_database_files(const std::filesystem::path& a,

@@ -169,6 +169,24 @@ const char* to_string(CompatibilityStatus status) {
   return "unknown";
 }
 
+CompatibilityOptions excited_scale_factors(const Maneuver& m) {
+  const auto spread = [&](const char* channel) {
+    const auto x = m.values(channel);
+    double mean = 0.0;
+    for (const double v : x) mean += v;
+    mean /= static_cast<double>(x.size());
+    double ss = 0.0;
+    for (const double v : x) ss += (v - mean) * (v - mean);
+    return ss;
+  };
+  const double sp = spread("p"), sq = spread("q"), sr = spread("r");
+  const bool longitudinal = sq > sp && sq > sr;
+  CompatibilityOptions c;
+  c.alpha_scale = c.theta_scale = longitudinal;
+  c.beta_scale = c.phi_scale = !longitudinal;
+  return c;
+}
+
 CompatibilityResult reconstruct_flight_path(const Maneuver& m,
                                             const CompatibilityOptions& options) {
   Record rec = make_record(m, options.use_psi);

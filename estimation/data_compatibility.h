@@ -72,6 +72,11 @@ struct CompatibilityResult {
   std::optional<flight_data::Maneuver> corrected;
 };
 
+/// The scale factors `maneuver` can separate from the initial state and the rate biases:
+/// k_alpha and k_theta when its pitch rate varies most (a longitudinal maneuver), k_beta and
+/// k_phi otherwise (estimating all four on the lateral NASA f1_017 gives k_theta = -0.22).
+CompatibilityOptions excited_scale_factors(const flight_data::Maneuver& maneuver);
+
 /// Throws InputError when a channel (V alpha beta phi theta ax ay az p q r) is missing,
 /// V is not positive or there are fewer than 10 samples.
 CompatibilityResult reconstruct_flight_path(const flight_data::Maneuver& maneuver,

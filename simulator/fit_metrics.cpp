@@ -53,7 +53,14 @@ FitMetrics fit_metrics(std::span<const double> time, std::span<const double> mea
   }
   f.correlation = vs > 0.0 && vm > 0.0 ? cov / std::sqrt(vs * vm)
                                        : std::numeric_limits<double>::quiet_NaN();
-  f.peak_time_shift = time[peak_index(simulated)] - time[peak_index(measured)];
+  const std::size_t ps = peak_index(simulated), pm = peak_index(measured);
+  f.peak_time_shift = time[ps] - time[pm];
+  f.peak_value_error = simulated[ps] - measured[pm];
+  double trim_sum = 0.0;
+  std::size_t trim_count = 0;
+  for (std::size_t i = 0; i < n && (i == 0 || time[i] < time[0] + 1.0); ++i, ++trim_count)
+    trim_sum += simulated[i] - measured[i];
+  f.trim_error = trim_sum / static_cast<double>(trim_count);
   return f;
 }
 

@@ -9,6 +9,10 @@
 ///   peak_error        max |e|, and peak_error_time the time of its first occurrence (s)
 ///   peak_time_shift   t(simulated peak) - t(measured peak), each the first time of the
 ///                     largest |x - x[0]| (the excursion from the initial value), s
+///   peak_value_error  s(simulated peak) - m(measured peak), the same peaks
+///   trim_error        mean(e) over the first second (t < t[0] + 1 s), the part of the
+///                     record before a flight-test input starts: the trim offset
+/// (Hiltner 1998 §6.1 judges a replay by trim alpha, peak alpha and the peak's timing.)
 #include <span>
 
 namespace tailsim::simulator {
@@ -20,6 +24,8 @@ struct FitMetrics {
   double peak_error = 0.0;
   double peak_error_time = 0.0;
   double peak_time_shift = 0.0;
+  double peak_value_error = 0.0;
+  double trim_error = 0.0;
 };
 
 /// Throws std::invalid_argument unless the three spans have the same length >= 1.

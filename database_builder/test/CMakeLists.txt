@@ -11,6 +11,7 @@ tailsim_add_test(NAME database_build_test
 # the simulator's linear database (tests may link the simulator; the library does not).
 tailsim_add_test(NAME publishing_test
   SOURCES sha256_test.cpp semantic_version_test.cpp registry_test.cpp table_diff_test.cpp
+    truth_recovery_test.cpp
   LIBS tailsim_database_builder tailsim_simulator nlohmann_json::nlohmann_json)
 
 # JSBSim export, read back with libxml2 and compared with the simulator's build-up.

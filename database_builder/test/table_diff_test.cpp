@@ -61,3 +61,21 @@ TEST_CASE("tables with other axes or units are incomparable") {
 }
 
 }  // namespace
+
+TEST_CASE("a point filter limits the diff to the points it accepts") {
+  // Changes 0, 0.5, -2, 1 at alpha 0..3; only alpha <= 1 included: max 0.5 at alpha 1,
+  // RMS sqrt(0.25 / 2); accepting nothing compares no point.
+  const GriddedTable a = t1({0, 1, 2, 3}, {1, 1, 1, 1});
+  const GriddedTable b = t1({0, 1, 2, 3}, {1, 1.5, -1, 2});
+  const TableDifference d = diff_tables("/x/T", a, b, [](std::span<const AxisCoordinate> p) {
+    return p[0].value <= 1.0;
+  });
+  CHECK(d.points == 2);
+  CHECK(d.max_abs == 0.5);
+  CHECK(d.where[0].value == 1.0);
+  CHECK(d.rms == Approx(std::sqrt(0.25 / 2.0)).epsilon(1e-15));
+  const TableDifference none =
+      diff_tables("/x/T", a, b, [](std::span<const AxisCoordinate>) { return false; });
+  CHECK(none.points == 0);
+  CHECK(none.rms == 0.0);
+}

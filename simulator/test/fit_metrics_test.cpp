@@ -53,3 +53,18 @@ TEST_CASE("peak error and peak timing", "[fit_metrics]") {
                               std::vector<double>{}),
                   std::invalid_argument);
 }
+
+TEST_CASE("peak value and trim errors", "[fit_metrics]") {
+  // 0.5-s samples over 2.5 s. Measured: trim 1, peak 4 at t = 1.5; simulated: trim 1.2,
+  // peak 3.5 at t = 2. Trim window t < 1 s: samples 0 and 0.5, errors 0.2 and 0.2.
+  const std::vector<double> t{0.0, 0.5, 1.0, 1.5, 2.0, 2.5};
+  const std::vector<double> m{1.0, 1.0, 2.0, 4.0, 2.0, 1.0};
+  const std::vector<double> s{1.2, 1.2, 1.5, 2.5, 3.5, 1.5};
+  const FitMetrics f = fit_metrics(t, m, s);
+  CHECK(f.trim_error == Approx(0.2).epsilon(1e-14));
+  CHECK(f.peak_value_error == Approx(3.5 - 4.0).epsilon(1e-14));
+  CHECK(f.peak_time_shift == Approx(0.5).epsilon(1e-14));
+  // One sample: the trim window is that sample.
+  CHECK(fit_metrics(std::vector<double>{0.0}, std::vector<double>{2.0},
+                    std::vector<double>{2.5}).trim_error == Approx(0.5).epsilon(1e-15));
+}

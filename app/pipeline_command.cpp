@@ -1,0 +1,211 @@
+#include "app/pipeline_command.h"
+
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "app/exit_code.h"
+#include "app/pipeline_campaign.h"
+#include "app/pipeline_report.h"
+#include "app/pipeline_run.h"
+#include "core/units.h"
+#include "database_builder/registry.h"
+#include "database_builder/table_diff.h"
+#include "tailsim_version.h"
+
+namespace tailsim::cli {
+namespace {
+
+namespace db = database_builder;
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+using units::kDegree;
+
+struct PipelineArgs {
+  std::string campaign = kDefaultPipelineCampaign;
+  std::string out = "pipeline";
+  std::string registry = "tables";
+  std::string version;
+  unsigned threads = 0;
+  bool json = false;
+};
+
+Json number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
+
+// True when `candidate` holds exactly the tables of `published` (same paths, grids and
+// values bit for bit).
+bool same_tables(const fs::path& candidate, const fs::path& published) {
+  for (const db::TableDifference& d : db::diff_database_files(candidate, published))
+    if (d.status != db::DiffStatus::compared || d.resampled || d.max_abs != 0.0) return false;
+  return true;
+}
+
+struct Publication {
+  std::string version;  ///< empty: nothing published
+  bool new_version = false;
+  std::string line;     ///< for the terminal and the report
+};
+
+Publication publish(const PipelineArgs& a, const PipelineCampaign& campaign,
+                    const PipelineResult& r) {
+  if (!r.passed())
+    return {"", false, "Not published: the candidate failed acceptance."};
+  const db::Registry registry(a.registry);
+  const std::vector<db::IndexEntry> versions = registry.list();
+  if (a.version.empty() && !versions.empty()) {
+    const db::IndexEntry& newest = versions.back();
+    if (same_tables(r.candidate, registry.resolve(newest.version)))
+      return {newest.version, false,
+              fmt::format("Already published: the candidate's tables are those of version {} "
+                          "in {}, bit for bit.", newest.version, a.registry)};
+  }
+  db::SemanticVersion next{1, 0, 0};
+  if (!a.version.empty()) {
+    next = db::require_semantic_version(a.version);
+  } else if (!versions.empty()) {
+    next = db::require_semantic_version(versions.back().version);
+    next = {next.major, next.minor + 1, 0};
+  }
+  db::ReleaseRequest request;
+  request.version = next;
+  request.notes = fmt::format("tailsim pipeline on {} ({}): {} maneuvers, every acceptance limit "
+                              "passed", campaign.name, campaign.path.string(),
+                              campaign.maneuvers.size());
+  request.tailsim_version = TAILSIM_VERSION_STRING;
+  request.tailsim_git_hash = TAILSIM_GIT_HASH;
+  const db::IndexEntry e = registry.publish(r.candidate, request);
+  return {e.version, true,
+          fmt::format("Published as version {} in {} (sha256 {}).", e.version, a.registry, e.sha256)};
+}
+
+Json result_json(const PipelineResult& r, const Publication& p, const fs::path& report) {
+  Json validation = Json::array();
+  for (const auto& v : r.validation) {
+    Json channels = Json::object();
+    for (const auto& c : v.channels)
+      channels[c.channel] = {{"theil_u", number(c.fit.theil_u)},
+                             {"rms", number(c.fit.rms)},
+                             {"corr", number(c.fit.correlation)},
+                             {"peak_error", number(c.fit.peak_error)},
+                             {"peak_value_error", number(c.fit.peak_value_error)},
+                             {"peak_time_shift_s", number(c.fit.peak_time_shift)},
+                             {"trim_error", number(c.fit.trim_error)},
+                             {"theil_u_max", c.theil_u_max ? Json(*c.theil_u_max) : Json(nullptr)}};
+    validation.push_back({{"maneuver", v.plan.id},
+                          {"axis", v.plan.axis},
+                          {"passed", v.passed()},
+                          {"failures", v.failures},
+                          {"channels", channels}});
+  }
+  Json tables = Json::object();
+  bool recovered = true;
+  for (const auto& t : r.recovery) {
+    recovered = recovered && t.passed();
+    tables[t.difference.path] = {{"unit", t.difference.unit},
+                                 {"points", t.difference.points},
+                                 {"max_abs", t.difference.max_abs},
+                                 {"rms", t.difference.rms},
+                                 {"bound", t.bound ? Json(*t.bound) : Json(nullptr)},
+                                 {"passed", t.passed()}};
+  }
+  Json nasa = Json::array();
+  for (const auto& n : r.nasa) {
+    Json outputs = Json::object();
+    for (std::size_t j = 0; j < n.outputs.size(); ++j)
+      outputs[n.outputs[j]] = {{"theil_u", number(n.fits[j].theil_u)},
+                               {"rms", number(n.fits[j].rms)},
+                               {"corr", number(n.fits[j].correlation)}};
+    nasa.push_back({{"file", n.file}, {"model", n.model}, {"outputs", outputs}});
+  }
+  return {{"passed", r.passed()},
+          {"published_version", p.version.empty() ? Json(nullptr) : Json(p.version)},
+          {"new_version", p.new_version},
+          {"candidate", r.candidate.string()},
+          {"failures", r.failures},
+          {"validation", validation},
+          {"truth_recovery", r.recovery.empty() ? Json(nullptr)
+                                                : Json{{"passed", recovered}, {"tables", tables}}},
+          {"nasa", nasa},
+          {"nasa_note", r.nasa_note},
+          {"report", report.string()}};
+}
+
+void print_summary(const PipelineResult& r, const Publication& p, const fs::path& report) {
+  fmt::print("validation (Theil U; * over the limit)\n");
+  fmt::print("  {:<40} {}\n", "maneuver", "channels");
+  for (const auto& v : r.validation) {
+    std::string cells;
+    for (const auto& c : v.channels)
+      if (c.theil_u_max)
+        cells.append(fmt::format("{}{} {:.3f}{}", cells.empty() ? "" : "  ", c.channel,
+                                 c.fit.theil_u, c.fit.theil_u <= *c.theil_u_max ? "" : "*"));
+    fmt::print("  {:<40} {}{}\n", v.plan.id, cells, v.simulated.time.empty() ? " (replay failed)" : "");
+  }
+  if (!r.recovery.empty()) {
+    fmt::print("truth recovery over the tested range (* over the bound)\n");
+    fmt::print("  {:<22} {:>7} {:>11} {:>11} {:>9}\n", "table", "points", "max |err|", "rms err",
+               "bound");
+    for (const auto& t : r.recovery)
+      fmt::print("  {:<22} {:>7} {:>11.4g} {:>11.4g} {:>9}{}\n", t.difference.path,
+                 t.difference.points, t.difference.max_abs, t.difference.rms,
+                 t.bound ? fmt::format("{:.4g}", *t.bound) : "-", t.passed() ? "" : " *");
+  }
+  if (!r.nasa.empty()) {
+    fmt::print("NASA maneuvers, output-error model replay (Theil U)\n");
+    for (const auto& n : r.nasa) {
+      std::string cells;
+      for (std::size_t j = 0; j < n.outputs.size(); ++j)
+        cells.append(fmt::format("  {} {:.3f}", n.outputs[j], n.fits[j].theil_u));
+      fmt::print("  {:<28} {:<11}{}\n", n.file, n.model, cells);
+    }
+  }
+  for (const auto& f : r.failures) fmt::print("FAILED {}\n", f);
+  fmt::print("{} {}\nreport: {}\n", r.passed() ? "PASSED." : "FAILED.", p.line, report.string());
+}
+
+int run(const PipelineArgs& a) {
+  const auto start = std::chrono::steady_clock::now();
+  const PipelineCampaign campaign = read_pipeline_campaign(a.campaign);
+  PipelineOptions o;
+  o.candidate = fs::path(a.out) / "candidate.h5";
+  o.threads = a.threads;
+  o.progress = [](const std::string& line) { std::fprintf(stderr, "pipeline: %s\n", line.c_str()); };
+  o.progress(fmt::format("campaign  {} ({} maneuvers)", campaign.path.string(),
+                         campaign.maneuvers.size()));
+  const PipelineResult r = run_pipeline(campaign, o);
+  const Publication p = publish(a, campaign, r);
+  const fs::path report = write_pipeline_report(campaign, r, p.line, a.out, a.threads);
+  o.progress(fmt::format("report    {} ({:.1f} s in all)", report.string(),
+                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()));
+  if (a.json) {
+    std::puts(result_json(r, p, report).dump(2).c_str());
+  } else {
+    print_summary(r, p, report);
+  }
+  return r.passed() ? kSuccess : kBadInput;
+}
+
+}  // namespace
+
+void add_pipeline_command(CLI::App& app, int& result) {
+  auto a = std::make_shared<PipelineArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "pipeline", "check -> estimate per alpha bin -> build -> replay validation -> publish on "
+                  "acceptance, with an HTML report");
+  cmd->add_option("campaign", a->campaign,
+                  std::string("pipeline campaign TOML (default ").append(kDefaultPipelineCampaign).append(")"));
+  cmd->add_option("--out", a->out, "folder for the candidate and the report (default pipeline)");
+  cmd->add_option("--registry", a->registry, "registry of published versions (default tables)");
+  cmd->add_option("--version", a->version,
+                  "publish as this X.Y.Z (default: the next minor version)");
+  cmd->add_option("--threads", a->threads, "worker threads (default: all cores)");
+  cmd->add_flag("--json", a->json, "write one JSON document to stdout");
+  cmd->callback([a, &result] { result = run(*a); });
+}
+
+}  // namespace tailsim::cli

@@ -1,0 +1,171 @@
+// `tailsim pipeline` on the shipped SYNTHETIC campaign: it passes its acceptance (the Theil U
+// limits are checked here again from the JSON, not taken from its verdict), publishes 1.0.0,
+// reruns to bit-identical tables without publishing again, and a campaign whose limits
+// cannot be met fails with exit 1 and publishes nothing. Bad campaigns leave nothing behind.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+
+#include "database_builder/table_diff.h"
+#include "tests/run_command.h"
+#include "tests/temp_dir.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using tailsim::test::run_tailsim;
+using tailsim::test::slurp;
+using tailsim::test::TempDir;
+
+namespace {
+
+const fs::path kSource = TAILSIM_SOURCE_DIR;
+const fs::path kCampaign = kSource / "data" / "campaign" / "campaign.toml";
+
+std::string quoted(const fs::path& p) { return std::string("'").append(p.string()).append("'"); }
+
+std::string pipeline(const fs::path& campaign, const fs::path& out, const fs::path& registry) {
+  return std::string("pipeline ")
+      .append(quoted(campaign))
+      .append(" --out ")
+      .append(quoted(out))
+      .append(" --registry ")
+      .append(quoted(registry))
+      .append(" --json");
+}
+
+// The shipped campaign with its relative paths made absolute (the NASA files stay relative
+// to their folder) and the first `from` after `after` replaced by `to`.
+fs::path campaign_copy(const fs::path& dir, const std::string& from, const std::string& to,
+                       const std::string& after = "") {
+  std::string text = slurp(kCampaign);
+  const std::string base = (kSource / "data" / "campaign").string().append("/");
+  text = std::regex_replace(text, std::regex("(build|nasa_folder) = \""), std::string("$1 = \"").append(base));
+  text = std::regex_replace(text, std::regex("\nfile = \"(?!totter|oe_)"), std::string("\nfile = \"").append(base));
+  if (!from.empty()) {
+    const auto at = text.find(from, after.empty() ? 0 : text.find(after));
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+  }
+  const fs::path p = dir / "campaign.toml";
+  std::ofstream(p) << text;
+  return p;
+}
+
+TEST_CASE("the shipped campaign passes, publishes, and reruns bit for bit", "[pipeline]") {
+  const TempDir dir;
+  const auto first = run_tailsim(pipeline(kCampaign, dir.path() / "a", dir.path() / "tables"));
+  INFO(first.err);
+  REQUIRE(first.exit_code == 0);
+  const json j = json::parse(first.out);
+  CHECK(j["passed"] == true);
+  CHECK(j["published_version"] == "1.0.0");
+  CHECK(j["new_version"] == true);
+
+  // Issue 7's limit, checked from the figures: Theil U <= 0.10 on alpha, q, theta and nz
+  // (az) of every longitudinal validation maneuver.
+  REQUIRE(j["validation"].size() >= 6);
+  std::size_t longitudinal = 0;
+  for (const auto& v : j["validation"]) {
+    INFO(v["maneuver"].get<std::string>());
+    if (v["axis"] == "lateral") continue;
+    ++longitudinal;
+    for (const char* c : {"alpha", "q", "theta", "az"}) {
+      INFO(c);
+      REQUIRE(v["channels"].contains(c));
+      CHECK(v["channels"][c]["theil_u"].get<double>() <= 0.10);
+    }
+  }
+  CHECK(longitudinal >= 3);
+
+  // Truth recovery: every recovered table reported, over a non-empty tested range.
+  REQUIRE(j["truth_recovery"].is_object());
+  CHECK(j["truth_recovery"]["tables"].size() == 20);
+  for (const auto& [path, t] : j["truth_recovery"]["tables"].items()) {
+    INFO(path);
+    CHECK(t["points"].get<int>() > 0);
+    CHECK(std::isfinite(t["max_abs"].get<double>()));
+  }
+
+  // The real NASA maneuvers when ../shared is there: each replayed with its own
+  // output-error model; an output-error fit of real data matches its outputs closely.
+  if (fs::is_directory(kSource / ".." / "shared" / "data" / "nasa-twin-otter")) {
+    REQUIRE(j["nasa"].size() == 6);
+    for (const auto& n : j["nasa"])
+      for (const auto& [name, o] : n["outputs"].items()) {
+        INFO(n["file"].get<std::string>() << " " << name);
+        CHECK(o["theil_u"].get<double>() < 0.15);
+      }
+  } else {
+    WARN("../shared/data/nasa-twin-otter absent: the NASA part is not checked");
+    CHECK(j["nasa"].empty());
+  }
+
+  // The report opens offline: one HTML file with the figures inline, no scripts, nothing
+  // fetched.
+  const std::string html = slurp(j["report"].get<std::string>());
+  CHECK(html.find("<svg") != std::string::npos);
+  CHECK(html.find("<script") == std::string::npos);
+  CHECK(html.find("src=\"http") == std::string::npos);
+  CHECK(html.find("href=\"http") == std::string::npos);
+  CHECK(fs::is_directory(dir.path() / "a" / "figures"));
+
+  // A rerun: the same tables bit for bit, so nothing new is published.
+  const auto second = run_tailsim(pipeline(kCampaign, dir.path() / "b", dir.path() / "tables"));
+  INFO(second.err);
+  REQUIRE(second.exit_code == 0);
+  const json k = json::parse(second.out);
+  CHECK(k["published_version"] == "1.0.0");
+  CHECK(k["new_version"] == false);
+  for (const auto& d : tailsim::database_builder::diff_database_files(
+           dir.path() / "a" / "candidate.h5", dir.path() / "b" / "candidate.h5")) {
+    INFO(d.path);
+    CHECK(d.status == tailsim::database_builder::DiffStatus::compared);
+    CHECK(d.max_abs == 0.0);
+  }
+  CHECK(run_tailsim(std::string("db verify --registry ").append(quoted(dir.path() / "tables")))
+            .exit_code == 0);
+}
+
+TEST_CASE("a campaign whose limits fail exits 1 and publishes nothing", "[pipeline]") {
+  const TempDir dir;
+  // A Theil U limit no replay can meet.
+  const fs::path campaign =
+      campaign_copy(dir.path(), "theil_u_max = { alpha = 0.10,", "theil_u_max = { alpha = 1e-6,");
+  const auto r = run_tailsim(pipeline(campaign, dir.path() / "out", dir.path() / "tables"));
+  INFO(r.err);
+  CHECK(r.exit_code == 1);
+  const json j = json::parse(r.out);
+  CHECK(j["passed"] == false);
+  CHECK(j["published_version"].is_null());
+  REQUIRE_FALSE(j["failures"].empty());
+  CHECK(j["failures"][0].get<std::string>().find("alpha: Theil U") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir.path() / "tables" / "index.json"));
+  CHECK(fs::exists(dir.path() / "out" / "report.html"));  // the report says why
+}
+
+TEST_CASE("a bad pipeline campaign is an error naming file, line and key", "[pipeline]") {
+  const TempDir dir;
+  SECTION("unknown key") {
+    const fs::path campaign = campaign_copy(dir.path(), "[pipeline]\n", "[pipeline]\nbuidl = 1\n");
+    const auto r = run_tailsim(pipeline(campaign, dir.path() / "out", dir.path() / "tables"));
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find("campaign.toml:") != std::string::npos);
+    CHECK(r.err.find("unknown key 'buidl' in [pipeline]") != std::string::npos);
+  }
+  SECTION("missing maneuver file") {
+    const fs::path campaign = campaign_copy(dir.path(), ".csv\"", ".csv.missing\"", "[[maneuver]]");
+    const auto r = run_tailsim(pipeline(campaign, dir.path() / "out", dir.path() / "tables"));
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find("does not exist") != std::string::npos);
+  }
+  CHECK_FALSE(fs::exists(dir.path() / "out"));
+  CHECK_FALSE(fs::exists(dir.path() / "tables"));
+  CHECK(run_tailsim("pipeline --no-such-option").exit_code == 2);
+}
+
+}  // namespace
