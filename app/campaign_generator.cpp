@@ -108,26 +108,37 @@ double input_value(InputShape shape, double t0, double dt, double a, double t) {
   return value;
 }
 
-struct AxisTiming {
-  double start_s, dt_s, amplitude_rad;
-};
-
-// Elevator pulse width by shape: the 3-2-1-1's 0.5 s puts its band at the short period
-// (about 0.5 Hz); the shorter shapes use wider pulses. Amplitudes scale with 1/V^2 so the
-// load factor excursion is similar at every speed.
-AxisTiming elevator_timing(InputShape s, double kcas_kt) {
-  const double scale = (120.0 / kcas_kt) * (120.0 / kcas_kt);
-  switch (s) {
-    case InputShape::three_two_one_one: return {2.0, 0.5, 2.0 * units::kDegree * scale};
-    case InputShape::two_one_one: return {2.0, 0.6, 2.5 * units::kDegree * scale};
-    case InputShape::doublet: return {2.0, 0.8, 3.0 * units::kDegree * scale};
-  }
-  return {};
+// Unit widths (s) and amplitudes. Elevator: the 3-2-1-1's 0.5 s puts its band at the short
+// period (about 0.5 Hz), the shorter shapes use wider pulses; amplitudes scale with 1/V^2
+// (capped at twice the 120-kt value) so that the alpha excursion is similar at every speed.
+// Aileron: amplitude with 1/V (the steady roll rate goes with V da), within 3..6 deg.
+// Rudder: 4 deg at every speed (the steady sideslip per rudder does not depend on V).
+double elevator_width(InputShape s) {
+  return s == InputShape::three_two_one_one ? 0.5 : s == InputShape::two_one_one ? 0.6 : 0.8;
 }
+double elevator_amplitude(InputShape s, double kcas_kt) {
+  const double scale = std::min(2.0, (120.0 / kcas_kt) * (120.0 / kcas_kt));
+  const double base = s == InputShape::three_two_one_one ? 2.0
+                      : s == InputShape::two_one_one     ? 2.5
+                                                         : 3.0;
+  return base * scale * units::kDegree;
+}
+double aileron_width(InputShape s) {
+  return s == InputShape::three_two_one_one ? 0.7 : s == InputShape::two_one_one ? 0.9 : 1.0;
+}
+double aileron_amplitude(double kcas_kt) {
+  return std::clamp(4.5 * 120.0 / kcas_kt, 3.0, 6.0) * units::kDegree;
+}
+double rudder_width(InputShape s) {
+  return s == InputShape::three_two_one_one ? 0.8 : s == InputShape::two_one_one ? 1.0 : 1.2;
+}
+constexpr double kRudderAmplitude = 4.0 * units::kDegree;
 
-constexpr double kLongitudinalDuration = 14.0;  // s
-constexpr double kLateralDuration = 16.0;       // s
-constexpr double kRudderStart = 8.0;            // s
+// Gaps of the schedule (s): quiet lead-in, settling after each axis's input, tail.
+constexpr double kLeadIn = 1.5;
+constexpr double kAfterElevator = 3.0;
+constexpr double kAfterAileron = 2.5;
+constexpr double kTail = 3.0;
 
 std::string number(double v) { return fmt::format("{:.17g}", v); }
 
@@ -136,6 +147,46 @@ Channel make_channel(const char* name, const char* unit, std::vector<double> si)
 }
 
 }  // namespace
+
+const char* to_string(ManeuverAxis axis) {
+  switch (axis) {
+    case ManeuverAxis::longitudinal: return "longitudinal";
+    case ManeuverAxis::lateral: return "lateral";
+    case ManeuverAxis::combined: return "combined";
+  }
+  return "";
+}
+
+double InputTiming::end_s() const {
+  int units_total = 0;
+  for (const int w : pulse_widths(shape)) units_total += w;
+  return start_s + units_total * dt_s;
+}
+
+ManeuverSchedule maneuver_schedule(const ManeuverPlan& plan) {
+  ManeuverSchedule s;
+  double t = kLeadIn, last = kLeadIn;
+  if (plan.elevator) {
+    s.elevator = InputTiming{*plan.elevator, t, elevator_width(*plan.elevator),
+                             elevator_amplitude(*plan.elevator, plan.kcas_kt)};
+    last = s.elevator->end_s();
+    t = last + kAfterElevator;
+  }
+  if (plan.aileron) {
+    s.aileron = InputTiming{*plan.aileron, t, aileron_width(*plan.aileron),
+                            aileron_amplitude(plan.kcas_kt)};
+    last = s.aileron->end_s();
+    t = last + kAfterAileron;
+  }
+  if (plan.rudder) {
+    s.rudder = InputTiming{*plan.rudder, t, rudder_width(*plan.rudder), kRudderAmplitude};
+    last = s.rudder->end_s();
+  }
+  // Whole seconds; an elevator-only record keeps 7 s of response (short period, the
+  // phugoid's start).
+  s.duration_s = std::ceil(last + (plan.axis == ManeuverAxis::longitudinal ? 7.0 : kTail));
+  return s;
+}
 
 const char* to_string(InputShape shape) {
   switch (shape) {
@@ -151,49 +202,93 @@ SensorBiases campaign_biases() { return {}; }
 std::vector<ManeuverPlan> reference_campaign_plan() {
   constexpr std::array<InputShape, 3> shapes{InputShape::doublet, InputShape::two_one_one,
                                              InputShape::three_two_one_one};
+  const auto shape = [&](std::size_t k) { return shapes[k % 3]; };
+  struct FlapSpeeds {
+    double flap;
+    std::array<double, 5> estimation;  // KCAS, high cruise down to about 1.25-1.3 Vs
+    double validation, iced;
+  };
+  // Vs (CLmax 1.60 / 1.95 / 2.20, 10,000 lb) = 66 / 60 / 56.5 KCAS. Each estimation speed
+  // puts the trim alpha near the centre of a standard 2-deg alpha bin (about -1, 0, 2, 4,
+  // 6.5 deg; docs/campaign.md), so that the lateral inputs cover five bins; the elevator
+  // inputs sweep +-2..3 deg about each trim. The lowest speed (1.2-1.27 Vs) trims above
+  // 6 deg so that the top bin's mean alpha passes the 6-deg breakpoint. Flaps 10 and 20
+  // stay below the speeds where the clean tail's negative-alpha limit flattens the trim
+  // elevator (about 118 / 97 KCAS). Validation speeds trim near 2 deg, inside every
+  // configuration's fitted range with their excursions.
+  const std::array<FlapSpeeds, 3> flaps{{{0.0, {160.0, 130.0, 110.0, 96.0, 84.0}, 105.0, 110.0},
+                                         {10.0, {115.0, 101.0, 90.0, 82.0, 74.0}, 88.0, 92.0},
+                                         {20.0, {94.0, 87.0, 80.0, 75.0, 68.0}, 78.0, 80.0}}};
   std::vector<ManeuverPlan> plan;
-  int k = 0;
-  for (const double flap : {0.0, 10.0, 20.0}) {
-    // Speeds (KCAS) per flap setting: DHC-6 practice, inside the flap placard speeds.
-    const double high = flap == 0.0 ? 140.0 : flap == 10.0 ? 115.0 : 100.0;
-    const double low = flap == 0.0 ? 110.0 : flap == 10.0 ? 95.0 : 85.0;
+  std::size_t f = 0;
+  for (const FlapSpeeds& fs : flaps) {
+    std::size_t c = 0;
     for (const double ct : {0.0, 0.07, 0.14}) {
-      for (const IceState ice : {IceState::clean, IceState::iced}) {
+      ManeuverPlan base;
+      base.flap_deg = fs.flap;
+      base.thrust_coefficient = ct;
+      const auto add = [&](ManeuverPlan m) {
         const std::string config =
-            fmt::format("f{:02.0f}_ct{:03.0f}_{}", flap, ct * 100.0,
-                        ice == IceState::clean ? "clean" : "iced");
-        ManeuverPlan base;
-        base.flap_deg = flap;
-        base.thrust_coefficient = ct;
-        base.ice = ice;
-
-        ManeuverPlan a = base;
-        a.kcas_kt = high;
-        a.axis = ManeuverAxis::longitudinal;
-        a.primary = InputShape::three_two_one_one;
-        a.id = fmt::format("{}_lon_{}_{:.0f}kt", config, shape_tag(a.primary), a.kcas_kt);
-        plan.push_back(a);
-
-        ManeuverPlan b = base;
-        b.kcas_kt = low;
-        b.axis = ManeuverAxis::longitudinal;
-        b.primary = shapes[static_cast<std::size_t>(k % 2)];
-        b.validation = k % 3 == 0;
-        b.id = fmt::format("{}_lon_{}_{:.0f}kt", config, shape_tag(b.primary), b.kcas_kt);
-        plan.push_back(b);
-
-        ManeuverPlan c = base;
-        c.kcas_kt = k % 2 == 0 ? high : low;
-        c.axis = ManeuverAxis::lateral;
-        c.primary = shapes[static_cast<std::size_t>(k % 3)];
-        c.secondary = shapes[static_cast<std::size_t>((k + 1) % 3)];
-        c.validation = k % 3 == 1;
-        c.id = fmt::format("{}_lat_a{}_r{}_{:.0f}kt", config, shape_tag(c.primary),
-                           shape_tag(c.secondary), c.kcas_kt);
-        plan.push_back(c);
-        ++k;
+            fmt::format("f{:02.0f}_ct{:03.0f}_{}", m.flap_deg, m.thrust_coefficient * 100.0,
+                        m.ice == IceState::clean ? "clean" : "iced");
+        std::string inputs;
+        if (m.elevator) inputs.append("_e").append(shape_tag(*m.elevator));
+        if (m.aileron) inputs.append("_a").append(shape_tag(*m.aileron));
+        if (m.rudder) inputs.append("_r").append(shape_tag(*m.rudder));
+        const char* axis = m.axis == ManeuverAxis::longitudinal ? "lon"
+                           : m.axis == ManeuverAxis::lateral    ? "lat"
+                                                                : "cmb";
+        m.id = fmt::format("{}_{}{}_{:.0f}kt", config, axis, inputs, m.kcas_kt);
+        plan.push_back(std::move(m));
+      };
+      // Clean, estimation: one combined maneuver per speed, shapes rotating so that
+      // every axis sees every shape at every flap and CT.
+      for (std::size_t j = 0; j < fs.estimation.size(); ++j) {
+        ManeuverPlan m = base;
+        m.axis = ManeuverAxis::combined;
+        m.kcas_kt = fs.estimation[j];
+        m.elevator = shape(j + c + 2);
+        m.aileron = shape(j + c + 1);
+        m.rudder = shape(j + c);
+        add(m);
       }
+      // Clean, held out: a longitudinal maneuver at a speed between two estimation
+      // speeds, and at CT 0.07 also a lateral-directional one.
+      {
+        ManeuverPlan m = base;
+        m.axis = ManeuverAxis::longitudinal;
+        m.kcas_kt = fs.validation;
+        m.elevator = shape(c + f + 2);
+        m.validation = true;
+        add(m);
+        if (c == 1) {
+          m.axis = ManeuverAxis::lateral;
+          m.elevator.reset();
+          m.aileron = shape(f + 1);
+          m.rudder = shape(f + 2);
+          add(m);
+        }
+      }
+      // Iced tail (not used by the clean estimation): longitudinal at CT 0 and 0.14,
+      // lateral-directional at CT 0.07.
+      {
+        ManeuverPlan m = base;
+        m.ice = IceState::iced;
+        m.kcas_kt = fs.iced;
+        m.validation = true;
+        if (c == 1) {
+          m.axis = ManeuverAxis::lateral;
+          m.aileron = shape(f + 2);
+          m.rudder = shape(f);
+        } else {
+          m.axis = ManeuverAxis::longitudinal;
+          m.elevator = shape(f + c / 2 + 1);
+        }
+        add(m);
+      }
+      ++c;
     }
+    ++f;
   }
   return plan;
 }
@@ -219,9 +314,8 @@ Maneuver generate_maneuver(const AeroDatabase& truth, const ManeuverPlan& plan,
   }
 
   const double dt = 1.0 / options.sample_rate_hz;
-  const double duration =
-      plan.axis == ManeuverAxis::longitudinal ? kLongitudinalDuration : kLateralDuration;
-  const long steps = std::lround(duration / dt);
+  const ManeuverSchedule schedule = maneuver_schedule(plan);
+  const long steps = std::lround(schedule.duration_s / dt);
   const std::vector<double> time = sim::regular_time_base(0.0, dt, steps);
   const std::size_t n = time.size();
 
@@ -229,16 +323,14 @@ Maneuver generate_maneuver(const AeroDatabase& truth, const ManeuverPlan& plan,
 
   // Commanded surfaces (what the recorder sees, before noise).
   std::vector<double> de(n, trim.elevator), da(n, trim.aileron), dr(n, trim.rudder);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double t = time[i];
-    if (plan.axis == ManeuverAxis::longitudinal) {
-      const AxisTiming e = elevator_timing(plan.primary, plan.kcas_kt);
-      de[i] += input_value(plan.primary, e.start_s, e.dt_s, e.amplitude_rad, t);
-    } else {
-      da[i] += input_value(plan.primary, 1.5, 1.0, 5.0 * units::kDegree, t);
-      dr[i] += input_value(plan.secondary, kRudderStart, 1.2, 5.0 * units::kDegree, t);
-    }
-  }
+  const auto add_input = [&](const std::optional<InputTiming>& in, std::vector<double>& s) {
+    if (!in) return;
+    for (std::size_t i = 0; i < n; ++i)
+      s[i] += input_value(in->shape, in->start_s, in->dt_s, in->amplitude_rad, time[i]);
+  };
+  add_input(schedule.elevator, de);
+  add_input(schedule.aileron, da);
+  add_input(schedule.rudder, dr);
   // Driving surfaces: commanded plus turbulence.
   std::vector<double> de_drive = de, da_drive = da, dr_drive = dr;
   if (options.turbulence) {
@@ -306,15 +398,19 @@ Maneuver generate_maneuver(const AeroDatabase& truth, const ManeuverPlan& plan,
   md.aircraft = "DHC-6 Twin Otter (SYNTHETIC)";
   md.maneuver_id = plan.id;
   md.test_date = "synthetic";
+  std::string input_list;
+  for (const auto& [shape, surface] : {std::pair{plan.elevator, "elevator"},
+                                       {plan.aileron, "aileron"}, {plan.rudder, "rudder"}}) {
+    if (!shape) continue;
+    if (!input_list.empty()) input_list.append(", then ");
+    input_list.append(to_string(*shape)).append(" ").append(surface);
+  }
   md.description = fmt::format(
-      "synthetic {} maneuver: {}{} at {:.0f} KCAS, flaps {:.0f} deg, CT {:.2f}, {} tail",
-      plan.axis == ManeuverAxis::longitudinal ? "longitudinal" : "lateral-directional",
-      plan.axis == ManeuverAxis::longitudinal ? std::string(to_string(plan.primary)) + " elevator"
-                                              : std::string(to_string(plan.primary)) + " aileron",
-      plan.axis == ManeuverAxis::longitudinal
-          ? std::string()
-          : std::string(", ").append(to_string(plan.secondary)).append(" rudder"),
-      plan.kcas_kt, plan.flap_deg, plan.thrust_coefficient,
+      "synthetic {} maneuver: {} at {:.0f} KCAS, flaps {:.0f} deg, CT {:.2f}, {} tail",
+      plan.axis == ManeuverAxis::longitudinal ? "longitudinal"
+      : plan.axis == ManeuverAxis::lateral    ? "lateral-directional"
+                                              : "combined (longitudinal, lateral-directional)",
+      input_list, plan.kcas_kt, plan.flap_deg, plan.thrust_coefficient,
       plan.ice == IceState::clean ? "clean" : "iced");
   md.configuration.flap_rad = setup.flap;
   md.configuration.thrust_coefficient = plan.thrust_coefficient;
@@ -330,7 +426,7 @@ Maneuver generate_maneuver(const AeroDatabase& truth, const ManeuverPlan& plan,
               {"seed", std::to_string(options.seed)},
               {"truth_database", truth.identity().name},
               {"split", plan.validation ? "validation" : "estimation"},
-              {"axis", plan.axis == ManeuverAxis::longitudinal ? "longitudinal" : "lateral"},
+              {"axis", to_string(plan.axis)},
               {"trim_kcas_kt", fmt::format("{:g}", plan.kcas_kt)},
               {"noise", options.noise ? "true" : "false"},
               {"biases", options.biases ? "true" : "false"},
@@ -403,7 +499,7 @@ void write_maneuver_csv(const std::filesystem::path& path, const Maneuver& m) {
   for (std::size_t i = 0; i < m.samples(); ++i) {
     for (std::size_t j = 0; j < columns.size(); ++j) {
       if (j) text += ',';
-      text += fmt::format("{:.9g}", columns[j][i]);
+      text += fmt::format("{:.7g}", columns[j][i]);
     }
     text += '\n';
   }
@@ -441,7 +537,9 @@ std::string campaign_toml(const AeroDatabase& truth, const std::vector<ManeuverP
   t += "[campaign]\n";
   t += "name = \"twin-otter-reference-campaign\"\n";
   t += "description = \"SYNTHETIC Twin Otter flight-test campaign: flaps 0/10/20 deg, CT 0/0.07/0.14, "
-       "clean and iced tail, doublet, 2-1-1 and 3-2-1-1 inputs on every axis\"\n";
+       "clean and iced tail, doublet, 2-1-1 and 3-2-1-1 inputs on every axis; estimation: clean combined "
+       "(elevator, aileron, rudder in one record) maneuvers at five speeds per configuration; validation: "
+       "held-out clean and iced-tail maneuvers\"\n";
   t += "synthetic = true\n";
   t += "generator = \"tailsim_generate_campaign\"\n";
   t += fmt::format("seed = {}\n", o.seed);
@@ -472,7 +570,8 @@ std::string campaign_toml(const AeroDatabase& truth, const std::vector<ManeuverP
                    turb.rudder / units::kDegree);
   t += "# Replay of every validation maneuver (issue 7: Theil U <= 0.10 on alpha, q, theta, nz).\n";
   t += "# A lateral maneuver hardly moves alpha, q, theta, nz (U of a near-constant small signal is\n";
-  t += "# dominated by noise and biases), so its limits are on its own axis's channels.\n";
+  t += "# dominated by noise and biases), so its limits are on its own axis's channels. A combined\n";
+  t += "# maneuver (axis = \"combined\", estimation only in this plan) would take both.\n";
   t += "[acceptance.longitudinal]\n";
   t += "theil_u_max = { alpha = 0.10, q = 0.10, theta = 0.10, az = 0.10 }\n";
   t += "[acceptance.lateral]\n";
@@ -482,13 +581,10 @@ std::string campaign_toml(const AeroDatabase& truth, const std::vector<ManeuverP
     t += "[[maneuver]]\n";
     t += fmt::format("id = {}\nfile = {}\n", toml_string(m.id), toml_string(files[i]));
     t += fmt::format("split = \"{}\"\n", m.validation ? "validation" : "estimation");
-    t += fmt::format("axis = \"{}\"\n", m.axis == ManeuverAxis::longitudinal ? "longitudinal" : "lateral");
-    if (m.axis == ManeuverAxis::longitudinal) {
-      t += fmt::format("elevator_input = \"{}\"\n", to_string(m.primary));
-    } else {
-      t += fmt::format("aileron_input = \"{}\"\nrudder_input = \"{}\"\n", to_string(m.primary),
-                       to_string(m.secondary));
-    }
+    t += fmt::format("axis = \"{}\"\n", to_string(m.axis));
+    if (m.elevator) t += fmt::format("elevator_input = \"{}\"\n", to_string(*m.elevator));
+    if (m.aileron) t += fmt::format("aileron_input = \"{}\"\n", to_string(*m.aileron));
+    if (m.rudder) t += fmt::format("rudder_input = \"{}\"\n", to_string(*m.rudder));
     t += fmt::format("flap_deg = {:g}\nthrust_coefficient = {:g}\nice = \"{}\"\nkcas_kt = {:g}\n\n",
                      m.flap_deg, m.thrust_coefficient, m.ice == IceState::clean ? "clean" : "iced",
                      m.kcas_kt);

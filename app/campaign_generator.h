@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,30 +28,48 @@
 
 namespace tailsim::cli {
 
-enum class ManeuverAxis { longitudinal, lateral };
+/// longitudinal: elevator input only; lateral: aileron then rudder; combined: elevator,
+/// then aileron, then rudder in one record (SIDPAC-style multi-axis maneuver).
+enum class ManeuverAxis { longitudinal, lateral, combined };
+const char* to_string(ManeuverAxis axis);
 
 /// Input shapes, each a sequence of pulses of unit width dt, alternating in sign:
 /// doublet 1-1, 2-1-1, 3-2-1-1 (Klein & Morelli 2006, ch. 9).
 enum class InputShape { doublet, two_one_one, three_two_one_one };
 const char* to_string(InputShape shape);
 
-/// One maneuver of the campaign plan.
+/// One maneuver of the campaign plan. The surfaces with an input are those of its axis
+/// (longitudinal: elevator; lateral: aileron, rudder; combined: all three).
 struct ManeuverPlan {
-  std::string id;            ///< e.g. "f10_ct007_iced_lon_3211_100kt"
+  std::string id;            ///< e.g. "f10_ct007_clean_cmb_e3211_a211_rdbl_90kt"
   double flap_deg = 0.0;
   double thrust_coefficient = 0.0;
   IceState ice = IceState::clean;
   double kcas_kt = 0.0;      ///< trim calibrated airspeed
   ManeuverAxis axis = ManeuverAxis::longitudinal;
-  InputShape primary = InputShape::three_two_one_one;    ///< elevator, or aileron
-  InputShape secondary = InputShape::doublet;            ///< rudder (lateral only)
+  std::optional<InputShape> elevator, aileron, rudder;
   bool validation = false;   ///< held out of estimation
 };
 
-/// The shipped plan: flaps 0, 10, 20 deg x CT 0, 0.07, 0.14 x clean, iced; per configuration
-/// two longitudinal maneuvers (3-2-1-1 at the higher speed, 2-1-1 or doublet at the lower)
-/// and one lateral-directional (aileron then rudder). Validation: docs/campaign.md.
+/// The shipped plan (docs/campaign.md): flaps 0, 10, 20 deg x CT 0, 0.07, 0.14; per
+/// configuration five clean combined maneuvers for estimation at speeds from high cruise
+/// down to 1.2-1.27 Vs (trim alpha about -1..+6.5 deg); for validation a held-out clean
+/// longitudinal maneuver and an iced-tail maneuver (longitudinal at CT 0 and 0.14,
+/// lateral-directional at CT 0.07), plus a held-out clean lateral-directional one at CT 0.07.
 std::vector<ManeuverPlan> reference_campaign_plan();
+
+/// Input schedule of a maneuver: start time and unit width of each surface's input (s),
+/// amplitude (rad), and the record length (s).
+struct InputTiming {
+  InputShape shape = InputShape::doublet;
+  double start_s = 0.0, dt_s = 0.0, amplitude_rad = 0.0;
+  double end_s() const;  ///< last edge of the input (its ramps excluded)
+};
+struct ManeuverSchedule {
+  std::optional<InputTiming> elevator, aileron, rudder;
+  double duration_s = 0.0;
+};
+ManeuverSchedule maneuver_schedule(const ManeuverPlan& plan);
 
 struct CampaignOptions {
   std::uint64_t seed = 2026;
@@ -75,7 +94,7 @@ flight_data::Maneuver generate_maneuver(const AeroDatabase& truth, const Maneuve
                                         std::size_t index, const CampaignOptions& options);
 
 /// Writes `m` as a tailsim flight-data CSV (metadata lines, `<channel>_<unit>` header,
-/// 9 significant digits in the channels' own units), atomically.
+/// 7 significant digits in the channels' own units: 1e-7 relative, far below the sensor noise), atomically.
 void write_maneuver_csv(const std::filesystem::path& path, const flight_data::Maneuver& m);
 
 struct CampaignSummary {

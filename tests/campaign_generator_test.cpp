@@ -3,17 +3,22 @@
 // checks on read; data compatibility recovers the injected sensor biases (an independent
 // check of the synthetic kinematics: flight-path reconstruction knows nothing of the
 // simulator); `tailsim data info` reads them; a noise-free maneuver replayed against the
-// truth database reproduces itself.
+// truth database reproduces itself; the per-alpha-bin estimation of the shipped estimation
+// maneuvers covers at least five alpha bins in every configuration and column and recovers
+// the truth totals (database_builder::reference_twin_otter_totals(), independent numbers).
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <set>
+#include <tuple>
 #include <toml++/toml.h>
 #include <string>
 
+#include "app/campaign_estimation.h"
 #include "app/campaign_generator.h"
 #include "app/maneuver_replay.h"
 #include "database_builder/reference_twin_otter.h"
@@ -28,6 +33,7 @@ namespace {
 
 using tailsim::cli::CampaignOptions;
 using tailsim::cli::ManeuverAxis;
+using tailsim::cli::ManeuverPlan;
 using tailsim::cli::reference_campaign_plan;
 
 const std::filesystem::path kShipped = std::filesystem::path(TAILSIM_SOURCE_DIR) / "data/campaign";
@@ -49,6 +55,15 @@ double estimate(const tailsim::estimation::CompatibilityResult& r, const std::st
     }
   FAIL("no estimate " << name);
   return 0.0;
+}
+
+// Index of the first maneuver of the plan that `pred` accepts.
+template <class Pred>
+std::size_t first_index(const std::vector<ManeuverPlan>& plan, Pred pred) {
+  for (std::size_t i = 0; i < plan.size(); ++i)
+    if (pred(plan[i])) return i;
+  FAIL("no such maneuver in the plan");
+  return 0;
 }
 
 }  // namespace
@@ -74,27 +89,62 @@ TEST_CASE("the shipped campaign is what the generator makes, byte for byte", "[c
 
 TEST_CASE("the plan covers every configuration, input shape and both splits", "[campaign]") {
   const auto plan = reference_campaign_plan();
-  std::set<std::string> configs, shapes_lon, shapes_ail, shapes_rud;
-  std::set<double> speeds;
+  std::set<std::string> configs, shapes_ele, shapes_ail, shapes_rud;
+  std::map<std::string, std::set<double>> estimation_speeds;  // per clean configuration
+  std::set<std::string> validation_lon_per_flap, validation_lat_per_flap;
   int validation = 0;
   for (const auto& m : plan) {
-    configs.insert(std::to_string(m.flap_deg) + std::to_string(m.thrust_coefficient) +
-                   (m.ice == tailsim::IceState::iced ? "i" : "c"));
-    speeds.insert(m.kcas_kt);
-    if (m.axis == ManeuverAxis::longitudinal) shapes_lon.insert(to_string(m.primary));
-    else {
-      shapes_ail.insert(to_string(m.primary));
-      shapes_rud.insert(to_string(m.secondary));
-    }
+    const std::string config = std::to_string(m.flap_deg) + "/" + std::to_string(m.thrust_coefficient);
+    configs.insert(config + (m.ice == tailsim::IceState::iced ? "i" : "c"));
+    // The surfaces with an input are exactly those of the axis.
+    CHECK(m.elevator.has_value() == (m.axis != ManeuverAxis::lateral));
+    CHECK(m.aileron.has_value() == (m.axis != ManeuverAxis::longitudinal));
+    CHECK(m.rudder.has_value() == m.aileron.has_value());
+    if (m.elevator) shapes_ele.insert(to_string(*m.elevator));
+    if (m.aileron) shapes_ail.insert(to_string(*m.aileron));
+    if (m.rudder) shapes_rud.insert(to_string(*m.rudder));
+    // Iced maneuvers are validation only: the clean estimation skips them.
+    if (m.ice == tailsim::IceState::iced) CHECK(m.validation);
+    if (!m.validation) estimation_speeds[config].insert(m.kcas_kt);
+    if (m.validation && m.axis == ManeuverAxis::longitudinal)
+      validation_lon_per_flap.insert(std::to_string(m.flap_deg));
+    if (m.validation && m.axis == ManeuverAxis::lateral)
+      validation_lat_per_flap.insert(std::to_string(m.flap_deg));
     validation += m.validation ? 1 : 0;
   }
   CHECK(configs.size() == 18);  // 3 flaps x 3 CT x 2 ice states
-  CHECK(shapes_lon.size() == 3);
+  CHECK(shapes_ele.size() == 3);
   CHECK(shapes_ail.size() == 3);
   CHECK(shapes_rud.size() == 3);
-  CHECK(speeds.size() >= 4);
+  REQUIRE(estimation_speeds.size() == 9);
+  for (const auto& [config, speeds] : estimation_speeds) {
+    INFO(config);
+    CHECK(speeds.size() >= 5);
+  }
+  CHECK(validation_lon_per_flap.size() == 3);
+  CHECK(validation_lat_per_flap.size() == 3);
   CHECK(validation > 0);
   CHECK(validation < static_cast<int>(plan.size()) / 2);
+}
+
+TEST_CASE("the inputs of a maneuver come one axis after the other, inside the record", "[campaign]") {
+  for (const auto& m : reference_campaign_plan()) {
+    INFO(m.id);
+    const auto s = tailsim::cli::maneuver_schedule(m);
+    CHECK(s.elevator.has_value() == m.elevator.has_value());
+    CHECK(s.aileron.has_value() == m.aileron.has_value());
+    CHECK(s.rudder.has_value() == m.rudder.has_value());
+    double t = 0.0;
+    for (const auto& in : {s.elevator, s.aileron, s.rudder}) {
+      if (!in) continue;
+      CHECK(in->start_s > t);  // after the previous axis's last edge (and its 0.1-s ramp)
+      CHECK(in->amplitude_rad > 0.0);
+      CHECK(in->amplitude_rad <= 6.0 * M_PI / 180.0 + 1e-12);
+      t = in->end_s() + 0.1;
+    }
+    CHECK(s.duration_s >= t + 2.0);  // the response to the last pulse is recorded
+    CHECK(s.duration_s <= 25.0);     // the size budget (issue 7: whole folder < 20 MB)
+  }
 }
 
 TEST_CASE("campaign.toml lists every maneuver with its split, file and configuration", "[campaign]") {
@@ -168,7 +218,7 @@ tailsim::estimation::CompatibilityResult compatibility(const tailsim::flight_dat
 TEST_CASE("data compatibility recovers the injected biases within 3 sigma", "[campaign]") {
   const auto b = tailsim::cli::campaign_biases();
   const double rate_noise = 0.05 * M_PI / 180.0;  // campaign_generator.h
-  for (const char* id : {"f00_ct007_clean_lon_3211_140kt", "f10_ct000_iced_lat_a211_r3211_95kt"}) {
+  for (const char* id : {"f00_ct007_clean_lon_edbl_105kt", "f10_ct007_iced_lat_adbl_r211_92kt"}) {
     INFO(id);
     const auto m = read_one(kShipped / (std::string(id) + ".csv"));
     const auto r = compatibility(m, std::string(id).find("_lon_") != std::string::npos);
@@ -197,7 +247,13 @@ TEST_CASE("without noise, data compatibility recovers the biases almost exactly"
   o.noise = false;
   const auto plan = reference_campaign_plan();
   const auto b = tailsim::cli::campaign_biases();
-  for (const std::size_t i : {std::size_t{6}, std::size_t{23}}) {
+  const std::size_t lon = first_index(plan, [](const ManeuverPlan& m) {
+    return m.axis == ManeuverAxis::longitudinal && m.ice == tailsim::IceState::iced;
+  });
+  const std::size_t lat = first_index(plan, [](const ManeuverPlan& m) {
+    return m.axis == ManeuverAxis::lateral && m.flap_deg == 10.0;
+  });
+  for (const std::size_t i : {lon, lat}) {
     INFO(plan[i].id);
     const auto m = tailsim::cli::generate_maneuver(truth, plan[i], i, o);
     const auto r = compatibility(m, plan[i].axis == ManeuverAxis::longitudinal);
@@ -225,14 +281,25 @@ TEST_CASE("tailsim data info reads the campaign files", "[campaign]") {
   CHECK(j["files"][0]["rate_hz"].get<double>() == Approx(50.0));
 }
 
-TEST_CASE("a noise-free maneuver replays against the truth with Theil U below 1e-6", "[campaign]") {
+TEST_CASE("a noise-free maneuver replays against the truth with Theil U below 1e-5", "[campaign]") {
   const auto truth = tailsim::database_builder::reference_twin_otter();
   CampaignOptions clean;
   clean.noise = clean.biases = clean.turbulence = false;
   const auto plan = reference_campaign_plan();
   tailsim::test::TempDir dir;
-  // A longitudinal iced, powered maneuver and a lateral one, through the CSV format.
-  for (const std::size_t i : {std::size_t{10}, std::size_t{53}}) {
+  // A longitudinal iced, powered maneuver, a lateral one and a combined one (flaps 20, the
+  // lowest speed), through the CSV format.
+  const std::size_t lon = first_index(plan, [](const ManeuverPlan& m) {
+    return m.axis == ManeuverAxis::longitudinal && m.ice == tailsim::IceState::iced &&
+           m.thrust_coefficient > 0.0;
+  });
+  const std::size_t lat = first_index(plan, [](const ManeuverPlan& m) {
+    return m.axis == ManeuverAxis::lateral && m.flap_deg == 20.0;
+  });
+  const std::size_t combined = first_index(plan, [](const ManeuverPlan& m) {
+    return m.axis == ManeuverAxis::combined && m.flap_deg == 20.0 && m.kcas_kt < 70.0;
+  });
+  for (const std::size_t i : {lon, lat, combined}) {
     INFO(plan[i].id);
     const auto made = tailsim::cli::generate_maneuver(truth, plan[i], i, clean);
     const auto path = dir.path() / (plan[i].id + ".csv");
@@ -240,10 +307,94 @@ TEST_CASE("a noise-free maneuver replays against the truth with Theil U below 1e
     const auto m = read_one(path);
     const auto r = tailsim::cli::replay_record(m, truth.wing().area);
     const auto h = tailsim::simulator::replay(truth, r.setup, r.record);
+    // The channels the maneuver excites (acceptance.longitudinal / .lateral); the files keep
+    // 7 significant digits, so the replayed surfaces and initial state carry rounding of
+    // 5e-8 relative, which the integration over up to 25 s grows to a few 1e-6 at most:
+    // 1e-5 is that, and still three decades below the noisy files' U (>= 0.01).
+    const bool lon_axis = plan[i].axis != ManeuverAxis::lateral;
+    const bool lat_axis = plan[i].axis != ManeuverAxis::longitudinal;
+    int checked = 0;
     for (const auto& f : tailsim::cli::replay_fit(m, h)) {
       INFO(f.channel << " U = " << f.fit.theil_u);
-      if (f.channel == "alpha" || f.channel == "q" || f.channel == "theta" || f.channel == "az")
-        CHECK(f.fit.theil_u < 1e-6);
+      const bool lon_channel = f.channel == "alpha" || f.channel == "q" || f.channel == "theta" ||
+                               f.channel == "az";
+      const bool lat_channel = f.channel == "beta" || f.channel == "p" || f.channel == "r" ||
+                               f.channel == "phi";
+      if ((lon_axis && lon_channel) || (lat_axis && lat_channel)) {
+        CHECK(f.fit.theil_u < 1e-5);
+        ++checked;
+      }
+    }
+    CHECK(checked == (lon_axis ? 4 : 0) + (lat_axis ? 4 : 0));
+  }
+}
+
+// The shipped estimation maneuvers (clean, split = estimation) through the per-alpha-bin
+// estimation: every configuration gets at least five fitted bins in every equation (issue
+// 7's coverage; the old two-speed plan gave two), and the totals are compared with the
+// truth's own totals (database_builder::reference_twin_otter_totals(): UIUC numbers, flaps 0
+// and 10) over each configuration's fitted alpha range. Tolerances: CZ and Cm carry the
+// uncorrected sensor biases (az +0.05 m/s^2 is 0.002..0.005 in CZ at these speeds; the q
+// bias moves Cm by Cmq q c/2V, about 0.002), so 0.01 in CZ and Cm; the primary lateral
+// derivatives within 10 % (measured 2..8 %; a lost axis, sign or factor 2 fails).
+// CX includes the thrust (T/(qbar S) along x, cx_includes_thrust) and the reference's does
+// not: compared after subtracting CT. The elevator and pitch-damping derivatives are not
+// compared: the truth's tail tables and downwash lag make its effective CZde, Cmde, Cmq
+// differ from the UIUC numbers the reference totals list (docs/campaign.md).
+TEST_CASE("the shipped estimation maneuvers cover five alpha bins and recover the truth totals", "[campaign]") {
+  std::vector<tailsim::flight_data::Maneuver> maneuvers;
+  for (const auto& m : reference_campaign_plan())
+    if (!m.validation) maneuvers.push_back(read_one(kShipped / (m.id + ".csv")));
+  const auto e = tailsim::cli::estimate_campaign_totals(maneuvers);
+  REQUIRE(e.configurations.size() == 9);
+  for (const auto& c : e.configurations) {
+    INFO("flap " << c.flap * 180.0 / M_PI << " CT " << c.thrust_coefficient);
+    CHECK(c.maneuvers.size() == 5);
+    for (const auto& eq : c.equations) {
+      INFO(eq.channel);
+      long ok = 0;
+      for (const auto& b : eq.bins) ok += b.ok() ? 1 : 0;
+      CHECK(ok >= 5);
     }
   }
+  const auto truth = tailsim::database_builder::reference_twin_otter_totals();
+  int compared = 0;
+  for (const auto& c : e.totals.configurations) {
+    const tailsim::database_builder::TotalsConfiguration* t = nullptr;
+    for (const auto& tc : truth.configurations)
+      if (std::abs(tc.flap - c.flap) < 1e-9 && std::abs(tc.thrust_coefficient - c.thrust_coefficient) < 1e-9)
+        t = &tc;
+    if (!t) continue;  // the truth's totals list flaps 0 and 10 only
+    for (const auto& p : c.points) {
+      if (p.alpha < c.alpha_min - 1e-9 || p.alpha > c.alpha_max + 1e-9) continue;
+      const tailsim::database_builder::TotalsAtAlpha* q = nullptr;
+      for (const auto& tp : t->points)
+        if (std::abs(tp.alpha - p.alpha) < 1e-9) q = &tp;
+      REQUIRE(q);
+      INFO("flap " << c.flap * 180.0 / M_PI << " CT " << c.thrust_coefficient << " alpha "
+                   << p.alpha * 180.0 / M_PI);
+      // The truth's totals are at its own reference elevator: move them to the estimate's
+      // with the truth's elevator derivatives (a fraction of a degree apart).
+      const double dde = p.elevator - q->elevator;
+      CHECK(std::abs(p.cz.value - (q->cz.value + q->cz_elevator.value * dde)) < 0.01);
+      CHECK(std::abs(p.cm.value - (q->cm.value + q->cm_elevator.value * dde)) < 0.01);
+      CHECK(std::abs(p.cx.value - c.thrust_coefficient - q->cx.value) < 0.01);
+      const auto& l = p.lateral;
+      const auto& lt = q->lateral;
+      for (const auto& [name, est, tru] :
+           {std::tuple{"CYbeta", l.cy_beta.value, lt.cy_beta.value},
+            {"CYdr", l.cy_rudder.value, lt.cy_rudder.value},
+            {"Clbeta", l.cl_beta.value, lt.cl_beta.value},
+            {"Clp", l.cl_p.value, lt.cl_p.value},
+            {"Clda", l.cl_aileron.value, lt.cl_aileron.value},
+            {"Cnbeta", l.cn_beta.value, lt.cn_beta.value},
+            {"Cnr", l.cn_r.value, lt.cn_r.value},
+            {"Cndr", l.cn_rudder.value, lt.cn_rudder.value}}) {
+        INFO(name << " " << est << " truth " << tru);
+        CHECK(std::abs(est - tru) <= 0.10 * std::abs(tru));
+      }
+      ++compared;
+    }
+  }
+  CHECK(compared >= 20);  // 6 configurations x 4 or 5 breakpoints inside the fitted range
 }
