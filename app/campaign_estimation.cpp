@@ -247,6 +247,17 @@ ConfigurationFit estimate_configuration(const Nominal& nominal,
                                    series.size(), fit.message, bin_notes),
                        "give maneuvers exciting that term over more alpha bins");
     }
+    // The fitted range is the data's: from the lowest sample of the lowest bin fitted to the
+    // highest of the highest (the fit's own range ends at those bins' mean alpha, up to a
+    // bin half-width inside the data, and would drop a tested breakpoint at each end).
+    const double lowest = fit.alpha_min, highest = fit.alpha_max;  // bin means
+    for (const auto& b : eq->bins) {
+      if (!b.ok()) continue;
+      if (b.alpha_centre == lowest) fit.alpha_min = b.alpha_low;
+      if (b.alpha_centre == highest) fit.alpha_max = b.alpha_high;
+    }
+    for (std::size_t i = 0; i < fit.breakpoints.size(); ++i)
+      fit.extrapolated[i] = fit.breakpoints[i] < fit.alpha_min || fit.breakpoints[i] > fit.alpha_max;
     out.alpha_min = std::max(out.alpha_min, fit.alpha_min);
     out.alpha_max = std::min(out.alpha_max, fit.alpha_max);
     out.report.columns.push_back({source.column, source.channel, source.term, std::move(fit)});

@@ -525,6 +525,29 @@ std::string toml_string(const std::string& s) {
   return out + "\"";
 }
 
+// The bounds of the pipeline's truth recovery, in the tables' units: about twice the errors
+// of the shipped seed, and near 10 % of each derivative's size. The rate derivatives are
+// looser (equation error gives q and alpha-dot effects together; docs/campaign.md).
+constexpr const char* kRecoveryBounds =
+    "\"wing_body/CX_wb\" = 0.01, \"wing_body/CZ_wb\" = 0.02, \"wing_body/Cm_wb\" = 0.03, "
+    "\"wing_body/CZq_wb\" = 8.0, \"wing_body/Cmq_wb\" = 8.0, "
+    "\"lateral/CY_beta\" = 0.02, \"lateral/CY_p\" = 0.05, \"lateral/CY_r\" = 0.05, "
+    "\"lateral/CY_da\" = 0.02, \"lateral/CY_dr\" = 0.02, "
+    "\"lateral/Cl_beta\" = 0.02, \"lateral/Cl_p\" = 0.06, \"lateral/Cl_r\" = 0.05, "
+    "\"lateral/Cl_da\" = 0.02, \"lateral/Cl_dr\" = 0.01, "
+    "\"lateral/Cn_beta\" = 0.01, \"lateral/Cn_p\" = 0.02, \"lateral/Cn_r\" = 0.03, "
+    "\"lateral/Cn_da\" = 0.01, \"lateral/Cn_dr\" = 0.02";
+
+// The real NASA maneuvers the pipeline estimates and replays, with their output-error models.
+constexpr std::array<std::pair<const char*, const char*>, 6> kNasaManeuvers{{
+    {"totter_f1_017_data.csv", "sidpac-lat"},
+    {"totter_f1_014_data.csv", "sidpac-lat"},
+    {"totter_demo_data.csv", "sidpac-lon"},
+    {"totter_pred_data.csv", "sidpac-lon"},
+    {"oe_lon_demo_data.csv", "sidpac-lon"},
+    {"totter_9752ed20_data.csv", "sidpac-lon"},
+}};
+
 std::string campaign_toml(const AeroDatabase& truth, const std::vector<ManeuverPlan>& plan,
                           const std::vector<std::string>& files, const CampaignOptions& o) {
   const SensorNoise noise;
@@ -575,7 +598,22 @@ std::string campaign_toml(const AeroDatabase& truth, const std::vector<ManeuverP
   t += "[acceptance.longitudinal]\n";
   t += "theil_u_max = { alpha = 0.10, q = 0.10, theta = 0.10, az = 0.10 }\n";
   t += "[acceptance.lateral]\n";
-  t += "theil_u_max = { beta = 0.15, p = 0.15, r = 0.15, phi = 0.15 }\n\n";
+  t += "theil_u_max = { beta = 0.15, p = 0.15, r = 0.15, phi = 0.15 }\n";
+  t += "# Hiltner 1998 sec. 6.1: trim alpha within 0.2 deg, peak alpha within 0.5 deg and 0.1 s.\n";
+  t += "[acceptance.peaks]\ntrim_alpha_deg = 0.2\npeak_alpha_deg = 0.5\npeak_time_s = 0.1\n";
+  t += "# Truth recovery: max |candidate - truth| over the tested range, in the tables' units.\n";
+  t += "[acceptance.truth_recovery]\nmax_abs = { ";
+  t += kRecoveryBounds;
+  t += " }\n\n";
+  t += "# The pipeline (tailsim pipeline, docs/pipeline.md): the build campaign supplying geometry,\n";
+  t += "# tail section data and build options (its totals are replaced by this campaign's\n";
+  t += "# estimates), and the real NASA maneuvers (never copied here) estimated by output error\n";
+  t += "# and replayed when their folder, beside the checkout, exists.\n";
+  t += "[pipeline]\nbuild = \"../campaigns/twin_otter.toml\"\n";
+  t += "nasa_folder = \"../../../shared/data/nasa-twin-otter\"\n";
+  for (const auto& [file, model] : kNasaManeuvers)
+    t += fmt::format("[[pipeline.nasa]]\nfile = \"{}\"\nmodel = \"{}\"\n", file, model);
+  t += "\n";
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const ManeuverPlan& m = plan[i];
     t += "[[maneuver]]\n";

@@ -310,8 +310,13 @@ BuildResult build_database(const BuildInputs& in) {
         bias[idx] = c.fitted[i] ? -c.cm[i] : 0.0;
         if (k == 0) {
           const TailShare slope = tail_share_alpha_slope(clean_unit, in.wing, in.tail, e, flow, c.elevator[i]);
-          czq[i * nf + j] = c.cz_q[i] - arm_ratio * slope.cz;
-          cmq[i * nf + j] = c.cm_q[i] - arm_ratio * slope.cm;
+          // Per qhat, the tail's flow angle moves by 2 l_t/cbar through q and, with
+          // alpha-dot = q, by 2 l_lag/cbar deps/dalpha through the lagged downwash: an
+          // equation-error q derivative holds both (docs/database-build.md, step 6).
+          const double per_qhat =
+              arm_ratio + 2.0 * in.tail.downwash_lag_length / in.wing.chord * dw.gradient(a, flaps[j]);
+          czq[i * nf + j] = c.cz_q[i] - per_qhat * slope.cz;
+          cmq[i * nf + j] = c.cm_q[i] - per_qhat * slope.cm;
         }
       }
       // Outside the fitted range: bias and rate derivatives held at the edge values.

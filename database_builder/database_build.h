@@ -19,8 +19,9 @@
 ///      breakpoints of Cmde / (dCm_tail/dde at eta = 1, +- 5 deg about the reference
 ///      elevator); iced = iced_eta_factor x clean.
 ///   5. wing-body = totals - clean tail share at (alpha, eps, reference elevator, eta_t);
-///      CZq_wb, Cmq_wb = totals - (2 l_t/cbar) d(tail share)/d(alpha_t) (+- 0.5 deg) at the
-///      lowest CT, held at the fitted range's edge values outside it; Cm0_trim_bias =
+///      CZq_wb, Cmq_wb = totals - (2/cbar)(l_t + l_lag deps/dalpha) d(tail share)/d(alpha_t)
+///      (+- 0.5 deg) at the lowest CT: the totals' q derivatives are taken to hold the
+///      downwash-lag (alpha-dot) effect, as equation error with alpha-dot = q gives them, held at the fitted range's edge values outside it; Cm0_trim_bias =
 ///      -Cm_total at the reference elevator (zero for trimmed totals), held outside.
 /// Every axis clamps outside its breakpoints.
 

@@ -70,6 +70,8 @@ std::vector<AlphaBin> estimate_alpha_bins(const RegressorMatrix& regressors,
     bin.samples = static_cast<Eigen::Index>(rows.size());
     bin.alpha_centre =
         rows.empty() ? 0.5 * (bin.lower + bin.upper) : alpha(rows).mean();
+    bin.alpha_low = rows.empty() ? bin.lower : alpha(rows).minCoeff();
+    bin.alpha_high = rows.empty() ? bin.upper : alpha(rows).maxCoeff();
     if (bin.samples < options.min_samples) {
       bin.status = FitStatus::too_few_samples;
       bin.message = std::to_string(bin.samples) + " samples, fewer than the minimum " +

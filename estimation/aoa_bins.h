@@ -43,6 +43,8 @@ struct AlphaBin {
   double lower = 0.0;         ///< rad
   double upper = 0.0;         ///< rad
   double alpha_centre = 0.0;  ///< mean α of the bin's samples; (lower+upper)/2 when empty
+  double alpha_low = 0.0;     ///< smallest α of the bin's samples; lower when empty
+  double alpha_high = 0.0;    ///< largest α of the bin's samples; upper when empty
   Eigen::Index samples = 0;
   FitStatus status = FitStatus::ok;
   std::string message;        ///< why the bin has no estimates, when not ok

@@ -382,16 +382,18 @@ TEST_CASE("the shipped estimation maneuvers cover five alpha bins and recover th
       const auto& l = p.lateral;
       const auto& lt = q->lateral;
       for (const auto& [name, est, tru] :
-           {std::tuple{"CYbeta", l.cy_beta.value, lt.cy_beta.value},
-            {"CYdr", l.cy_rudder.value, lt.cy_rudder.value},
-            {"Clbeta", l.cl_beta.value, lt.cl_beta.value},
-            {"Clp", l.cl_p.value, lt.cl_p.value},
-            {"Clda", l.cl_aileron.value, lt.cl_aileron.value},
-            {"Cnbeta", l.cn_beta.value, lt.cn_beta.value},
-            {"Cnr", l.cn_r.value, lt.cn_r.value},
-            {"Cndr", l.cn_rudder.value, lt.cn_rudder.value}}) {
-        INFO(name << " " << est << " truth " << tru);
-        CHECK(std::abs(est - tru) <= 0.10 * std::abs(tru));
+           {std::tuple{"CYbeta", l.cy_beta, lt.cy_beta.value},
+            {"CYdr", l.cy_rudder, lt.cy_rudder.value},
+            {"Clbeta", l.cl_beta, lt.cl_beta.value},
+            {"Clp", l.cl_p, lt.cl_p.value},
+            {"Clda", l.cl_aileron, lt.cl_aileron.value},
+            {"Cnbeta", l.cn_beta, lt.cn_beta.value},
+            {"Cnr", l.cn_r, lt.cn_r.value},
+            {"Cndr", l.cn_rudder, lt.cn_rudder.value}}) {
+        INFO(name << " " << est.value << " +- " << est.std_error << " truth " << tru);
+        // 10 %, or 3 standard errors where the curve fit is least sure (the fitted range's
+        // end breakpoints, past the outermost bin's mean alpha).
+        CHECK(std::abs(est.value - tru) <= std::max(0.10 * std::abs(tru), 3.0 * est.std_error));
       }
       ++compared;
     }

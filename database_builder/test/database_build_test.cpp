@@ -34,12 +34,12 @@ struct Coefficients {
 
 // Total coefficients from the build-up's forces in steady flight (eps_lag = eps).
 Coefficients buildup(const AeroDatabase& db, double alpha, double de, double flap, double ct,
-                     double q = 0.0, IceState ice = IceState::clean) {
+                     double q = 0.0, IceState ice = IceState::clean, double lag_offset = 0.0) {
   const double qbar = 0.5 * kDensity * kSpeed * kSpeed;
   const simulator::FlightCondition<double> f{kSpeed, alpha, 0.0, 0.0, q, 0.0, qbar};
   const simulator::ControlSurfaces<double> c{de, 0.0, 0.0};
   const simulator::AeroConfiguration<double> k{flap, ct, ice};
-  const double eps = db.downwash().epsilon(alpha, flap, ct, kSpeed);
+  const double eps = db.downwash().epsilon(alpha, flap, ct, kSpeed) + lag_offset;
   const auto out = simulator::aero_buildup(db, f, c, k, eps);
   const double qs = qbar * db.wing().area;
   const double wb_cx = db.wing_body().cx(alpha, flap, ct), wb_cz = db.wing_body().cz(alpha, flap, ct);
@@ -125,15 +125,20 @@ TEST_CASE("eta_t matches Cmde on average and iced eta is 1.2 x clean", "[build]"
   }
 }
 
-TEST_CASE("rate derivatives: wing-body + tail q effect gives back CZq and Cmq", "[build]") {
+TEST_CASE("rate derivatives: wing-body + tail q and lag effects give back CZq and Cmq", "[build]") {
   const BuildInputs in = reference_twin_otter_inputs();
   const AeroDatabase db = build_database(in).database;
   const auto& c = in.totals.configurations.front();  // lowest CT: the rate tables' source
   const double dq = 1e-4;                             // rad/s, inside one tail-table cell
   const double qhat_per_q = db.wing().chord / (2 * kSpeed);
+  const double lag_time = db.tail_geometry().downwash_lag_length / kSpeed;
   for (const auto& p : c.points) {
-    const auto up = buildup(db, p.alpha, p.elevator, c.flap, c.thrust_coefficient, dq);
-    const auto down = buildup(db, p.alpha, p.elevator, c.flap, c.thrust_coefficient, -dq);
+    // A pitch rate q with alpha-dot = q: the lagged downwash trails the current one by
+    // deps/dalpha alpha-dot tau (tau = l_lag / V, simulator/downwash_lag.h).
+    const double deps = db.downwash().depsilon_dalpha(p.alpha, c.flap, c.thrust_coefficient, kSpeed) *
+                        dq * lag_time;
+    const auto up = buildup(db, p.alpha, p.elevator, c.flap, c.thrust_coefficient, dq, IceState::clean, -deps);
+    const auto down = buildup(db, p.alpha, p.elevator, c.flap, c.thrust_coefficient, -dq, IceState::clean, deps);
     const double czq = (up.cz - down.cz) / (2 * dq * qhat_per_q);
     const double cmq = (up.cm - down.cm) / (2 * dq * qhat_per_q);
     // The builder removes the tail's slope over +-0.5 deg (seed); the build-up adds the
