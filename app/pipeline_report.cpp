@@ -1,13 +1,12 @@
 #include "app/pipeline_report.h"
 
-#include "app/maneuver_replay.h"
-
 #include <fmt/format.h>
 
 #include <cmath>
 #include <functional>
 #include <map>
 
+#include "app/maneuver_replay.h"
 #include "core/units.h"
 #include "database_builder/estimated_totals.h"
 #include "database_builder/reference_twin_otter.h"

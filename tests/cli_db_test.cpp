@@ -154,7 +154,8 @@ TEST_CASE("db diff reports per-table max and RMS change and where") {
   const auto self = run_tailsim("db diff 1.0.0 " + q(reg / "v1.0.0.h5") + " --json --registry " +
                                 q(reg));
   REQUIRE(self.exit_code == 0);
-  for (const auto& t : nlohmann::json::parse(self.out)["tables"]) CHECK(t["max_abs"] == 0.0);
+  const auto self_doc = nlohmann::json::parse(self.out);  // named: the loop must not outlive it
+  for (const auto& t : self_doc["tables"]) CHECK(t["max_abs"] == 0.0);
   CHECK(run_tailsim("db diff 1.0.0 9.9.9 --registry " + q(reg)).exit_code == 1);
 }
 
