@@ -99,6 +99,12 @@ void TuningModel::run(const OeRecord& record, const T* shared, const T* local, T
   }
 }
 
+// The Jet of 20 shared + 6 local parameters, for callers that build their own cost
+// function of fixed dimensions (bench/tuning_bench.cpp compares it with the dynamic one).
+template void TuningModel::run<ceres::Jet<double, 26>>(const OeRecord&, const ceres::Jet<double, 26>*,
+                                                       const ceres::Jet<double, 26>*,
+                                                       ceres::Jet<double, 26>*) const;
+
 OeRecord TuningModel::prepare(const flight_data::Maneuver& m) const {
   for (const char* name : {"V", "alpha", "q", "theta", "az", "elevator", "alt"})
     if (!m.has(name))

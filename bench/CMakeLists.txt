@@ -28,3 +28,8 @@ target_link_libraries(tailsim_pushover_bench PRIVATE tailsim_simulator tailsim_d
 add_executable(tailsim_vn_diagram_bench vn_diagram_bench.cpp)
 target_link_libraries(tailsim_vn_diagram_bench PRIVATE tailsim_simulator tailsim_database_builder
                                                        benchmark::benchmark tailsim_options)
+# tailsim_tuning_bench: output-error tuning through the nonlinear simulator, 1 .. 100
+# maneuvers x 20 s at 50 Hz, 20 shared + 6 per maneuver (goal: 100 in < 60 s on 2 cores).
+add_executable(tailsim_tuning_bench tuning_bench.cpp)
+target_link_libraries(tailsim_tuning_bench PRIVATE tailsim_cli tailsim_database_builder
+                                                   benchmark::benchmark tailsim_options)

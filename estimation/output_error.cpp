@@ -5,10 +5,14 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 
 #include "estimation/coloured_residuals.h"
 
@@ -57,15 +61,44 @@ struct Residuals {
   Eigen::VectorXd r;               // mean square per output
 };
 
+// f(i) for i in [0, n) on up to `threads` threads (the caller's among them); the first
+// exception thrown by f is rethrown here once every thread has finished.
+void for_each_index(std::size_t n, int threads, const std::function<void(std::size_t)>& f) {
+  const std::size_t workers = std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), n);
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  const auto work = [&] {
+    for (std::size_t i = next++; i < n; i = next++) {
+      try {
+        f(i);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+        next = n;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
 Residuals residuals(const OutputErrorModel& model, const std::vector<OeRecord>& records,
-                    const Eigen::VectorXd& shared, const std::vector<Eigen::VectorXd>& local) {
+                    const Eigen::VectorXd& shared, const std::vector<Eigen::VectorXd>& local,
+                    int threads) {
   Residuals out;
   const auto ny = static_cast<Eigen::Index>(model.output_names().size());
   out.r = Eigen::VectorXd::Zero(ny);
+  out.v.resize(records.size());
+  for_each_index(records.size(), threads, [&](std::size_t i) {
+    out.v[i] = records[i].z - model.simulate(records[i], shared, local[i]);
+  });
   double n = 0.0;
-  for (std::size_t i = 0; i < records.size(); ++i) {
-    out.v.push_back(records[i].z - model.simulate(records[i], shared, local[i]));
-    out.r += out.v.back().colwise().squaredNorm().transpose();
+  for (std::size_t i = 0; i < records.size(); ++i) {  // in maneuver order: thread-independent
+    out.r += out.v[i].colwise().squaredNorm().transpose();
     n += static_cast<double>(records[i].z.rows());
   }
   out.r /= n;
@@ -98,7 +131,7 @@ OeResult output_error(const OutputErrorModel& model, const std::vector<OeRecord>
   }
 
   auto weights = std::make_shared<Eigen::VectorXd>(ny);
-  Residuals res = residuals(model, records, result.shared, result.local);
+  Residuals res = residuals(model, records, result.shared, result.local, options.threads);
   Eigen::VectorXd r = res.r;
   if (!(r.array() > 0.0).all() || !r.allFinite()) {
     result.status = OeStatus::solver_failure;
@@ -153,6 +186,11 @@ OeResult output_error(const OutputErrorModel& model, const std::vector<OeRecord>
     ceres::Solver::Summary summary;
     ceres::Solve(so, &problem, &summary);
     result.iterations += static_cast<int>(summary.iterations.size()) - 1;
+    result.timings.jacobian += summary.jacobian_evaluation_time_in_seconds;
+    result.timings.residual += summary.residual_evaluation_time_in_seconds;
+    result.timings.linear_solver += summary.linear_solver_time_in_seconds;
+    result.timings.minimizer += summary.minimizer_time_in_seconds;
+    result.timings.linear_solver_type = ceres::LinearSolverTypeToString(summary.linear_solver_type_used);
     if (summary.termination_type == ceres::FAILURE ||
         summary.termination_type == ceres::USER_FAILURE || !summary.IsSolutionUsable()) {
       result.status = OeStatus::solver_failure;
@@ -163,7 +201,9 @@ OeResult output_error(const OutputErrorModel& model, const std::vector<OeRecord>
     if (summary.termination_type == ceres::NO_CONVERGENCE) {
       inner_problem = fmt::format("relaxation step {}: {}", relaxation, summary.message);
     }
-    res = residuals(model, records, result.shared, result.local);
+    const auto tr = std::chrono::steady_clock::now();
+    res = residuals(model, records, result.shared, result.local, options.threads);
+    result.timings.r_updates += std::chrono::duration<double>(std::chrono::steady_clock::now() - tr).count();
     const double change = (res.r.array() / r.array() - 1.0).abs().maxCoeff();
     r = res.r;
     *weights = r.cwiseSqrt().cwiseInverse();
@@ -235,6 +275,7 @@ OeResult output_error(const OutputErrorModel& model, const std::vector<OeRecord>
   }
 
   // Fisher information and the coloured middle factor, per maneuver, with the final R.
+  const auto tc = std::chrono::steady_clock::now();
   std::vector<Eigen::VectorXd> autocorrelation;
   std::vector<Eigen::MatrixXd> cross;
   if (options.cross_correlated_outputs) {
@@ -259,7 +300,15 @@ OeResult output_error(const OutputErrorModel& model, const std::vector<OeRecord>
   Eigen::MatrixXd information = Eigen::MatrixXd::Zero(nf, nf);
   Eigen::MatrixXd middle = Eigen::MatrixXd::Zero(nf, nf);
   const auto nlf = static_cast<Eigen::Index>(local_free.size());
-  for (std::size_t i = 0; i < records.size(); ++i) {
+  // Per maneuver (independent, so evaluated on options.threads threads): the information
+  // and middle-factor blocks over its columns (shared, then its free locals). Summed into
+  // the totals afterwards in maneuver order, so the result does not depend on the threads.
+  struct Block {
+    Eigen::MatrixXd mi, ci;
+    bool ok = false;
+  };
+  std::vector<Block> blocks(records.size());
+  const auto block = [&](std::size_t i) {
     const Eigen::Index n = records[i].z.rows();
     const auto nr = n * ny;
     std::unique_ptr<ceres::CostFunction> cost(
@@ -269,34 +318,40 @@ OeResult output_error(const OutputErrorModel& model, const std::vector<OeRecord>
     Eigen::VectorXd rv(nr);
     const double* params[2] = {result.shared.data(), result.local[i].data()};
     double* jac[2] = {js.data(), jl.data()};
-    if (!cost->Evaluate(params, rv.data(), jac)) {
-      result.status = OeStatus::solver_failure;
-      result.message = "the cost function failed at the optimum of maneuver " + records[i].id;
-      return result;
-    }
-    // Columns of this maneuver: shared, then its free locals.
+    if (!cost->Evaluate(params, rv.data(), jac)) return;
     Eigen::MatrixXd j(nr, ns + nlf);
     j.leftCols(ns) = js;
     for (Eigen::Index c = 0; c < nlf; ++c) j.col(ns + c) = jl.col(local_free[static_cast<std::size_t>(c)]);
-    std::vector<Eigen::Index> index;
-    for (int c = 0; c < ns; ++c) index.push_back(c);
-    for (Eigen::Index c = 0; c < nlf; ++c) index.push_back(ns + static_cast<Eigen::Index>(i) * nlf + c);
-    const Eigen::MatrixXd mi = j.transpose() * j;
-    Eigen::MatrixXd ci = Eigen::MatrixXd::Zero(j.cols(), j.cols());
+    Block& b = blocks[i];
+    b.mi = j.transpose() * j;
+    b.ci = Eigen::MatrixXd::Zero(j.cols(), j.cols());
     std::vector<Eigen::MatrixXd> per_output;
     for (Eigen::Index out = 0; out < ny; ++out) {
       // Rows of output `out`: w·S; the factor wants S/R = (w·S)·w.
       Eigen::MatrixXd s(n, j.cols());
       for (Eigen::Index k = 0; k < n; ++k) s.row(k) = j.row(k * ny + out) * (*weights)[out];
       if (!options.cross_correlated_outputs)
-        ci += coloured_information(s, autocorrelation[static_cast<std::size_t>(out)]);
+        b.ci += coloured_information(s, autocorrelation[static_cast<std::size_t>(out)]);
       per_output.push_back(std::move(s));
     }
-    if (options.cross_correlated_outputs) ci = coloured_information(per_output, cross);
+    if (options.cross_correlated_outputs) b.ci = coloured_information(per_output, cross);
+    b.ok = true;
+  };
+  for_each_index(records.size(), options.threads, block);
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const Block& b = blocks[i];
+    if (!b.ok) {
+      result.status = OeStatus::solver_failure;
+      result.message = "the cost function failed at the optimum of maneuver " + records[i].id;
+      return result;
+    }
+    std::vector<Eigen::Index> index;
+    for (int c = 0; c < ns; ++c) index.push_back(c);
+    for (Eigen::Index c = 0; c < nlf; ++c) index.push_back(ns + static_cast<Eigen::Index>(i) * nlf + c);
     for (std::size_t a = 0; a < index.size(); ++a) {
-      for (std::size_t b = 0; b < index.size(); ++b) {
-        information(index[a], index[b]) += mi(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b));
-        middle(index[a], index[b]) += ci(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b));
+      for (std::size_t c = 0; c < index.size(); ++c) {
+        information(index[a], index[c]) += b.mi(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(c));
+        middle(index[a], index[c]) += b.ci(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(c));
       }
     }
   }
@@ -330,6 +385,7 @@ OeResult output_error(const OutputErrorModel& model, const std::vector<OeRecord>
     p.stderr_corrected = std::sqrt(std::max(corrected(f, f), 0.0));
     p.bound_exceeds_value = p.crb > std::abs(p.value);
   }
+  result.timings.covariance = std::chrono::duration<double>(std::chrono::steady_clock::now() - tc).count();
   result.solve_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;

@@ -89,7 +89,15 @@ struct OeResult {
   double cost_final = 0.0;              ///< the same at the optimum (= N·outputs/2)
   int iterations = 0;                   ///< Ceres iterations, all relaxation steps
   int relaxations = 0;
-  double solve_seconds = 0.0;
+  double solve_seconds = 0.0;           ///< wall, the whole call
+  /// Where the wall time went (s), summed over the relaxation steps: Ceres' own timers
+  /// (Jacobian evaluations, residual-only evaluations, linear solves, whole minimiser) and
+  /// the estimator's serial parts (R updates; CRB and corrected errors).
+  struct Timings {
+    double jacobian = 0.0, residual = 0.0, linear_solver = 0.0, minimizer = 0.0;
+    double r_updates = 0.0, covariance = 0.0;
+    std::string linear_solver_type;  ///< as Ceres used it
+  } timings;
 
   bool ok() const { return status == OeStatus::ok; }
   const OeParameter& parameter(const std::string& name) const;  ///< throws if unknown

@@ -6,6 +6,8 @@
 /// Parameters come in two blocks: `shared` (the derivatives, common to every maneuver) and
 /// `local` (per maneuver: initial states, biases); `held_local` entries keep their start
 /// values (e.g. SIDPAC's fixed x0 = 0). Models: oe_lateral_model.h, oe_longitudinal_model.h.
+/// The estimator calls simulate and the cost functions of different maneuvers from several
+/// threads at once (OeOptions::threads): they must not modify shared state.
 
 #include <Eigen/Core>
 

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "app/tuning_model.h"
 #include "app/tuning_parameters.h"
@@ -162,11 +163,14 @@ TEST_CASE("over 30 noise seeds the scatter agrees with the bounds", "[.montecarl
   std::vector<std::vector<double>> est;
   std::vector<double> crb_mean;
   std::vector<double> truth;
+  std::vector<std::string> names;
   const int seeds = 30;
   for (int s = 0; s < seeds; ++s) {
     const Recovery r = recover(7, 100 + static_cast<unsigned>(s), 20, 8.0);
     REQUIRE(r.result.ok());
     truth = r.truth;
+    names.clear();
+    for (std::size_t i = 0; i < truth.size(); ++i) names.push_back(r.result.parameters[i].name);
     est.emplace_back();
     crb_mean.resize(truth.size());
     for (std::size_t i = 0; i < truth.size(); ++i) {
@@ -179,7 +183,7 @@ TEST_CASE("over 30 noise seeds the scatter agrees with the bounds", "[.montecarl
     for (const auto& e : est) mean += e[i] / seeds;
     for (const auto& e : est) var += (e[i] - mean) * (e[i] - mean) / (seeds - 1);
     const double sd = std::sqrt(var);
-    WARN("param " << i << ": truth " << truth[i] << " mean " << mean << " scatter " << sd
+    WARN(names[i] << ": truth " << truth[i] << " mean " << mean << " scatter " << sd
                   << " mean crb " << crb_mean[i] << " ratio " << sd / crb_mean[i]);
     CHECK(sd / crb_mean[i] < 2.0);
     CHECK(sd / crb_mean[i] > 0.5);
