@@ -248,8 +248,10 @@ ConfigurationFit estimate_configuration(const Nominal& nominal,
                        "give maneuvers exciting that term over more alpha bins");
     }
     // The fitted range is the data's: from the lowest sample of the lowest bin fitted to the
-    // highest of the highest (the fit's own range ends at those bins' mean alpha, up to a
-    // bin half-width inside the data, and would drop a tested breakpoint at each end).
+    // highest of the highest. The fit's own range ends at those bins' mean alpha, up to a
+    // bin half-width inside the data: the builder would then extend the tables over alpha
+    // the flight test covered (a narrower range made the candidate depart on the
+    // estimation maneuvers trimmed near its ends; docs/campaign.md).
     const double lowest = fit.alpha_min, highest = fit.alpha_max;  // bin means
     for (const auto& b : eq->bins) {
       if (!b.ok()) continue;

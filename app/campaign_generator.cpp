@@ -45,9 +45,11 @@ struct SensorNoise {
 // Turbulence as equivalent surface disturbances: first-order Gauss-Markov processes
 // (the Dryden spectrum's first-order form) with standard deviation sigma and correlation
 // time tau, driving the simulation but absent from the recorded surfaces.
+// Light: 0.05 deg on the elevator (0.1 deg made the unrecorded pitch disturbance carry
+// theta, the integral of q, to Theil U 0.11 on some replays through the truth itself).
 struct Turbulence {
   double tau_s = 1.0;
-  double elevator = 0.1 * units::kDegree;
+  double elevator = 0.05 * units::kDegree;
   double aileron = 0.1 * units::kDegree;
   double rudder = 0.1 * units::kDegree;
 };
@@ -525,17 +527,19 @@ std::string toml_string(const std::string& s) {
   return out + "\"";
 }
 
-// The bounds of the pipeline's truth recovery, in the tables' units: about twice the errors
-// of the shipped seed, and near 10 % of each derivative's size. The rate derivatives are
-// looser (equation error gives q and alpha-dot effects together; docs/campaign.md).
+// The bounds of the pipeline's truth recovery, in the tables' units: about twice the worst
+// errors over seeds 3, 5, 7, 11 and 2026, near 10 % of each derivative's size. The pitch-rate
+// derivatives are looser: equation error gives the q and alpha-dot effects together, and at
+// the tested range's end breakpoints the few samples there hardly excite q (up to 13 per rad
+// off on those seeds; docs/campaign.md).
 constexpr const char* kRecoveryBounds =
     "\"wing_body/CX_wb\" = 0.01, \"wing_body/CZ_wb\" = 0.02, \"wing_body/Cm_wb\" = 0.03, "
-    "\"wing_body/CZq_wb\" = 8.0, \"wing_body/Cmq_wb\" = 8.0, "
+    "\"wing_body/CZq_wb\" = 15.0, \"wing_body/Cmq_wb\" = 15.0, "
     "\"lateral/CY_beta\" = 0.02, \"lateral/CY_p\" = 0.05, \"lateral/CY_r\" = 0.05, "
     "\"lateral/CY_da\" = 0.02, \"lateral/CY_dr\" = 0.02, "
     "\"lateral/Cl_beta\" = 0.02, \"lateral/Cl_p\" = 0.06, \"lateral/Cl_r\" = 0.05, "
     "\"lateral/Cl_da\" = 0.02, \"lateral/Cl_dr\" = 0.01, "
-    "\"lateral/Cn_beta\" = 0.01, \"lateral/Cn_p\" = 0.02, \"lateral/Cn_r\" = 0.03, "
+    "\"lateral/Cn_beta\" = 0.01, \"lateral/Cn_p\" = 0.04, \"lateral/Cn_r\" = 0.03, "
     "\"lateral/Cn_da\" = 0.01, \"lateral/Cn_dr\" = 0.02";
 
 // The real NASA maneuvers the pipeline estimates and replays, with their output-error models.

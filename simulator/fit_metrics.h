@@ -7,9 +7,15 @@
 ///            perfect match, 1 the worst (s = -k m or one of them zero); NaN if both are 0
 ///   corr     Pearson's correlation of s and m; NaN if either is constant
 ///   peak_error        max |e|, and peak_error_time the time of its first occurrence (s)
-///   peak_time_shift   t(simulated peak) - t(measured peak), each the first time of the
-///                     largest |x - x[0]| (the excursion from the initial value), s
-///   peak_value_error  s(simulated peak) - m(measured peak), the same peaks
+///   peak_time_shift   t(simulated peak) - t(measured peak), s. The measured peak is the
+///                     largest excursion from the initial value, |m - m[0]|; the simulated
+///                     peak the largest excursion of s - s[0] in the same direction within
+///                     1 s of it (a doublet's two lobes are alike: the other lobe is not
+///                     the same peak). Both found on the series averaged over +-0.05 s,
+///                     and timed by the vertex of the least-squares parabola through the
+///                     samples within 0.2 s, so that sensor noise on a rounded top does not
+///                     move the peak by samples.
+///   peak_value_error  s(simulated peak) - m(measured peak), the same peaks (unaveraged)
 ///   trim_error        mean(e) over the first second (t < t[0] + 1 s), the part of the
 ///                     record before a flight-test input starts: the trim offset
 /// (Hiltner 1998 §6.1 judges a replay by trim alpha, peak alpha and the peak's timing.)

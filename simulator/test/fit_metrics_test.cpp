@@ -42,11 +42,12 @@ TEST_CASE("Theil U at its limits", "[fit_metrics]") {
 }
 
 TEST_CASE("peak error and peak timing", "[fit_metrics]") {
-  const std::vector<double> t{0.0, 0.1, 0.2, 0.3}, m{0.0, 1.0, 0.0, 0.0}, s{0.0, 0.0, 1.0, 0.0};
+  // Spikes 0.3 s apart: each peak's 0.2-s window holds only its own sample.
+  const std::vector<double> t{0.0, 0.3, 0.6, 0.9}, m{0.0, 1.0, 0.0, 0.0}, s{0.0, 0.0, 1.0, 0.0};
   const FitMetrics f = fit_metrics(t, m, s);
-  CHECK(f.peak_time_shift == Approx(0.1).epsilon(1e-15));  // the simulation peaks 0.1 s late
+  CHECK(f.peak_time_shift == Approx(0.3).epsilon(1e-15));  // the simulation peaks 0.3 s late
   CHECK(f.peak_error == 1.0);
-  CHECK(f.peak_error_time == 0.1);  // first of the two equal errors
+  CHECK(f.peak_error_time == 0.3);  // first of the two equal errors
   CHECK(f.rms == Approx(std::sqrt(0.5)).epsilon(1e-15));
   CHECK_THROWS_AS(fit_metrics(t, m, std::vector<double>{0.0}), std::invalid_argument);
   CHECK_THROWS_AS(fit_metrics(std::vector<double>{}, std::vector<double>{},
@@ -67,4 +68,35 @@ TEST_CASE("peak value and trim errors", "[fit_metrics]") {
   // One sample: the trim window is that sample.
   CHECK(fit_metrics(std::vector<double>{0.0}, std::vector<double>{2.0},
                     std::vector<double>{2.5}).trim_error == Approx(0.5).epsilon(1e-15));
+}
+
+TEST_CASE("a doublet's peak is matched with the simulated lobe of the same sign", "[fit_metrics]") {
+  // Samples 0.2 s apart (the +-0.05 s average is each sample alone). Measured lobes +1 at
+  // t = 1.0 and -1.1 at t = 2.0: its peak is the negative lobe. Simulated lobes +1.2 at
+  // t = 1.0 and -1.0 at t = 2.2: the simulated peak is its negative lobe, not the larger
+  // positive one, so the shift is 0.2 s (not -1 s) and the value error -1.0 - -1.1 = 0.1.
+  std::vector<double> t, m, s;
+  for (int i = 0; i <= 15; ++i) t.push_back(0.2 * i);
+  m.assign(t.size(), 0.0);
+  s.assign(t.size(), 0.0);
+  m[5] = 1.0, m[10] = -1.1;
+  s[5] = 1.2, s[11] = -1.0;
+  const FitMetrics f = fit_metrics(t, m, s);
+  CHECK(f.peak_time_shift == Approx(0.2).epsilon(1e-12));
+  CHECK(f.peak_value_error == Approx(0.1).epsilon(1e-12));
+}
+
+TEST_CASE("peak times are sub-sample and robust to noise on the top", "[fit_metrics]") {
+  // Gaussian pulses (sigma 0.3 s) peaking at 1.000 and 1.130 s, sampled at 50 Hz (so the
+  // true shift, 0.13 s, is not a whole number of samples), with +-0.005 alternating "noise"
+  // on the measured one: the parabola vertex times the peaks to a few milliseconds where
+  // the largest sample could be a sample or more off.
+  std::vector<double> t, m, s;
+  for (int i = 0; i <= 150; ++i) {
+    const double ti = 0.02 * i;
+    t.push_back(ti);
+    m.push_back(std::exp(-0.5 * std::pow((ti - 1.0) / 0.3, 2)) + (i % 2 ? 0.005 : -0.005));
+    s.push_back(std::exp(-0.5 * std::pow((ti - 1.13) / 0.3, 2)));
+  }
+  CHECK(std::abs(fit_metrics(t, m, s).peak_time_shift - 0.13) < 0.005);
 }
