@@ -68,8 +68,7 @@ int run_tune(const TuneOptions& o) {
     for (std::size_t j = 0; j < i; ++j)
       if (records[j].id == records[i].id) records[i].id.append(fmt::format("#{}", i));
 
-  estimation::OeOptions options;
-  options.threads = o.threads;
+  estimation::OeOptions options = tuning_options(o.threads);
   options.progress = [](const estimation::OeProgress& p) {
     if (p.r_update)
       std::fprintf(stderr, "tune: R update %d: cost %.6g, max R change %.3g\n", p.relaxation,
@@ -155,6 +154,14 @@ int run_tune(const TuneOptions& o) {
 }
 
 }  // namespace
+
+estimation::OeOptions tuning_options(unsigned threads) {
+  estimation::OeOptions o;
+  o.threads = threads;
+  o.function_tolerance = 1e-9;
+  o.parameter_tolerance = 1e-8;
+  return o;
+}
 
 void add_tune_command(CLI::App& app, int& result) {
   auto o = std::make_shared<TuneOptions>();

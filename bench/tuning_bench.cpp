@@ -9,7 +9,8 @@
 // Started from the reference (scales 1, increments 0) and the first samples.
 //
 // BM_tuning/N/L: one full estimation (R relaxation, Ceres, CRB and corrected errors) on N
-// maneuvers, 2 threads, L = 0 default options, 1 looser inner tolerances (below);
+// maneuvers, 2 threads, L = 0 the estimator's default options, L = 1 tailsim tune's
+// (app/tune_command.h tuning_options: looser inner tolerances, below);
 // TAILSIM_BENCH_PROGRESS=1 prints every iteration on stderr. Counters: status (1 = ok),
 // iterations, relaxations, the worst |estimate - truth| / CRB over the shared block, the
 // largest |correlation| between two shared parameters, and the wall split (Jacobians, residual-only evaluations, linear
@@ -30,6 +31,7 @@
 #include <memory>
 #include <random>
 
+#include "app/tune_command.h"
 #include "app/tuning_model.h"
 #include "database_builder/reference_twin_otter.h"
 #include "estimation/output_error.h"
@@ -102,10 +104,7 @@ void BM_tuning(benchmark::State& state) {
   const Problem p = make_problem(maneuvers);
   estimation::OeOptions o;
   o.threads = 2;
-  if (loose) {
-    o.function_tolerance = 1e-9;
-    o.parameter_tolerance = 1e-8;
-  }
+  if (loose) o = cli::tuning_options(2);  // what tailsim tune runs with
   if (std::getenv("TAILSIM_BENCH_PROGRESS"))  // per iteration / R update on stderr
     o.progress = [maneuvers](const estimation::OeProgress& q) {
       std::fprintf(stderr, "  [%d] step %d %s %d: cost %.6g |dp| %.3g rel. decrease %.3g\n",
