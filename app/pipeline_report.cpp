@@ -324,7 +324,7 @@ void candidate_tables(Document& d, const PipelineResult& r) {
   }
 }
 
-void validation(Document& d, const PipelineCampaign& c, const PipelineResult& r) {
+void validation(Document& d, const PipelineResult& r) {
   d.heading("Replay validation");
   d.paragraph("Every held-out maneuver replayed from its measured initial state with its "
               "measured surfaces through the candidate. Theil U = rms(e)/(rms(s)+rms(m)); "
@@ -361,7 +361,6 @@ void validation(Document& d, const PipelineCampaign& c, const PipelineResult& r)
                fmt::format("{} {}: Theil U {:.3f}.", v.plan.id, ch.channel, ch.fit.theil_u));
     }
   }
-  (void)c;
 }
 
 void recovery(Document& d, const PipelineResult& r) {
@@ -440,7 +439,7 @@ fs::path write_pipeline_report(const PipelineCampaign& campaign, const PipelineR
   data_check(d, result);
   estimates(d, campaign, result);
   if (result.built) candidate_tables(d, result);
-  validation(d, campaign, result);
+  validation(d, result);
   recovery(d, result);
   nasa(d, result);
   stepwise_logs(d, result);
