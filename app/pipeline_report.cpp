@@ -328,7 +328,8 @@ void validation(Document& d, const PipelineResult& r) {
   d.heading("Replay validation");
   d.paragraph("Every held-out maneuver replayed from its measured initial state with its "
               "measured surfaces through the candidate. Theil U = rms(e)/(rms(s)+rms(m)); "
-              "peak values and times are those of the largest excursion from the start.");
+              "the measured peak is the largest excursion from the start, the simulated one "
+              "the same-sign excursion within 1 s of it (simulator/fit_metrics.h).");
   std::vector<std::vector<std::string>> rows;
   for (const auto& v : r.validation)
     for (const auto& ch : v.channels) {
