@@ -163,8 +163,9 @@ int run_output_error(const std::vector<flight_data::Maneuver>& maneuvers,
       std::fprintf(stderr, "oe: R update %d: cost %.6g, max R change %.3g\n", p.relaxation,
                    p.cost, p.max_r_change);
     } else {
-      std::fprintf(stderr, "oe: step %d iteration %d: cost %.6g, |dp| %.3g, rel. decrease %.3g\n",
-                   p.relaxation, p.iteration, p.cost, p.step_norm, p.relative_decrease);
+      std::fprintf(stderr, "oe: step %d iteration %d: cost %.6g (-%.3g), |dp| %.3g, rel. decrease %.3g\n",
+                   p.relaxation, p.iteration, p.cost, p.cost_change, p.step_norm,
+                   p.relative_decrease);
     }
   };
   const OeResult result = fit_output_error(maneuvers, model_name, options).result;

@@ -74,8 +74,9 @@ int run_tune(const TuneOptions& o) {
       std::fprintf(stderr, "tune: R update %d: cost %.6g, max R change %.3g\n", p.relaxation,
                    p.cost, p.max_r_change);
     else
-      std::fprintf(stderr, "tune: step %d iteration %d: cost %.6g, |dp| %.3g, rel. decrease %.3g\n",
-                   p.relaxation, p.iteration, p.cost, p.step_norm, p.relative_decrease);
+      std::fprintf(stderr, "tune: step %d iteration %d: cost %.6g (-%.3g), |dp| %.3g, rel. decrease %.3g\n",
+                   p.relaxation, p.iteration, p.cost, p.cost_change, p.step_norm,
+                   p.relative_decrease);
   };
   const Eigen::VectorXd start = model.shared_start(maneuvers);
   estimation::OeResult r;
@@ -160,6 +161,7 @@ estimation::OeOptions tuning_options(unsigned threads) {
   o.threads = threads;
   o.function_tolerance = 1e-9;
   o.parameter_tolerance = 1e-8;
+  o.cost_tolerance = 0.01;  // J's roughness (estimation/output_error.h)
   return o;
 }
 

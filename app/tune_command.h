@@ -13,12 +13,12 @@
 
 namespace tailsim::cli {
 
-/// The output-error options of `tailsim tune`: the inner solve stops at a relative cost
-/// change of 1e-9 and a relative step of 1e-8 (the estimator's defaults, 1e-12 and 1e-10,
-/// serve the linear SIDPAC-comparison models). At the optimum the cost is about
-/// outputs x samples / 2 and a cost change dJ moves a parameter by about sqrt(2 dJ) bounds,
-/// so this leaves the estimates within ~0.02 Cramér–Rao bound of the fully converged ones
-/// (measured < 0.01 on 100 maneuvers, bench/tuning_bench.cpp) in a third of the iterations.
+/// The output-error options of `tailsim tune`: an inner solve stops at an accepted step that
+/// lowers the R-normalised cost by less than 0.01 (OeOptions::cost_tolerance: J's roughness
+/// at table breakpoints), at a relative cost change of 1e-9 or a relative step of 1e-8,
+/// whichever comes first. The estimator's defaults (1e-12, 1e-10, no cost tolerance) serve
+/// the linear SIDPAC-comparison models. Effect on the estimates and the time:
+/// bench/tuning_bench.cpp and docs/output-error.md.
 estimation::OeOptions tuning_options(unsigned threads);
 
 void add_tune_command(CLI::App& app, int& result);

@@ -4,6 +4,7 @@
 #include <ceres/dynamic_numeric_diff_cost_function.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -16,8 +17,16 @@ namespace tailsim::cli {
 namespace {
 
 using estimation::OeRecord;
-constexpr int kOutputs = 5;
-constexpr int kLocal = 6;  // V0, alpha0, q0, theta0, b_alpha, b_az
+bool is_lateral(simulator::AdjustedTable t) {
+  return static_cast<int>(t) >= static_cast<int>(simulator::AdjustedTable::cy_beta);
+}
+
+TuningAxes axes_of(const std::vector<TuningParameter>& parameters) {
+  return std::any_of(parameters.begin(), parameters.end(),
+                     [](const TuningParameter& p) { return is_lateral(p.term.table); })
+             ? TuningAxes::both
+             : TuningAxes::longitudinal;
+}
 
 struct TuningResidual {
   const TuningModel* model;
@@ -34,10 +43,11 @@ struct TuningResidual {
       return false;  // the altitude left the atmosphere
     }
     const Eigen::Index n = record->z.rows();
+    const Eigen::Index m = record->z.cols();
     const auto& w = *weights;
     for (Eigen::Index k = 0; k < n; ++k)
-      for (int j = 0; j < kOutputs; ++j) {
-        T& r = residuals[k * kOutputs + j];
+      for (Eigen::Index j = 0; j < m; ++j) {
+        T& r = residuals[k * m + j];
         r = (r - record->z(k, j)) * w[j];
       }
     return true;
@@ -45,10 +55,10 @@ struct TuningResidual {
 };
 
 template <int Stride>
-ceres::CostFunction* autodiff(TuningResidual f, int shared, int residuals) {
+ceres::CostFunction* autodiff(TuningResidual f, int shared, int local, int residuals) {
   auto* c = new ceres::DynamicAutoDiffCostFunction<TuningResidual, Stride>(new TuningResidual(std::move(f)));
   c->AddParameterBlock(shared);
-  c->AddParameterBlock(kLocal);
+  c->AddParameterBlock(local);
   c->SetNumResiduals(residuals);
   return c;
 }
@@ -58,8 +68,13 @@ ceres::CostFunction* autodiff(TuningResidual f, int shared, int residuals) {
 TuningModel::TuningModel(AeroDatabase db, std::vector<TuningParameter> parameters)
     : db_(std::move(db)),
       parameters_(std::move(parameters)),
+      axes_(axes_of(parameters_)),
       local_names_{"V0", "alpha0", "q0", "theta0", "b_alpha", "b_az"},
       output_names_{"alpha", "q", "theta", "V", "az"} {
+  if (axes_ == TuningAxes::both) {
+    local_names_.insert(local_names_.end(), {"beta0", "p0", "r0", "phi0", "b_beta", "b_ay"});
+    output_names_.insert(output_names_.end(), {"beta", "p", "r", "phi", "ay"});
+  }
   for (const TuningParameter& p : parameters_) {
     terms_.push_back(p.term);
     shared_names_.push_back(p.name);
@@ -74,28 +89,42 @@ void TuningModel::run(const OeRecord& record, const T* shared, const T* local, T
   const simulator::RigidBodyState<double>& b0 = simulator::aircraft_model::Body::get(c.replay.initial);
   simulator::RigidBodyState<T> body = b0.template cast<T>();
   const double v_measured = std::sqrt(b0[rb::kU] * b0[rb::kU] + b0[rb::kV] * b0[rb::kV] + b0[rb::kW] * b0[rb::kW]);
-  const double beta = std::asin(b0[rb::kV] / v_measured);
-  const T& v0 = local[0];
-  const T& alpha0 = local[1];
   using std::cos;
   using std::sin;
-  body[rb::kU] = v0 * cos(alpha0) * cos(beta);
-  body[rb::kV] = v0 * sin(beta);
-  body[rb::kW] = v0 * sin(alpha0) * cos(beta);
+  const bool both = axes_ == TuningAxes::both;
+  const T& v0 = local[0];
+  const T& alpha0 = local[1];
+  const T beta0 = both ? local[6] : T(std::asin(b0[rb::kV] / v_measured));
+  body[rb::kU] = v0 * cos(alpha0) * cos(beta0);
+  body[rb::kV] = v0 * sin(beta0);
+  body[rb::kW] = v0 * sin(alpha0) * cos(beta0);
   body[rb::kQ] = local[2];
   body[rb::kTheta] = local[3];
+  if (both) {
+    body[rb::kP] = local[7];
+    body[rb::kR] = local[8];
+    body[rb::kPhi] = local[9];
+  }
   const simulator::AircraftState<T> x0 = model.steady_state(body, T(c.elevator0), c.time.front());
   const simulator::AeroAdjustments<T> adjust{terms_, shared};
   const simulator::SimulationHistory<T> h = simulator::simulate(model, x0, c.time, 0.0, adjust);
   const double g = units::kStandardGravity;
+  const std::size_t m = output_names_.size();
   for (std::size_t k = 0; k < h.outputs.size(); ++k) {
     const simulator::SimulationOutputs<T>& o = h.outputs[k];
-    T* row = y + k * kOutputs;
+    T* row = y + k * m;
     row[0] = o.alpha + local[4];
     row[1] = o.q;
     row[2] = o.theta;
     row[3] = o.airspeed;
     row[4] = -o.nz * g + local[5];
+    if (both) {
+      row[5] = o.beta + local[10];
+      row[6] = o.p;
+      row[7] = o.r;
+      row[8] = o.phi;
+      row[9] = o.ny * g + local[11];
+    }
   }
 }
 
@@ -106,7 +135,10 @@ template void TuningModel::run<ceres::Jet<double, 26>>(const OeRecord&, const ce
                                                        ceres::Jet<double, 26>*) const;
 
 OeRecord TuningModel::prepare(const flight_data::Maneuver& m) const {
-  for (const char* name : {"V", "alpha", "q", "theta", "az", "elevator", "alt"})
+  const bool both = axes_ == TuningAxes::both;
+  std::vector<const char*> needed{"V", "alpha", "q", "theta", "az", "elevator", "alt"};
+  if (both) needed.insert(needed.end(), {"beta", "p", "r", "phi", "ay", "aileron", "rudder"});
+  for (const char* name : needed)
     if (!m.has(name))
       throw InputError({.file = m.metadata().source_file, .channel = name},
                        fmt::format("maneuver '{}' has no '{}' channel, needed by the tuning",
@@ -118,15 +150,19 @@ OeRecord TuningModel::prepare(const flight_data::Maneuver& m) const {
   rec.id = m.metadata().maneuver_id;
   rec.dt = m.sample_interval_s();
   const std::size_t n = m.samples();
-  rec.z.resize(static_cast<Eigen::Index>(n), kOutputs);
-  const char* outputs[kOutputs] = {"alpha", "q", "theta", "V", "az"};
-  for (int j = 0; j < kOutputs; ++j) {
-    const auto v = m.values(outputs[j]);
-    for (std::size_t k = 0; k < n; ++k) rec.z(static_cast<Eigen::Index>(k), j) = v[k];
+  const std::size_t outputs = output_names_.size();
+  rec.z.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(outputs));
+  for (std::size_t j = 0; j < outputs; ++j) {
+    const auto v = m.values(output_names_[j]);
+    for (std::size_t k = 0; k < n; ++k)
+      rec.z(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j)) = v[k];
   }
-  rec.local_start.resize(kLocal);
-  rec.local_start << m.values("V")[0], m.values("alpha")[0], m.values("q")[0],
+  rec.local_start.resize(static_cast<Eigen::Index>(local_names_.size()));
+  rec.local_start.head(6) << m.values("V")[0], m.values("alpha")[0], m.values("q")[0],
       m.values("theta")[0], 0.0, 0.0;
+  if (both)
+    rec.local_start.tail(6) << m.values("beta")[0], m.values("p")[0], m.values("r")[0],
+        m.values("phi")[0], 0.0, 0.0;
   rec.c.resize(1);
   rec.c[0] = static_cast<double>(contexts_.size());
   contexts_.push_back(std::move(c));
@@ -142,11 +178,12 @@ Eigen::VectorXd TuningModel::shared_start(const std::vector<flight_data::Maneuve
 Eigen::MatrixXd TuningModel::simulate(const OeRecord& record, const Eigen::VectorXd& shared,
                                       const Eigen::VectorXd& local) const {
   const Eigen::Index n = record.z.rows();
-  std::vector<double> y(static_cast<std::size_t>(n * kOutputs));
+  const auto m = static_cast<Eigen::Index>(output_names_.size());
+  std::vector<double> y(static_cast<std::size_t>(n * m));
   run(record, shared.data(), local.data(), y.data());
-  Eigen::MatrixXd out(n, kOutputs);
+  Eigen::MatrixXd out(n, m);
   for (Eigen::Index k = 0; k < n; ++k)
-    for (int j = 0; j < kOutputs; ++j) out(k, j) = y[static_cast<std::size_t>(k * kOutputs + j)];
+    for (Eigen::Index j = 0; j < m; ++j) out(k, j) = y[static_cast<std::size_t>(k * m + j)];
   return out;
 }
 
@@ -154,23 +191,24 @@ ceres::CostFunction* TuningModel::cost_function(const OeRecord& record,
                                                 std::shared_ptr<const Eigen::VectorXd> weights,
                                                 estimation::Differentiation differentiation) const {
   const int shared = static_cast<int>(parameters_.size());
-  const int residuals = static_cast<int>(record.z.rows()) * kOutputs;
+  const int local = static_cast<int>(local_names_.size());
+  const int residuals = static_cast<int>(record.z.rows() * record.z.cols());
   TuningResidual f{this, &record, std::move(weights)};
   if (differentiation == estimation::Differentiation::numeric_central) {
     auto* c = new ceres::DynamicNumericDiffCostFunction<TuningResidual, ceres::CENTRAL>(
         new TuningResidual(std::move(f)));
     c->AddParameterBlock(shared);
-    c->AddParameterBlock(kLocal);
+    c->AddParameterBlock(local);
     c->SetNumResiduals(residuals);
     return c;
   }
   // One Jet pass over both blocks when they fit in the stride (Ceres makes more passes
   // otherwise); strides sized to the usual parameter counts.
-  const int total = shared + kLocal;
-  if (total <= 8) return autodiff<8>(std::move(f), shared, residuals);
-  if (total <= 16) return autodiff<16>(std::move(f), shared, residuals);
-  if (total <= 26) return autodiff<26>(std::move(f), shared, residuals);
-  return autodiff<32>(std::move(f), shared, residuals);
+  const int total = shared + local;
+  if (total <= 8) return autodiff<8>(std::move(f), shared, local, residuals);
+  if (total <= 16) return autodiff<16>(std::move(f), shared, local, residuals);
+  if (total <= 26) return autodiff<26>(std::move(f), shared, local, residuals);
+  return autodiff<32>(std::move(f), shared, local, residuals);
 }
 
 }  // namespace tailsim::cli

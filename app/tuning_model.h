@@ -2,13 +2,21 @@
 /// Output-error model (estimation/output_error_model.h) of the full nonlinear simulator
 /// with a database: the shared block is the tuning parameters (tuning_parameters.h: table
 /// scale factors and per-breakpoint increments, entering the build-up in the scalar T,
-/// simulator/aero_adjustments.h), the local block each maneuver's initial V, alpha, q,
-/// theta and the biases of the measured alpha and az. Each maneuver is a replay
+/// simulator/aero_adjustments.h), the local block each maneuver's initial states and output
+/// biases (below). Each maneuver is a replay
 /// (maneuver_replay.h: measured elevator, aileron, rudder and CT drive the 21-state model
 /// from the measured initial state, other states as measured) run by simulate<T>, so
 /// ceres::Jet derivatives flow through the same equations as the double run.
-/// Outputs (SI): alpha + b_alpha (rad), q (rad/s), theta (rad), V (m/s), az = -nz g + b_az
-/// (m/s^2). Every maneuver needs V, alpha, q, theta, az, elevator and alt channels.
+/// Outputs (SI) and locals follow the parameters:
+///   longitudinal tables only (CX_wb ... Cm_t): alpha + b_alpha (rad), q (rad/s), theta
+///     (rad), V (m/s), az = -nz g + b_az (m/s^2); locals V0, alpha0, q0, theta0, b_alpha,
+///     b_az; channels V, alpha, q, theta, az, elevator, alt.
+///   any lateral-directional table (CY_beta ... Cn_dr): those five and beta + b_beta (rad),
+///     p, r (rad/s), phi (rad), ay = ny g + b_ay (m/s^2); locals those six and beta0, p0,
+///     r0, phi0, b_beta, b_ay; channels also beta, p, r, phi, ay, aileron, rudder. The
+///     lateral motion scales with the dynamic pressure, so V0 (and alpha0) are estimated
+///     with it: taken from the noisy first samples they bias the lateral derivatives.
+/// The other initial states are the measured first samples.
 
 #include <deque>
 #include <string>
@@ -20,6 +28,8 @@
 #include "simulator/replay.h"
 
 namespace tailsim::cli {
+
+enum class TuningAxes { longitudinal, both };
 
 class TuningModel final : public estimation::OutputErrorModel {
  public:
@@ -42,8 +52,9 @@ class TuningModel final : public estimation::OutputErrorModel {
 
   const std::vector<TuningParameter>& parameters() const noexcept { return parameters_; }
   const AeroDatabase& database() const noexcept { return db_; }
+  TuningAxes axes() const noexcept { return axes_; }
 
-  /// The outputs, row-major (sample k, output j at k * 5 + j), in the scalar T.
+  /// The outputs, row-major (sample k, output j at k * outputs + j), in the scalar T.
   template <class T>
   void run(const estimation::OeRecord& record, const T* shared, const T* local, T* y) const;
 
@@ -55,6 +66,7 @@ class TuningModel final : public estimation::OutputErrorModel {
   };
   AeroDatabase db_;
   std::vector<TuningParameter> parameters_;
+  TuningAxes axes_;
   std::vector<simulator::AdjustmentTerm> terms_;
   std::vector<std::string> shared_names_, local_names_, output_names_;
   mutable std::deque<Context> contexts_;

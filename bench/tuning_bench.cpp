@@ -107,9 +107,9 @@ void BM_tuning(benchmark::State& state) {
   if (loose) o = cli::tuning_options(2);  // what tailsim tune runs with
   if (std::getenv("TAILSIM_BENCH_PROGRESS"))  // per iteration / R update on stderr
     o.progress = [maneuvers](const estimation::OeProgress& q) {
-      std::fprintf(stderr, "  [%d] step %d %s %d: cost %.6g |dp| %.3g rel. decrease %.3g\n",
+      std::fprintf(stderr, "  [%d] step %d %s %d: cost %.6g (-%.3g) |dp| %.3g rel. decrease %.3g\n",
                    maneuvers, q.relaxation, q.r_update ? "R update" : "iteration", q.iteration,
-                   q.cost, q.step_norm, q.relative_decrease);
+                   q.cost, q.cost_change, q.step_norm, q.relative_decrease);
     };
   estimation::OeResult r;
   for (auto _ : state) {

@@ -46,6 +46,7 @@ class ProgressCallback final : public ceres::IterationCallback {
     p.iteration = s.iteration;
     p.cost = s.cost;
     p.step_norm = s.step_norm;
+    p.cost_change = s.cost_change;
     p.relative_decrease = s.relative_decrease;
     f_(p);
     return ceres::SOLVER_CONTINUE;
@@ -54,6 +55,26 @@ class ProgressCallback final : public ceres::IterationCallback {
  private:
   const std::function<void(const OeProgress&)>& f_;
   const int& relaxation_;
+};
+
+// Ends an inner solve (OeOptions::cost_tolerance) at an accepted step that lowered the cost
+// by less than `tolerance`, or at a rejected step whose predicted and actual changes were both
+// below it. Ceres' relative_decrease is actual / predicted change.
+class CostToleranceCallback final : public ceres::IterationCallback {
+ public:
+  explicit CostToleranceCallback(double tolerance) : tolerance_(tolerance) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    if (s.iteration == 0 || !s.step_is_valid) return ceres::SOLVER_CONTINUE;
+    const double actual = std::abs(s.cost_change);
+    const double predicted =
+        s.relative_decrease != 0.0 ? std::abs(s.cost_change / s.relative_decrease) : actual;
+    const bool small = s.step_is_successful ? actual < tolerance_
+                                            : actual < tolerance_ && predicted < tolerance_;
+    return small ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  double tolerance_;
 };
 
 struct Residuals {
@@ -179,6 +200,8 @@ OeResult output_error(const OutputErrorModel& model, const std::vector<OeRecord>
     callback = std::make_unique<ProgressCallback>(options.progress, relaxation);
     so.callbacks.push_back(callback.get());
   }
+  CostToleranceCallback cost_stop(options.cost_tolerance);
+  if (options.cost_tolerance > 0.0) so.callbacks.push_back(&cost_stop);
 
   bool converged = false;
   std::string inner_problem;

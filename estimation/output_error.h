@@ -36,6 +36,7 @@ struct OeProgress {
   int iteration = 0;      ///< Ceres iteration inside this relaxation step
   double cost = 0.0;      ///< ½ Σ vᵀR⁻¹v with the current R
   double step_norm = 0.0; ///< |Δp| of this iteration
+  double cost_change = 0.0;  ///< decrease of the cost this step achieved (< 0: rejected)
   double relative_decrease = 0.0;
   double max_r_change = 0.0;  ///< after a relaxation step: max |R_new/R − 1|
   bool r_update = false;      ///< this report is an R update, not an iteration
@@ -49,6 +50,12 @@ struct OeOptions {
   double function_tolerance = 1e-12; ///< inner solve run to convergence (tighter than SIDPAC)
   double parameter_tolerance = 1e-10;
   double gradient_tolerance = 1e-12;
+  /// Stop an inner solve at an accepted step that lowered J by less than this, or a rejected
+  /// one that predicted and did less (0 = off). J is normalised by R (½ χ²), so a change
+  /// ΔJ is a step of about sqrt(2 ΔJ) Cramér–Rao bounds; below ~0.01 the trust region only
+  /// chases J's roughness (kinks where trajectories cross table breakpoints; measured on
+  /// bench/tuning_bench.cpp, steps there are accepted and rejected at random).
+  double cost_tolerance = 0.0;
   int threads = 1;
   bool compute_covariance = true;    ///< CRB, corrected errors, correlation
   /// Corrected errors with the residual cross-correlations between outputs (true) or each

@@ -17,16 +17,23 @@ namespace tailsim::simulator {
 /// The seed's step, 50 Hz (seed §5.1), s.
 inline constexpr double kDefaultTimeStep = 0.02;
 
-/// x(t + dt) from x(t) by one RK4 step of `rate`, a callable rate(double t, const State&)
-/// returning dx/dt as a State.
+/// x(t + dt) from x(t) by one RK4 step with k1 = rate(t, x) already known (e.g. from the evaluation that gave
+/// the outputs at t): rk4_step's result bit for bit, with one evaluation fewer.
 template <class State, class Rate>
-State rk4_step(const Rate& rate, double t, const State& x, double dt = kDefaultTimeStep) {
+State rk4_step_from(const Rate& rate, double t, const State& x, const State& k1,
+                    double dt = kDefaultTimeStep) {
   const double half = 0.5 * dt;
-  const State k1 = rate(t, x);
   const State k2 = rate(t + half, State(x + half * k1));
   const State k3 = rate(t + half, State(x + half * k2));
   const State k4 = rate(t + dt, State(x + dt * k3));
   return State(x + (dt / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4));
+}
+
+/// x(t + dt) from x(t) by one RK4 step of `rate`, a callable rate(double t, const State&)
+/// returning dx/dt as a State.
+template <class State, class Rate>
+State rk4_step(const Rate& rate, double t, const State& x, double dt = kDefaultTimeStep) {
+  return rk4_step_from(rate, t, x, State(rate(t, x)), dt);
 }
 
 /// x(t0 + steps dt) from x(t0) by `steps` RK4 steps; step k starts at t0 + k dt

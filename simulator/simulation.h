@@ -101,14 +101,12 @@ T calibrated_airspeed(const T& v, const AtmosphereState& air) {
          sqrt(T(5.0 * (pow(T(qc / sea_level.pressure_Pa + 1.0), 2.0 / 7.0) - 1.0)));
 }
 
-/// The outputs of state x at time t (with table adjustments `adjust`, default none).
+/// The outputs of state x from its evaluation e (AircraftModel::evaluate at x).
 template <class T>
-SimulationOutputs<T> simulation_outputs(const AircraftModel& model, double t,
-                                        const AircraftState<T>& x,
-                                        const AeroAdjustments<T>& adjust = {}) {
+SimulationOutputs<T> simulation_outputs(const AircraftEvaluation<T>& e,
+                                        const AircraftState<T>& x) {
   namespace rb = rigid_body;
   const RigidBodyState<T> body = aircraft_model::Body::get(x);
-  const AircraftEvaluation<T> e = model.evaluate(t, x, adjust);
   const AtmosphereState air = standard_atmosphere(scalar_part(body[rb::kAltitude]));
   SimulationOutputs<T> o;
   o.airspeed = e.airspeed;
@@ -133,6 +131,14 @@ SimulationOutputs<T> simulation_outputs(const AircraftModel& model, double t,
   o.hinge_moment = e.aero.hinge_moment;
   o.stick_force = e.stick_force;
   return o;
+}
+
+/// The outputs of state x at time t (with table adjustments `adjust`, default none).
+template <class T>
+SimulationOutputs<T> simulation_outputs(const AircraftModel& model, double t,
+                                        const AircraftState<T>& x,
+                                        const AeroAdjustments<T>& adjust = {}) {
+  return simulation_outputs(model.evaluate(t, x, adjust), x);
 }
 
 /// A regular time base t0, t0 + dt, ..., t0 + n dt (multiplied, not accumulated).
@@ -177,14 +183,18 @@ SimulationHistory<T> simulate(const AircraftModel& model, const AircraftState<T>
   h.time.assign(times.begin(), times.end());
   h.outputs.reserve(times.size());
   AircraftState<T> x = x0;
-  h.outputs.push_back(simulation_outputs(model, times[0], x, adjust));
+  // The evaluation that gives the outputs at an output time is the next step's k1.
+  AircraftEvaluation<T> e = model.evaluate(times[0], x, adjust);
+  h.outputs.push_back(simulation_outputs(e, x));
   for (std::size_t i = 1; i < times.size(); ++i) {
     const double a = times[i - 1], span = times[i] - a;
     const long n = substeps(a, times[i], h_max);
     const double dt = span / static_cast<double>(n);
-    for (long k = 0; k < n; ++k) x = rk4_step(rate, a + static_cast<double>(k) * dt, x, dt);
+    x = rk4_step_from(rate, a, x, e.derivative, dt);
+    for (long k = 1; k < n; ++k) x = rk4_step(rate, a + static_cast<double>(k) * dt, x, dt);
     h.steps += n;
-    h.outputs.push_back(simulation_outputs(model, times[i], x, adjust));
+    e = model.evaluate(times[i], x, adjust);
+    h.outputs.push_back(simulation_outputs(e, x));
   }
   h.final_state = x;
   return h;

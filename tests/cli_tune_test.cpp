@@ -94,6 +94,41 @@ TEST_CASE("tailsim tune recovers scale factors and writes a candidate with prove
   CHECK(prov.read_string_attribute("tune_status") == "ok");
 }
 
+TEST_CASE("tailsim tune tunes lateral-directional tables against lateral doublets", "[cli][tune]") {
+  const test::TempDir dir;
+  const AeroDatabase ref = database_builder::reference_twin_otter();
+  const auto params = cli::parse_tuning_parameters(ref, "Cl_p,Cn_r", IceState::clean);
+  const std::vector<double> truth{0.85, 1.2};
+  const AeroDatabase truth_db = cli::tuned_database(ref, params, truth, IceState::clean);
+  std::mt19937_64 rng(8);
+  const fs::path out = dir.path() / "tuned.h5";
+  std::string args = std::string("tune --db reference --params Cl_p,Cn_r --json --out ")
+                         .append(quoted(out))
+                         .append(" --maneuvers");
+  for (const auto& d : test::lateral_doublet_campaign(4, 6.0)) {
+    const fs::path f = dir.path() / (d.id + ".csv");
+    test::write_maneuver_csv(f.string(), test::synthetic_doublet(truth_db, d, test::lateral_noise(), rng));
+    args.append(" ").append(quoted(f));
+  }
+  const auto r = run_tailsim(args);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  std::vector<double> values;
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    const auto& p = j["params"][params[i].name];
+    INFO(params[i].name << " " << p.dump());
+    CHECK(std::abs(p["value"].get<double>() - truth[i]) < 3.0 * p["crb"].get<double>());
+    values.push_back(p["value"].get<double>());
+  }
+  const AeroDatabase tuned = read_aero_database(out);
+  const AeroDatabase expect = cli::tuned_database(ref, params, values, IceState::clean);
+  CHECK(tuned.lateral().cl_p.values() == expect.lateral().cl_p.values());
+  CHECK(tuned.lateral().cn_r.values() == expect.lateral().cn_r.values());
+  CHECK(tuned.lateral().cn_beta.values() == ref.lateral().cn_beta.values());
+  CHECK(tuned.wing_body().cm_q.values() == ref.wing_body().cm_q.values());
+}
+
 TEST_CASE("tailsim tune names a bad parameter and writes nothing", "[cli][tune]") {
   const test::TempDir dir;
   std::mt19937_64 rng(1);

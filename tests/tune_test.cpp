@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <random>
 #include <string>
 
@@ -28,6 +29,7 @@ const AeroDatabase& reference() {
 }
 
 const char* kParams = "Cmq_wb,CL_t,Cm_wb,CZ_wb@4";
+const char* kLateralParams = "Cl_beta,Cl_p,Cn_beta,Cn_r,Cl_da";
 
 // Seeded truth: scale factors 1 + 0.1 N(0,1), the increment 0.05 N(0,1).
 std::vector<double> truth_values(const std::vector<cli::TuningParameter>& p, unsigned seed) {
@@ -118,21 +120,26 @@ struct Recovery {
   std::vector<double> truth;
 };
 
-Recovery recover(unsigned truth_seed, unsigned noise_seed, int maneuvers, double duration) {
-  const auto params = cli::parse_tuning_parameters(reference(), kParams, IceState::clean);
+Recovery recover(const char* list, unsigned truth_seed, unsigned noise_seed,
+                 const std::vector<test::DoubletSpec>& specs, const test::NoiseSpec& noise = {}) {
+  const auto params = cli::parse_tuning_parameters(reference(), list, IceState::clean);
   Recovery out;
   out.truth = truth_values(params, truth_seed);
   const AeroDatabase truth = cli::tuned_database(reference(), params, out.truth, IceState::clean);
   std::mt19937_64 rng(noise_seed);
   TuningModel model(reference(), params);
   std::vector<estimation::OeRecord> records;
-  for (const auto& d : test::doublet_campaign(maneuvers, duration))
-    records.push_back(model.prepare(test::synthetic_doublet(truth, d, {}, rng)));
+  for (const auto& d : specs) records.push_back(model.prepare(test::synthetic_doublet(truth, d, noise, rng)));
   estimation::OeOptions o;
   o.threads = 2;
   out.result = estimation::output_error(model, records, model.shared_start({}), o);
   return out;
 }
+
+Recovery recover(unsigned truth_seed, unsigned noise_seed, int maneuvers, double duration) {
+  return recover(kParams, truth_seed, noise_seed, test::doublet_campaign(maneuvers, duration));
+}
+
 
 }  // namespace
 
@@ -159,14 +166,101 @@ TEST_CASE("tuning recovers a seeded truth within 3 bounds", "[tune]") {
        << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s");
 }
 
-TEST_CASE("over 30 noise seeds the scatter agrees with the bounds", "[.montecarlo]") {
+TEST_CASE("the lateral tuning's Jet Jacobian matches central differences", "[tune]") {
+  const auto params = cli::parse_tuning_parameters(reference(), kLateralParams, IceState::clean);
+  std::mt19937_64 rng(3);
+  test::DoubletSpec d = test::lateral_doublet_campaign(1, 4.0).front();
+  d.pulse = 0.8;
+  TuningModel model(reference(), params);
+  REQUIRE(model.axes() == cli::TuningAxes::both);
+  REQUIRE(model.output_names().size() == 10);
+  const estimation::OeRecord rec =
+      model.prepare(test::synthetic_doublet(reference(), d, test::lateral_noise(), rng));
+  auto w = std::make_shared<Eigen::VectorXd>(Eigen::VectorXd::Ones(10));
+  std::unique_ptr<ceres::CostFunction> ad(model.cost_function(rec, w, estimation::Differentiation::automatic));
+  std::unique_ptr<ceres::CostFunction> nd(model.cost_function(rec, w, estimation::Differentiation::numeric_central));
+  const std::vector<double> shared{1.05, 0.95, 1.1, 0.9, 1.08};
+  std::vector<double> local(rec.local_start.data(), rec.local_start.data() + 12);
+  local[1] += 0.002;  // alpha0
+  local[6] += 0.002;  // beta0
+  local[7] += 0.01;   // p0
+  const double* p[2] = {shared.data(), local.data()};
+  const int nr = ad->num_residuals();
+  std::vector<double> r1(nr), r2(nr), ja(nr * 5), jb(nr * 12), na(nr * 5), nb(nr * 12);
+  double* j1[2] = {ja.data(), jb.data()};
+  double* j2[2] = {na.data(), nb.data()};
+  REQUIRE(ad->Evaluate(p, r1.data(), j1));
+  REQUIRE(nd->Evaluate(p, r2.data(), j2));
+  for (int i = 0; i < nr; ++i) REQUIRE(r1[i] == Approx(r2[i]).margin(1e-12));
+  // As the longitudinal check above: 1e-4 of each column's size.
+  const auto check = [nr](const std::vector<double>& a, const std::vector<double>& b, int cols) {
+    for (int c = 0; c < cols; ++c) {
+      double scale = 0.0, err = 0.0;
+      for (int i = 0; i < nr; ++i) {
+        scale = std::max(scale, std::abs(b[i * cols + c]));
+        err = std::max(err, std::abs(a[i * cols + c] - b[i * cols + c]));
+      }
+      INFO("column " << c << " scale " << scale << " error " << err);
+      CHECK(scale > 0.0);
+      CHECK(err <= 1e-4 * scale);
+    }
+  };
+  check(ja, na, 5);
+  check(jb, nb, 12);
+}
+
+TEST_CASE("lateral tuning recovers a seeded truth within 3 bounds", "[tune]") {
+  // Truth: the reference with seeded scale factors on Cl_beta, Cl_p, Cn_beta, Cn_r, Cl_da
+  // (1 + 0.1 N(0,1)); 12 aileron-then-rudder doublets x 8 s with sensor noise on every
+  // output. Started from the reference (scales 1); all ten outputs are fitted.
+  const auto t0 = std::chrono::steady_clock::now();
+  const Recovery r = recover(kLateralParams, 5, 13, test::lateral_doublet_campaign(12, 8.0), test::lateral_noise());
+  INFO(r.result.message);
+  REQUIRE(r.result.ok());
+  for (std::size_t i = 0; i < r.truth.size(); ++i) {
+    const auto& p = r.result.parameters[i];
+    INFO(p.name << ": truth " << r.truth[i] << " estimate " << p.value << " crb " << p.crb);
+    CHECK(p.crb > 0.0);
+    CHECK(std::abs(p.value - r.truth[i]) < 3.0 * p.crb);
+  }
+  const test::NoiseSpec n = test::lateral_noise();
+  const double sd[10] = {n.alpha, n.q, n.theta, n.airspeed, n.az, n.beta, n.p, n.r, n.phi, n.ay};
+  REQUIRE(r.result.outputs.size() == 10);
+  for (int j = 0; j < 10; ++j) {
+    INFO(r.result.outputs[j].name);
+    CHECK(r.result.outputs[j].residual_std == Approx(sd[j]).epsilon(0.05));
+  }
+  double worst = 0.0;
+  for (std::size_t i = 0; i < r.truth.size(); ++i)
+    worst = std::max(worst, std::abs(r.result.parameters[i].value - r.truth[i]) / r.result.parameters[i].crb);
+  WARN("12 lateral doublets x 8 s: worst |estimate - truth| " << worst << " CRB, "
+       << r.result.iterations << " iterations, "
+       << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s");
+}
+
+TEST_CASE("a tuning of longitudinal tables fits the longitudinal outputs only", "[tune]") {
+  const TuningModel lon(reference(), cli::parse_tuning_parameters(reference(), "Cmq_wb,CZ_wb@4", IceState::clean));
+  CHECK(lon.axes() == cli::TuningAxes::longitudinal);
+  CHECK(lon.output_names() == std::vector<std::string>{"alpha", "q", "theta", "V", "az"});
+  CHECK(lon.local_names().size() == 6);
+  const TuningModel mixed(reference(), cli::parse_tuning_parameters(reference(), "Cmq_wb,Cl_p", IceState::clean));
+  CHECK(mixed.axes() == cli::TuningAxes::both);
+  CHECK(mixed.output_names().size() == 10);
+  CHECK(mixed.local_names().size() == 12);
+}
+
+namespace {
+
+// 30 noise seeds on one truth: the sample scatter of each estimate over the mean CRB must
+// lie in 0.5..2 (with 30 seeds the ratio's own sampling spread is about 13 %).
+void check_scatter_against_bounds(const std::function<Recovery(unsigned)>& recover_seed) {
   std::vector<std::vector<double>> est;
   std::vector<double> crb_mean;
   std::vector<double> truth;
   std::vector<std::string> names;
   const int seeds = 30;
   for (int s = 0; s < seeds; ++s) {
-    const Recovery r = recover(7, 100 + static_cast<unsigned>(s), 20, 8.0);
+    const Recovery r = recover_seed(100 + static_cast<unsigned>(s));
     REQUIRE(r.result.ok());
     truth = r.truth;
     names.clear();
@@ -188,4 +282,17 @@ TEST_CASE("over 30 noise seeds the scatter agrees with the bounds", "[.montecarl
     CHECK(sd / crb_mean[i] < 2.0);
     CHECK(sd / crb_mean[i] > 0.5);
   }
+}
+
+}  // namespace
+
+TEST_CASE("over 30 noise seeds the scatter agrees with the bounds", "[.montecarlo]") {
+  check_scatter_against_bounds([](unsigned seed) { return recover(7, seed, 20, 8.0); });
+}
+
+TEST_CASE("lateral: over 30 noise seeds the scatter agrees with the bounds", "[.montecarlo]") {
+  check_scatter_against_bounds([](unsigned seed) {
+    return recover(kLateralParams, 5, seed, test::lateral_doublet_campaign(12, 8.0),
+                   test::lateral_noise());
+  });
 }
