@@ -28,21 +28,35 @@ void check_range(double altitude_m, const char* kind) {
   }
 }
 
+struct PressureTemperature {
+  double pressure_Pa, temperature_K;
+};
+
 // Unchecked: the geometric form may reach a geopotential altitude just below -5000 m.
-AtmosphereState at_geopotential(double h) {
+PressureTemperature pressure_temperature(double h) {
   if (h <= isa::kTropopauseAltitude) {
     const double t = isa::kSeaLevelTemperature + isa::kTroposphereLapseRate * h;
     const double p = isa::kSeaLevelPressure *
                      std::pow(t / isa::kSeaLevelTemperature,
                               -kHydrostatic / isa::kTroposphereLapseRate);
-    return air_state(p, t);
+    return {p, t};
   }
   const double p_tropopause =
       isa::kSeaLevelPressure * std::pow(kTropopauseTemperature / isa::kSeaLevelTemperature,
                                         -kHydrostatic / isa::kTroposphereLapseRate);
   const double p = p_tropopause * std::exp(-kHydrostatic * (h - isa::kTropopauseAltitude) /
                                            kTropopauseTemperature);
-  return air_state(p, kTropopauseTemperature);
+  return {p, kTropopauseTemperature};
+}
+
+// The ideal-gas density, the expression air_state() uses.
+double gas_law_density(double pressure_Pa, double temperature_K) {
+  return pressure_Pa * isa::kMolarMass / (isa::kGasConstant * temperature_K);
+}
+
+AtmosphereState at_geopotential(double h) {
+  const PressureTemperature a = pressure_temperature(h);
+  return air_state(a.pressure_Pa, a.temperature_K);
 }
 
 }  // namespace
@@ -61,6 +75,12 @@ AtmosphereState standard_atmosphere(double geometric_altitude_m) {
   return at_geopotential(geopotential_altitude(geometric_altitude_m));
 }
 
+double standard_density(double geometric_altitude_m) {
+  check_range(geometric_altitude_m, "geometric");
+  const PressureTemperature a = pressure_temperature(geopotential_altitude(geometric_altitude_m));
+  return gas_law_density(a.pressure_Pa, a.temperature_K);
+}
+
 AtmosphereState standard_atmosphere_geopotential(double geopotential_altitude_m) {
   check_range(geopotential_altitude_m, "geopotential");
   return at_geopotential(geopotential_altitude_m);
@@ -73,7 +93,7 @@ AtmosphereState air_state(double pressure_Pa, double temperature_K) {
                             number(pressure_Pa) + " Pa and " +
                             number(temperature_K) + " K");
   }
-  const double rho = pressure_Pa * isa::kMolarMass / (isa::kGasConstant * temperature_K);
+  const double rho = gas_law_density(pressure_Pa, temperature_K);
   const double mu = isa::kSutherlandBeta * std::pow(temperature_K, 1.5) /
                     (temperature_K + isa::kSutherlandConstant);
   return AtmosphereState{

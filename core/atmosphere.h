@@ -46,6 +46,10 @@ double geometric_altitude(double geopotential_altitude_m);
 /// Throws std::out_of_range naming the altitude and the valid range.
 AtmosphereState standard_atmosphere(double geometric_altitude_m);
 
+/// standard_atmosphere(Z).density_kg_m3, bit for bit, without the other properties (the
+/// simulator's per-stage density: one pow instead of two). Throws as standard_atmosphere.
+double standard_density(double geometric_altitude_m);
+
 /// Standard atmosphere at geopotential (= pressure) altitude H in [-5000, 20000] m.
 /// Throws std::out_of_range naming the altitude and the valid range.
 AtmosphereState standard_atmosphere_geopotential(double geopotential_altitude_m);

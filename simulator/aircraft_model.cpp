@@ -1,6 +1,8 @@
 #include "simulator/aircraft_model.h"
 
+#include <array>
 #include <cmath>
+#include <span>
 #include <string_view>
 #include <utility>
 
@@ -46,7 +48,13 @@ GriddedTable time_table(std::string name, std::string unit, std::vector<double> 
 }
 
 AircraftModel::AircraftModel(AeroDatabase database, AircraftSetup setup, AircraftInputs inputs)
-    : db_(std::move(database)), setup_(setup), inputs_(std::move(inputs)), pilot_(setup.pilot) {
+    : db_(std::move(database)),
+      setup_(setup),
+      inputs_(std::move(inputs)),
+      inputs_share_grid_{inputs_.aileron.grid() == inputs_.pitch.grid(),
+                         inputs_.rudder.grid() == inputs_.pitch.grid(),
+                         inputs_.thrust_coefficient.grid() == inputs_.pitch.grid()},
+      pilot_(setup.pilot) {
   check_input(inputs_.pitch, pitch_unit(inputs_.mode));
   check_input(inputs_.aileron, "rad");
   check_input(inputs_.rudder, "rad");
@@ -65,6 +73,23 @@ AircraftModel::AircraftModel(AeroDatabase database, AircraftSetup setup, Aircraf
 void AircraftModel::set_pitch_input(GriddedTable pitch) {
   check_input(pitch, pitch_unit(inputs_.mode));
   inputs_.pitch = std::move(pitch);
+  inputs_share_grid_ = {inputs_.aileron.grid() == inputs_.pitch.grid(),
+                        inputs_.rudder.grid() == inputs_.pitch.grid(),
+                        inputs_.thrust_coefficient.grid() == inputs_.pitch.grid()};
+}
+
+AircraftModel::InputValues AircraftModel::inputs_at(double t) const {
+  // t located once on the pitch table's time base; the tables on that base blend there
+  // (GridPoint: bit for bit the table's own lookup), the others look t up themselves.
+  const std::array<double, 1> query{t};
+  const GridPoint<double, 1> point =
+      inputs_.pitch.locate<1>(std::span<const double>(query));
+  const auto at = [&](const GriddedTable& table, bool shared) {
+    return shared ? table.at(point) : table(t);
+  };
+  return {inputs_.pitch.at(point), at(inputs_.aileron, inputs_share_grid_[0]),
+          at(inputs_.rudder, inputs_share_grid_[1]),
+          at(inputs_.thrust_coefficient, inputs_share_grid_[2])};
 }
 
 double AircraftModel::time_step() const noexcept {

@@ -24,6 +24,7 @@
 ///
 /// Templated on the scalar T; no heap allocation in an evaluation.
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <type_traits>
@@ -118,11 +119,11 @@ class AircraftModel {
     const RigidBodyState<T> body = Body::get(x);
     const ElevatorCircuitState<T> circuit = Circuit::get(x);
     const bool prescribed = inputs_.mode == PitchInputMode::elevator;
+    const InputValues u = inputs_at(t);
     AircraftEvaluation<T> e;
-    e.elevator =
-        prescribed ? T(input(inputs_.pitch, t)) : T(circuit[elevator_circuit::kElevatorAngle]);
+    e.elevator = prescribed ? T(u.pitch) : T(circuit[elevator_circuit::kElevatorAngle]);
     e.epsilon_lagged = x[Downwash::kBegin];
-    e.aero = aero_at(t, body, e.elevator, e.epsilon_lagged, e, adjust);
+    e.aero = aero_at(u, body, e.elevator, e.epsilon_lagged, e, adjust);
     e.load_factors = load_factors(e.aero.wrench, T(setup_.mass.mass));
     const MassProperties<T> mass{T(setup_.mass.mass), T(setup_.mass.ixx), T(setup_.mass.iyy),
                                  T(setup_.mass.izz), T(setup_.mass.ixz)};
@@ -142,13 +143,13 @@ class AircraftModel {
       return e;
     }
     if (inputs_.mode == PitchInputMode::stick_force) {
-      e.stick_force = T(input(inputs_.pitch, t));
+      e.stick_force = T(u.pitch);
     } else {
       const PilotModelState<T> pilot = Pilot::get(x);
-      const T q_c = pitch_rate_command(T(input(inputs_.pitch, t)), e.airspeed);
+      const T q_c = pitch_rate_command(T(u.pitch), e.airspeed);
       Pilot::view(e.derivative) = pilot_.derivative(pilot, T(q_c - body[rb::kQ]));
       const T command = pilot_.elevator_command(pilot, T(setup_.pilot_gain));
-      e.stick_force = gearing * clean_hinge_moment(e, configuration<T>(t), command);
+      e.stick_force = gearing * clean_hinge_moment(e, configuration<T>(u), command);
     }
     Circuit::view(e.derivative) =
         elevator_circuit_derivative(circuit, e.stick_force, e.aero.hinge_moment, setup_.circuit);
@@ -170,25 +171,31 @@ class AircraftModel {
     AircraftState<T> x = AircraftState<T>::Zero();
     Body::view(x) = body;
     AircraftEvaluation<T> e;
-    const T epsilon = aero_at(t, body, elevator, T(0.0), e).epsilon;  // eps needs no eps_lag
+    const InputValues u = inputs_at(t);
+    const T epsilon = aero_at(u, body, elevator, T(0.0), e).epsilon;  // eps needs no eps_lag
     x[Downwash::kBegin] = epsilon;
-    const T hinge = aero_at(t, body, elevator, epsilon, e).hinge_moment;
+    const T hinge = aero_at(u, body, elevator, epsilon, e).hinge_moment;
     Circuit::view(x) = elevator_circuit_at_rest(elevator, hinge, setup_.circuit);
     Pilot::view(x) = pilot_.at_rest(elevator, T(setup_.pilot_gain));
     return x;
   }
 
  private:
-  static double input(const GriddedTable& table, double t) { return table(t); }
+  /// The input tables at one time. Tables on the pitch table's time base (a replay's
+  /// record) share one location of t (core/gridded_table.h GridPoint: the same values).
+  struct InputValues {
+    double pitch, aileron, rudder, thrust_coefficient;
+  };
+  InputValues inputs_at(double t) const;
 
   template <class T>
-  AeroConfiguration<T> configuration(double t) const {
-    return {setup_.flap, T(input(inputs_.thrust_coefficient, t)), setup_.ice};
+  AeroConfiguration<T> configuration(const InputValues& u) const {
+    return {setup_.flap, T(u.thrust_coefficient), setup_.ice};
   }
 
-  // The build-up at time t; fills the air data of e.
+  // The build-up with the inputs u; fills the air data of e.
   template <class T>
-  AeroBuildup<T> aero_at(double t, const RigidBodyState<T>& body, const T& elevator,
+  AeroBuildup<T> aero_at(const InputValues& u, const RigidBodyState<T>& body, const T& elevator,
                          const T& epsilon_lagged, AircraftEvaluation<T>& e,
                          const AeroAdjustments<T>& adjust = {}) const {
     namespace rb = rigid_body;
@@ -196,14 +203,13 @@ class AircraftModel {
     e.alpha = angle_of_attack(body);
     e.beta = sideslip(body);
     const double h = scalar_part(body[rb::kAltitude]);
-    const double rho = standard_atmosphere(h).density_kg_m3;
+    const double rho = standard_density(h);
     if constexpr (std::is_arithmetic_v<T>) {
       e.dynamic_pressure = 0.5 * rho * e.airspeed * e.airspeed;
     } else {
       // A Jet carries d rho/dh (central difference over +-1 m of the double atmosphere;
       // its truncation error is ~1e-10 relative): the scalar part is rho itself.
-      const double drho_dh = 0.5 * (standard_atmosphere(h + 1.0).density_kg_m3 -
-                                    standard_atmosphere(h - 1.0).density_kg_m3);
+      const double drho_dh = 0.5 * (standard_density(h + 1.0) - standard_density(h - 1.0));
       const T rho_t = rho + drho_dh * (body[rb::kAltitude] - h);
       e.dynamic_pressure = 0.5 * rho_t * e.airspeed * e.airspeed;
     }
@@ -214,8 +220,8 @@ class AircraftModel {
                                .q = body[rb::kQ],
                                .r = body[rb::kR],
                                .dynamic_pressure = e.dynamic_pressure};
-    const ControlSurfaces<T> c{elevator, T(input(inputs_.aileron, t)), T(input(inputs_.rudder, t))};
-    return aero_buildup(db_, f, c, configuration<T>(t), epsilon_lagged, adjust);
+    const ControlSurfaces<T> c{elevator, T(u.aileron), T(u.rudder)};
+    return aero_buildup(db_, f, c, configuration<T>(u), epsilon_lagged, adjust);
   }
 
   template <class T>
@@ -230,6 +236,7 @@ class AircraftModel {
   AeroDatabase db_;
   AircraftSetup setup_;
   AircraftInputs inputs_;
+  std::array<bool, 3> inputs_share_grid_{};  ///< aileron, rudder, CT on the pitch grid
   PilotModel pilot_;
 };
 

@@ -148,6 +148,17 @@ TEST_CASE("altitudes outside [-5000, 20000] m are refused with the range in the 
   CHECK_NOTHROW(tailsim::standard_atmosphere_geopotential(20000.0));
 }
 
+TEST_CASE("standard_density is the standard atmosphere's density bit for bit") {
+  // Every 7.3 m over the whole range, both layers and the tropopause itself.
+  for (double z = -5000.0; z <= 20000.0; z += 7.3)
+    REQUIRE(tailsim::standard_density(z) == tailsim::standard_atmosphere(z).density_kg_m3);
+  const double tropopause = tailsim::geometric_altitude(11000.0);
+  CHECK(tailsim::standard_density(tropopause) ==
+        tailsim::standard_atmosphere(tropopause).density_kg_m3);
+  CHECK_THROWS_AS(tailsim::standard_density(20000.5), std::out_of_range);
+  CHECK_THROWS_AS(tailsim::standard_density(std::nan("")), std::out_of_range);
+}
+
 TEST_CASE("air_state refuses non-physical pressure or temperature") {
   CHECK_THROWS_AS(tailsim::air_state(0.0, 288.15), std::out_of_range);
   CHECK_THROWS_AS(tailsim::air_state(101325.0, -1.0), std::out_of_range);
