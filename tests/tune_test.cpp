@@ -40,6 +40,23 @@ std::vector<double> truth_values(const std::vector<cli::TuningParameter>& p, uns
   return v;
 }
 
+// Jacobian a (autodiff) against b (central differences), row-major nr x cols, per column:
+// central differences (Ceres' relative step ~1e-6) carry truncation and rounding errors
+// ~1e-6 of the column's size; 1e-4 leaves margin, a wrong derivative (a missing chain-rule
+// term) is off by O(1).
+void check_columns(const std::vector<double>& a, const std::vector<double>& b, int nr, int cols) {
+  for (int c = 0; c < cols; ++c) {
+    double scale = 0.0, err = 0.0;
+    for (int i = 0; i < nr; ++i) {
+      scale = std::max(scale, std::abs(b[i * cols + c]));
+      err = std::max(err, std::abs(a[i * cols + c] - b[i * cols + c]));
+    }
+    INFO("column " << c << " scale " << scale << " error " << err);
+    CHECK(scale > 0.0);
+    CHECK(err <= 1e-4 * scale);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("the adjusted simulation equals the simulation of the tuned database", "[tune]") {
@@ -94,23 +111,8 @@ TEST_CASE("the Jet Jacobian of the tuning matches central differences", "[tune]"
   // the last bits (the library's Jet operators round differently; simulation_test's
   // bit-identity check fails on main too), so agreement to 1e-12 of the residual scale.
   for (int i = 0; i < nr; ++i) REQUIRE(r1[i] == Approx(r2[i]).margin(1e-12));
-  // Per column: central differences (Ceres' relative step ~1e-6) carry truncation and
-  // rounding errors ~1e-6 of the column's size; 1e-4 leaves margin, a wrong derivative
-  // (a missing chain-rule term) is off by O(1).
-  const auto check = [nr](const std::vector<double>& a, const std::vector<double>& b, int cols) {
-    for (int c = 0; c < cols; ++c) {
-      double scale = 0.0, err = 0.0;
-      for (int i = 0; i < nr; ++i) {
-        scale = std::max(scale, std::abs(b[i * cols + c]));
-        err = std::max(err, std::abs(a[i * cols + c] - b[i * cols + c]));
-      }
-      INFO("column " << c << " scale " << scale << " error " << err);
-      CHECK(scale > 0.0);
-      CHECK(err <= 1e-4 * scale);
-    }
-  };
-  check(ja, na, 4);
-  check(jb, nb, 6);
+  check_columns(ja, na, nr, 4);
+  check_columns(jb, nb, nr, 6);
 }
 
 namespace {
@@ -192,21 +194,8 @@ TEST_CASE("the lateral tuning's Jet Jacobian matches central differences", "[tun
   REQUIRE(ad->Evaluate(p, r1.data(), j1));
   REQUIRE(nd->Evaluate(p, r2.data(), j2));
   for (int i = 0; i < nr; ++i) REQUIRE(r1[i] == Approx(r2[i]).margin(1e-12));
-  // As the longitudinal check above: 1e-4 of each column's size.
-  const auto check = [nr](const std::vector<double>& a, const std::vector<double>& b, int cols) {
-    for (int c = 0; c < cols; ++c) {
-      double scale = 0.0, err = 0.0;
-      for (int i = 0; i < nr; ++i) {
-        scale = std::max(scale, std::abs(b[i * cols + c]));
-        err = std::max(err, std::abs(a[i * cols + c] - b[i * cols + c]));
-      }
-      INFO("column " << c << " scale " << scale << " error " << err);
-      CHECK(scale > 0.0);
-      CHECK(err <= 1e-4 * scale);
-    }
-  };
-  check(ja, na, 5);
-  check(jb, nb, 12);
+  check_columns(ja, na, nr, 5);
+  check_columns(jb, nb, nr, 12);
 }
 
 TEST_CASE("lateral tuning recovers a seeded truth within 3 bounds", "[tune]") {
