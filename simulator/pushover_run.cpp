@@ -46,6 +46,29 @@ std::string left_model(const SimulationOutputs<double>& o) {
   return {};
 }
 
+// RK4 steps of at most h_max from output time a to b (simulation.h substeps). False, with
+// run.left_model and its reason set, when a table's or the atmosphere's range refused a
+// state on the way.
+bool advance(const AircraftModel& model, double a, double b, double h_max,
+             AircraftState<double>& x, PushoverRun& run) {
+  const auto rate = [&model](double t, const AircraftState<double>& y) {
+    return model.derivative(t, y);
+  };
+  const long n = substeps(a, b, h_max);
+  const double step = (b - a) / static_cast<double>(n);
+  try {
+    for (long k = 0; k < n; ++k) x = rk4_step(rate, a + static_cast<double>(k) * step, x, step);
+    run.history.steps += n;
+    return true;
+  } catch (const std::out_of_range& e) {
+    run.left_model_reason = e.what();
+  } catch (const InputError& e) {
+    run.left_model_reason = e.what();
+  }
+  run.left_model = true;
+  return false;
+}
+
 // The pilot-model run with event-driven command (the model's pitch table grows at events).
 PushoverRun fly_pilot(const AeroDatabase& db, const PushoverRequest& r, const AircraftSetup& setup,
                       TrimResult trim, double kp) {
@@ -67,29 +90,12 @@ PushoverRun fly_pilot(const AeroDatabase& db, const PushoverRequest& r, const Ai
     aircraft_model::Pilot::view(x) = PilotModel(s.pilot).at_rest(command, kp);
   }
   const double dt = 1.0 / r.output_rate_hz;
-  const auto rate = [&model](double t, const AircraftState<double>& y) {
-    return model.derivative(t, y);
-  };
   const double h_max = model.time_step();
   SimulationHistory<double>& h = run.history;
   for (long i = 0;; ++i) {
     const double t = static_cast<double>(i) * dt;
     if (i > 0) {
-      const double a = static_cast<double>(i - 1) * dt;
-      const long n = substeps(a, t, h_max);
-      const double step = (t - a) / static_cast<double>(n);
-      try {
-        for (long k = 0; k < n; ++k) x = rk4_step(rate, a + static_cast<double>(k) * step, x, step);
-        h.steps += n;
-      } catch (const std::out_of_range& e) {
-        run.left_model = true;
-        run.left_model_reason = e.what();
-        break;
-      } catch (const InputError& e) {
-        run.left_model = true;
-        run.left_model_reason = e.what();
-        break;
-      }
+      if (!advance(model, static_cast<double>(i - 1) * dt, t, h_max, x, run)) break;
     }
     const SimulationOutputs<double> o = simulation_outputs(model, t, x);
     h.time.push_back(t);
@@ -136,26 +142,9 @@ PushoverRun replay_pilot_run(const AeroDatabase& db, const PushoverRequest& r,
   // Stepped sample by sample so a run that leaves the model keeps its history so far.
   SimulationHistory<double>& h = run.history;
   AircraftState<double> x = x0;
-  const auto rate = [&model](double t, const AircraftState<double>& y) {
-    return model.derivative(t, y);
-  };
   for (std::size_t i = 0; i < times.size(); ++i) {
     if (i > 0) {
-      const double a = times[i - 1];
-      const long n = substeps(a, times[i], model.time_step());
-      const double step = (times[i] - a) / static_cast<double>(n);
-      try {
-        for (long k = 0; k < n; ++k) x = rk4_step(rate, a + static_cast<double>(k) * step, x, step);
-        h.steps += n;
-      } catch (const std::out_of_range& e) {
-        run.left_model = true;
-        run.left_model_reason = e.what();
-        break;
-      } catch (const InputError& e) {
-        run.left_model = true;
-        run.left_model_reason = e.what();
-        break;
-      }
+      if (!advance(model, times[i - 1], times[i], model.time_step(), x, run)) break;
     }
     const SimulationOutputs<double> o = simulation_outputs(model, times[i], x);
     h.time.push_back(times[i]);
