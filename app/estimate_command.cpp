@@ -19,6 +19,7 @@
 #include "app/campaign_estimation.h"
 #include "app/estimate_output_error.h"
 #include "app/exit_code.h"
+#include "app/toml_reader.h"
 #include "core/input_error.h"
 #include "core/units.h"
 #include "database_builder/estimated_totals_csv.h"
@@ -85,24 +86,12 @@ Model builtin_longitudinal() {
 [[noreturn]] void spec_error(const std::string& file, const toml::source_region& where,
                              const std::string& key, const std::string& problem,
                              const std::string& fix) {
-  InputLocation at;
-  at.file = file;
-  if (where.begin.line > 0) at.line = where.begin.line;
-  if (where.begin.column > 0) at.column = where.begin.column;
-  at.channel = key;
-  throw InputError(at, problem, fix);
+  TomlReader(file).fail(where, key, problem, fix);
 }
 
 void reject_unknown_keys(const std::string& file, const toml::table& table,
                          const std::vector<std::string_view>& known, const std::string& where) {
-  for (const auto& [key, node] : table) {
-    if (std::find(known.begin(), known.end(), key.str()) != known.end()) continue;
-    std::string list;
-    for (const auto k : known) list.append(list.empty() ? "" : ", ").append(k);
-    spec_error(file, key.source(), std::string(key.str()),
-               fmt::format("unknown key '{}' in {}", key.str(), where),
-               fmt::format("use only {}", list));
-  }
+  TomlReader(file).known(table, known, where);
 }
 
 double spec_number(const std::string& file, const toml::node& node, const std::string& key) {

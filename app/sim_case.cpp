@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "app/toml_reader.h"
 #include "core/input_error.h"
 #include "core/units.h"
 
@@ -20,12 +21,7 @@ namespace {
 [[noreturn]] void fail(const std::string& file, const toml::source_region& where,
                        const std::string& key, const std::string& problem,
                        const std::string& fix) {
-  InputLocation at;
-  at.file = file;
-  if (where.begin.line > 0) at.line = where.begin.line;
-  if (where.begin.column > 0) at.column = where.begin.column;
-  at.channel = key;
-  throw InputError(at, problem, fix);
+  TomlReader(file).fail(where, key, problem, fix);
 }
 
 
@@ -103,13 +99,7 @@ toml::table parse(const std::string& file) {
 
 void reject_unknown(const std::string& file, const toml::table& table,
                     const std::vector<std::string_view>& known, const std::string& where) {
-  for (const auto& [key, node] : table) {
-    if (std::find(known.begin(), known.end(), key.str()) != known.end()) continue;
-    std::string list;
-    for (const auto k : known) list.append(list.empty() ? "" : ", ").append(k);
-    fail(file, key.source(), std::string(key.str()),
-         fmt::format("unknown key '{}' in {}", key.str(), where), fmt::format("use only {}", list));
-  }
+  TomlReader(file).known(table, known, where);
 }
 
 double number(const std::string& file, const toml::node& node, const std::string& key) {
