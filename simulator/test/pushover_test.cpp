@@ -114,28 +114,43 @@ TEST_CASE("alpha_t at zero g falls with decreasing airspeed (seed 6.3)", "[pusho
 }
 
 TEST_CASE("alpha_t falls with pitch rate by more than the kinematic l_t q / V", "[pushover][finding]") {
-  // Pushovers to 0, 0.2, 0.4, 0.6 g at 100 KCAS, flaps 0, clean: more negative q, lower
-  // alpha_t. The slope d alpha_t / d q is at least the tail's kinematic term l_t / V (alpha
-  // also falls as the load factor does); the seed reports 0.2-0.4 deg per deg/s across its
-  // zero-g battery. Measured slope here: see the WARN (docs/analyses.md).
-  std::vector<double> q, at;
-  for (double target : {0.6, 0.4, 0.2, 0.0}) {
-    const PushoverAssessment a = fly(0.0, 100.0, IceState::clean, PushoverCommandMode::pilot,
-                                     zero_g_pushover_profile(target));
-    REQUIRE(a.trimmed);
-    if (!q.empty()) {
-      CHECK(a.q_at_min_alpha_tail < q.back());
-      CHECK(a.min_alpha_tail < at.back());
+  // The seed's Fig. 6.13: alpha_t against q at zero g across a zero-g battery over airspeed
+  // (pilot model, clean tail), one line per flap setting, values noted when n reaches 0.
+  // The slope is at least the tail's kinematic term l_t/V; the seed reports 0.2-0.4 deg per
+  // deg/s at every flap. Flaps 0 and 10: at flaps 20 not every airspeed reaches zero g here.
+  // Measured slopes: see the WARN (docs/analyses.md).
+  for (double flap : {0.0, 10.0}) {
+    std::vector<double> q, at;
+    double kinematic = 0.0;
+    for (double v : {80.0, 90.0, 100.0, 110.0, 120.0}) {
+      const PushoverRun r = run(flap, v, IceState::clean, PushoverCommandMode::pilot);
+      REQUIRE(r.trim.trimmed());
+      REQUIRE(r.events.target_reached > 0.0);
+      const auto& h = r.history;
+      std::size_t i = 0;
+      while (h.time[i] < r.events.target_reached - 1e-9) ++i;
+      q.push_back(h.outputs[i].q / kDeg);
+      at.push_back(h.outputs[i].alpha_tail / kDeg);
+      kinematic = std::max(kinematic, reference().tail_geometry().arm / r.trim.true_airspeed);
     }
-    q.push_back(a.q_at_min_alpha_tail);
-    at.push_back(a.min_alpha_tail);
+    // Least-squares slope of alpha_t on q, deg per deg/s.
+    const double n = static_cast<double>(q.size());
+    double mq = 0.0, ma = 0.0;
+    for (std::size_t k = 0; k < q.size(); ++k) mq += q[k] / n, ma += at[k] / n;
+    double sqa = 0.0, sqq = 0.0;
+    for (std::size_t k = 0; k < q.size(); ++k) {
+      sqa += (q[k] - mq) * (at[k] - ma);
+      sqq += (q[k] - mq) * (q[k] - mq);
+    }
+    const double slope = sqa / sqq;
+    WARN("flaps " << flap << ": d alpha_t / d q at zero g = " << slope
+                  << " deg per deg/s over q " << q.front() << " .. " << q.back()
+                  << " deg/s (kinematic l_t/V up to " << kinematic << ")");
+    CHECK(q.front() < q.back());    // slower: more negative q at zero g
+    CHECK(at.front() < at.back());  // and lower alpha_t
+    CHECK(slope > kinematic);
+    CHECK(slope < 1.0);
   }
-  const double slope = (at.back() - at.front()) / (q.back() - q.front());
-  const PushoverRun r = run(0.0, 100.0, IceState::clean, PushoverCommandMode::pilot);
-  const double kinematic = reference().tail_geometry().arm / r.trim.true_airspeed;
-  WARN("d alpha_t / d q = " << slope << " deg per deg/s (kinematic l_t/V = " << kinematic << ")");
-  CHECK(slope > kinematic);
-  CHECK(slope < 1.0);
 }
 
 TEST_CASE("flaps 20: a stick-force pushover diverges with the iced tail, not the clean", "[pushover][finding]") {
