@@ -57,6 +57,30 @@ void check_columns(const std::vector<double>& a, const std::vector<double>& b, i
   }
 }
 
+// The model's Jet Jacobian at (shared, local) against its central differences: residuals to
+// 1e-12 and every column as check_columns says. The Jet's scalar part and the double run are
+// the same equations; they may differ in the last bits (the library's Jet operators round
+// differently; simulation_test's bit-identity check fails on main too), so agreement to
+// 1e-12 of the residual scale (unit weights).
+void check_jacobian(const TuningModel& model, const estimation::OeRecord& rec,
+                    const std::vector<double>& shared, const std::vector<double>& local) {
+  const auto outputs = static_cast<Eigen::Index>(model.output_names().size());
+  auto w = std::make_shared<Eigen::VectorXd>(Eigen::VectorXd::Ones(outputs));
+  std::unique_ptr<ceres::CostFunction> ad(model.cost_function(rec, w, estimation::Differentiation::automatic));
+  std::unique_ptr<ceres::CostFunction> nd(model.cost_function(rec, w, estimation::Differentiation::numeric_central));
+  const double* p[2] = {shared.data(), local.data()};
+  const int nr = ad->num_residuals();
+  const int ns = static_cast<int>(shared.size()), nl = static_cast<int>(local.size());
+  std::vector<double> r1(nr), r2(nr), ja(nr * ns), jb(nr * nl), na(nr * ns), nb(nr * nl);
+  double* j1[2] = {ja.data(), jb.data()};
+  double* j2[2] = {na.data(), nb.data()};
+  REQUIRE(ad->Evaluate(p, r1.data(), j1));
+  REQUIRE(nd->Evaluate(p, r2.data(), j2));
+  for (int i = 0; i < nr; ++i) REQUIRE(r1[i] == Approx(r2[i]).margin(1e-12));
+  check_columns(ja, na, nr, ns);
+  check_columns(jb, nb, nr, nl);
+}
+
 }  // namespace
 
 TEST_CASE("the adjusted simulation equals the simulation of the tuned database", "[tune]") {
@@ -94,25 +118,9 @@ TEST_CASE("the Jet Jacobian of the tuning matches central differences", "[tune]"
   const flight_data::Maneuver m = test::synthetic_doublet(reference(), d, {}, rng);
   TuningModel model(reference(), params);
   const estimation::OeRecord rec = model.prepare(m);
-  auto w = std::make_shared<Eigen::VectorXd>(Eigen::VectorXd::Ones(5));
-  std::unique_ptr<ceres::CostFunction> ad(model.cost_function(rec, w, estimation::Differentiation::automatic));
-  std::unique_ptr<ceres::CostFunction> nd(model.cost_function(rec, w, estimation::Differentiation::numeric_central));
-  const std::vector<double> shared{1.05, 0.95, 1.1, 0.02};
   std::vector<double> local(rec.local_start.data(), rec.local_start.data() + 6);
   local[1] += 0.002;
-  const double* p[2] = {shared.data(), local.data()};
-  const int nr = ad->num_residuals();
-  std::vector<double> r1(nr), r2(nr), ja(nr * 4), jb(nr * 6), na(nr * 4), nb(nr * 6);
-  double* j1[2] = {ja.data(), jb.data()};
-  double* j2[2] = {na.data(), nb.data()};
-  REQUIRE(ad->Evaluate(p, r1.data(), j1));
-  REQUIRE(nd->Evaluate(p, r2.data(), j2));
-  // The Jet's scalar part and the double run are the same equations; they may differ in
-  // the last bits (the library's Jet operators round differently; simulation_test's
-  // bit-identity check fails on main too), so agreement to 1e-12 of the residual scale.
-  for (int i = 0; i < nr; ++i) REQUIRE(r1[i] == Approx(r2[i]).margin(1e-12));
-  check_columns(ja, na, nr, 4);
-  check_columns(jb, nb, nr, 6);
+  check_jacobian(model, rec, {1.05, 0.95, 1.1, 0.02}, local);
 }
 
 namespace {
@@ -178,24 +186,11 @@ TEST_CASE("the lateral tuning's Jet Jacobian matches central differences", "[tun
   REQUIRE(model.output_names().size() == 10);
   const estimation::OeRecord rec =
       model.prepare(test::synthetic_doublet(reference(), d, test::lateral_noise(), rng));
-  auto w = std::make_shared<Eigen::VectorXd>(Eigen::VectorXd::Ones(10));
-  std::unique_ptr<ceres::CostFunction> ad(model.cost_function(rec, w, estimation::Differentiation::automatic));
-  std::unique_ptr<ceres::CostFunction> nd(model.cost_function(rec, w, estimation::Differentiation::numeric_central));
-  const std::vector<double> shared{1.05, 0.95, 1.1, 0.9, 1.08};
   std::vector<double> local(rec.local_start.data(), rec.local_start.data() + 12);
   local[1] += 0.002;  // alpha0
   local[6] += 0.002;  // beta0
   local[7] += 0.01;   // p0
-  const double* p[2] = {shared.data(), local.data()};
-  const int nr = ad->num_residuals();
-  std::vector<double> r1(nr), r2(nr), ja(nr * 5), jb(nr * 12), na(nr * 5), nb(nr * 12);
-  double* j1[2] = {ja.data(), jb.data()};
-  double* j2[2] = {na.data(), nb.data()};
-  REQUIRE(ad->Evaluate(p, r1.data(), j1));
-  REQUIRE(nd->Evaluate(p, r2.data(), j2));
-  for (int i = 0; i < nr; ++i) REQUIRE(r1[i] == Approx(r2[i]).margin(1e-12));
-  check_columns(ja, na, nr, 5);
-  check_columns(jb, nb, nr, 12);
+  check_jacobian(model, rec, {1.05, 0.95, 1.1, 0.9, 1.08}, local);
 }
 
 TEST_CASE("lateral tuning recovers a seeded truth within 3 bounds", "[tune]") {
