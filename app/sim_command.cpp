@@ -190,7 +190,8 @@ void add_sim_command(CLI::App& app, int& result) {
     const simulator::AircraftModel probe(
         db, setup,
         inputs_with(PitchInputMode::elevator,
-                    simulator::time_table("elevator", "rad", {0.0}, {trim.elevator})));
+                    simulator::time_table("elevator", "rad", {0.0}, {trim.elevator})),
+        simulator::TableHolding::whole);  // one evaluation
     const simulator::AircraftState<double> x0 = probe.steady_state(trim.body, trim.elevator);
     GriddedTable pitch = [&] {
       switch (c.mode) {

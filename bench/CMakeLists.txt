@@ -14,7 +14,8 @@ target_link_libraries(tailsim_database_build_bench PRIVATE tailsim_cli benchmark
                                                           tailsim_options)
 # tailsim_simulator_bench: RK4 steps/s of the full build-up, a 20-s replay, a 1,000-run batch.
 add_executable(tailsim_simulator_bench simulator_bench.cpp)
-target_link_libraries(tailsim_simulator_bench PRIVATE tailsim_simulator benchmark::benchmark
+target_link_libraries(tailsim_simulator_bench PRIVATE tailsim_simulator tailsim_database_builder
+                                                      benchmark::benchmark
                                                       tailsim_options)
 # tailsim_output_error_bench: output error, 1 .. 100 maneuvers × 20 s at 50 Hz.
 add_executable(tailsim_output_error_bench output_error_bench.cpp)

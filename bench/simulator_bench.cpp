@@ -2,7 +2,8 @@
 // (21 states: rigid body, circuit, pilot, lagged downwash) with the prescribed elevator and
 // with the stick-force circuit; a 20-s, 50-Hz replay including its set-up (tables, model,
 // steady state; with and without the CT trim); a 1,000-run batch of 20-s runs on 1 and 2
-// threads. Fixture: the linear UIUC Twin Otter database (simulator/linear_database.h).
+// threads. Fixture: the linear UIUC Twin Otter database (simulator/linear_database.h); the
+// step also on the reference database.
 
 #include <benchmark/benchmark.h>
 
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "core/units.h"
+#include "database_builder/reference_twin_otter.h"
 #include "simulator/aircraft_model.h"
 #include "simulator/batch.h"
 #include "simulator/linear_database.h"
@@ -34,6 +36,12 @@ struct Fixture {
   StraightTrim trim = trim_straight(db, setup, 55.0, 7000.0 * units::kFoot);
 
   AircraftInputs doublet(PitchInputMode mode, double pitch0, double amplitude) const {
+    return doublet_inputs(mode, pitch0, amplitude, trim.thrust_coefficient);
+  }
+
+  // A pitch doublet at 1-2.5 s and an aileron pulse at 3-4 s, CT held.
+  static AircraftInputs doublet_inputs(PitchInputMode mode, double pitch0, double amplitude,
+                                       double thrust_coefficient) {
     const char* unit = mode == PitchInputMode::elevator ? "rad" : "N";
     return AircraftInputs{
         mode,
@@ -41,13 +49,30 @@ struct Fixture {
                    {pitch0, pitch0, pitch0 + amplitude, pitch0 - amplitude, pitch0}),
         time_table("aileron", "rad", {0.0, 3.0, 3.5, 4.0}, {0.0, 0.0, 0.02, 0.0}),
         time_table("rudder", "rad", {0.0}, {0.0}),
-        time_table("thrust_coefficient", "1", {0.0}, {trim.thrust_coefficient})};
+        time_table("thrust_coefficient", "1", {0.0}, {thrust_coefficient})};
   }
 };
 
 const Fixture& fixture() {
   static const Fixture f;
   return f;
+}
+
+// RK4 steps of `model` from x0, looping over its first 10 s (500 steps at 0.02 s).
+void rk4_steps(benchmark::State& state, const AircraftModel& model,
+               const AircraftState<double>& x0) {
+  const double dt = model.time_step();
+  const auto rate = [&model](double t, const AircraftState<double>& s) {
+    return model.derivative(t, s);
+  };
+  AircraftState<double> x = x0;
+  long k = 0;
+  for (auto _ : state) {
+    x = rk4_step(rate, static_cast<double>(k % 500) * dt, x, dt);
+    if (++k % 500 == 0) x = x0;
+    benchmark::DoNotOptimize(x);
+  }
+  state.SetItemsProcessed(state.iterations());
 }
 
 void rk4_steps(benchmark::State& state, PitchInputMode mode) {
@@ -59,18 +84,7 @@ void rk4_steps(benchmark::State& state, PitchInputMode mode) {
       f.db, f.setup,
       mode == PitchInputMode::elevator ? f.doublet(mode, f.trim.elevator, 0.03)
                                        : f.doublet(mode, hold, 30.0));
-  const double dt = model.time_step();
-  const auto rate = [&model](double t, const AircraftState<double>& s) {
-    return model.derivative(t, s);
-  };
-  AircraftState<double> x = x0;
-  long k = 0;
-  for (auto _ : state) {
-    x = rk4_step(rate, static_cast<double>(k % 500) * dt, x, dt);  // 10 s (elevator) loops
-    if (++k % 500 == 0) x = x0;
-    benchmark::DoNotOptimize(x);
-  }
-  state.SetItemsProcessed(state.iterations());
+  rk4_steps(state, model, x0);
 }
 
 void BM_Rk4StepPrescribedElevator(benchmark::State& state) {
@@ -79,8 +93,37 @@ void BM_Rk4StepPrescribedElevator(benchmark::State& state) {
 void BM_Rk4StepStickForceCircuit(benchmark::State& state) {
   rk4_steps(state, PitchInputMode::stick_force);
 }
+// The same doublet on the built-in reference database (database_builder/
+// reference_twin_otter.h: flaps 0..40, three CT, nonlinear tail tables) at flaps 10.
+void BM_Rk4StepReferenceDatabase(benchmark::State& state) {
+  static const AeroDatabase reference = database_builder::reference_twin_otter();
+  const Fixture& f = fixture();
+  AircraftSetup setup = f.setup;
+  setup.flap = 10.0 * units::kDegree;
+  const StraightTrim trim = trim_straight(reference, setup, 55.0, 7000.0 * units::kFoot);
+  const AircraftModel model(reference, setup,
+                            Fixture::doublet_inputs(PitchInputMode::elevator, trim.elevator, 0.03,
+                                                    trim.thrust_coefficient));
+  rk4_steps(state, model, model.steady_state(trim.body, trim.elevator));
+}
 BENCHMARK(BM_Rk4StepPrescribedElevator);
 BENCHMARK(BM_Rk4StepStickForceCircuit);
+BENCHMARK(BM_Rk4StepReferenceDatabase);
+
+// Making a model on the reference database (what every trim check, replay and pushover
+// segment pays once).
+void BM_ModelSetupReferenceDatabase(benchmark::State& state) {
+  static const AeroDatabase reference = database_builder::reference_twin_otter();
+  AircraftSetup setup = fixture().setup;
+  setup.flap = 10.0 * units::kDegree;
+  const AircraftInputs inputs =
+      Fixture::doublet_inputs(PitchInputMode::elevator, 0.0, 0.03, 0.05);
+  for (auto _ : state) {
+    const AircraftModel model(reference, setup, inputs);
+    benchmark::DoNotOptimize(&model);
+  }
+}
+BENCHMARK(BM_ModelSetupReferenceDatabase)->Unit(benchmark::kMicrosecond);
 
 // 20 s at 50 Hz (1,001 samples), surfaces from a direct run; arg 1: CT measured, 0: trimmed.
 void BM_Replay20s(benchmark::State& state) {

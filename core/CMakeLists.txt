@@ -5,6 +5,7 @@ add_library(tailsim_core STATIC
   atmosphere.cpp
   airspeed.cpp
   gridded_table.cpp
+  table_slice.cpp
   hdf5_file.cpp
   table_hdf5.cpp
   atomic_file.cpp

@@ -66,6 +66,15 @@ TableGrid::TableGrid(std::vector<Axis> axes) : axes_(std::move(axes)) {
                               " follows " + number(b[k - 1]), fix);
     }
   }
+  for (std::size_t i = 0; i < axes_.size(); ++i) {
+    const std::vector<double>& b = axes_[i].breakpoints;
+    if (b.size() < 3) continue;
+    const double spacing = (b.back() - b.front()) / static_cast<double>(b.size() - 1);
+    bool even = true;
+    for (std::size_t k = 1; k < b.size(); ++k)
+      even = even && std::abs((b[k] - b[k - 1]) - spacing) <= 1e-6 * spacing;
+    if (even) inverse_spacing_[i] = 1.0 / spacing;
+  }
   size_ = 1;
   for (std::size_t i = axes_.size(); i-- > 0;) {
     strides_[i] = size_;

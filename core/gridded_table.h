@@ -88,9 +88,21 @@ class TableGrid {
   std::size_t stride(std::size_t i) const noexcept { return strides_[i]; }
 
   /// Lower index i of the cell for x: the largest i <= n-2 with x_i <= x, or 0 below the
-  /// first breakpoint (0 for a single-breakpoint axis). Binary search, O(log n).
+  /// first breakpoint (0 for a single-breakpoint axis). On an evenly spaced axis (a time
+  /// base, alpha every degree) a guess from the spacing, stepped to that cell by comparing
+  /// with the breakpoints, so O(1) and the same index; elsewhere binary search, O(log n).
   std::size_t locate(std::size_t axis, double x) const {
     const std::vector<double>& b = axes_[axis].breakpoints;
+    if (const double per_step = inverse_spacing_[axis]; per_step > 0.0) {
+      const std::size_t last = b.size() - 2;
+      const double guess = (x - b.front()) * per_step;  // NaN and below: 0
+      std::size_t i = !(guess > 0.0)                      ? 0
+                      : guess >= static_cast<double>(last) ? last
+                                                           : static_cast<std::size_t>(guess);
+      while (i > 0 && b[i] > x) --i;
+      while (i < last && b[i + 1] <= x) ++i;
+      return i;
+    }
     // Branch-free binary search over the candidate lower indices [0, n-2]: the comparison
     // becomes a conditional move, so random queries cost no branch mispredictions.
     const double* first = b.data();
@@ -108,6 +120,8 @@ class TableGrid {
  private:
   std::vector<Axis> axes_;
   std::array<std::size_t, max_rank> strides_{};
+  /// 1 / spacing of an axis of 3 or more evenly spaced breakpoints (within 1e-6), else 0.
+  std::array<double, max_rank> inverse_spacing_{};
   std::size_t size_ = 0;
 };
 

@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 """Side-by-side CPU times of two builds of one Google Benchmark binary (old, new).
 
-Runs the two binaries alternately, ROUNDS times each, so both see the same machine load,
-and prints per benchmark the median CPU time of each and the ratio old/new (> 1: new is
-faster). CPU time, not wall time: on a loaded machine wall time mostly measures the others.
+Runs the two binaries alternately (the order swapped every round), ROUNDS times each, so
+both see the same machine load, and prints per benchmark the median (or minimum) CPU time
+of each and the ratio old/new (> 1: new is faster). CPU time, not wall time: on a loaded
+machine wall time mostly measures the others.
 
-  scripts/bench_compare.py OLD_BINARY NEW_BINARY [--rounds 3] [-- benchmark args...]
+  scripts/bench_compare.py OLD_BINARY NEW_BINARY [--rounds 3] [--stat median|min]
+                           [-- benchmark args...]
 
 Example (old = a build of the base commit in another worktree):
   scripts/bench_compare.py /tmp/old/tailsim_simulator_bench \\
@@ -35,10 +37,16 @@ def main():
     p.add_argument("old")
     p.add_argument("new")
     p.add_argument("--rounds", type=int, default=3)
+    p.add_argument("--stat", choices=("median", "min"), default="median",
+                   help="min: the fastest round of each, for a VM whose speed jumps between "
+                        "modes (the slow rounds measure the neighbours)")
     a = p.parse_args(argv)
     times = {"old": {}, "new": {}}
-    for _ in range(a.rounds):
-        for key, binary in (("old", a.old), ("new", a.new)):
+    pair = (("old", a.old), ("new", a.new))
+    for r in range(a.rounds):
+        # ABBA: the binary run second in a round can be systematically slower (seen on
+        # this VM), so the order alternates.
+        for key, binary in (pair if r % 2 == 0 else pair[::-1]):
             for name, (t, unit) in run(binary, extra).items():
                 times[key].setdefault(name, []).append((t, unit))
     print(f"{'benchmark':40s} {'old CPU':>14s} {'new CPU':>14s} {'old/new':>8s}")
@@ -47,8 +55,9 @@ def main():
         if not news:
             continue
         unit = olds[0][1]
-        o = statistics.median(t for t, _ in olds)
-        n = statistics.median(t for t, _ in news)
+        stat = min if a.stat == "min" else statistics.median
+        o = stat(t for t, _ in olds)
+        n = stat(t for t, _ in news)
         print(f"{name:40s} {o:11.4g} {unit:2s} {n:11.4g} {unit:2s} {o / n:8.2f}")
 
 

@@ -5,6 +5,7 @@ add_library(tailsim_simulator STATIC
   elevator_circuit.cpp
   pilot_model.cpp
   linear_database.cpp
+  configured_database.cpp
   aircraft_model.cpp
   trim.cpp
   twin_otter_mass.cpp

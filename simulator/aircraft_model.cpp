@@ -1,6 +1,7 @@
 #include "simulator/aircraft_model.h"
 
 #include <array>
+#include <optional>
 #include <cmath>
 #include <span>
 #include <string_view>
@@ -47,18 +48,22 @@ GriddedTable time_table(std::string name, std::string unit, std::vector<double> 
                       {Axis{"time", "s", std::move(times), OutOfRange::clamp}}, std::move(values));
 }
 
-AircraftModel::AircraftModel(AeroDatabase database, AircraftSetup setup, AircraftInputs inputs)
-    : db_(std::move(database)),
+AircraftModel::AircraftModel(const AeroDatabase& database, AircraftSetup setup,
+                             AircraftInputs inputs, TableHolding holding)
+    : db_(holding == TableHolding::whole
+              ? database
+              : configured_database(database, setup.flap,
+                                    inputs.thrust_coefficient.values().size() == 1
+                                        ? std::optional(inputs.thrust_coefficient.values()[0])
+                                        : std::nullopt)),
       setup_(setup),
       inputs_(std::move(inputs)),
-      inputs_share_grid_{inputs_.aileron.grid() == inputs_.pitch.grid(),
-                         inputs_.rudder.grid() == inputs_.pitch.grid(),
-                         inputs_.thrust_coefficient.grid() == inputs_.pitch.grid()},
       pilot_(setup.pilot) {
   check_input(inputs_.pitch, pitch_unit(inputs_.mode));
   check_input(inputs_.aileron, "rad");
   check_input(inputs_.rudder, "rad");
   check_input(inputs_.thrust_coefficient, "1");
+  choose_input_lookups();
   std::string why;
   if (!setup_.mass.is_valid(&why))
     throw InputError({}, std::string("mass properties: ").append(why), "fix the mass and inertias");
@@ -73,9 +78,16 @@ AircraftModel::AircraftModel(AeroDatabase database, AircraftSetup setup, Aircraf
 void AircraftModel::set_pitch_input(GriddedTable pitch) {
   check_input(pitch, pitch_unit(inputs_.mode));
   inputs_.pitch = std::move(pitch);
-  inputs_share_grid_ = {inputs_.aileron.grid() == inputs_.pitch.grid(),
-                        inputs_.rudder.grid() == inputs_.pitch.grid(),
-                        inputs_.thrust_coefficient.grid() == inputs_.pitch.grid()};
+  choose_input_lookups();
+}
+
+void AircraftModel::choose_input_lookups() {
+  const auto how = [&](const GriddedTable& table) {
+    if (table.values().size() == 1 && table.grid().axis(0).out_of_range != OutOfRange::error)
+      return InputLookup::constant;
+    return table.grid() == inputs_.pitch.grid() ? InputLookup::shared : InputLookup::own;
+  };
+  input_lookup_ = {how(inputs_.aileron), how(inputs_.rudder), how(inputs_.thrust_coefficient)};
 }
 
 AircraftModel::InputValues AircraftModel::inputs_at(double t) const {
@@ -84,12 +96,20 @@ AircraftModel::InputValues AircraftModel::inputs_at(double t) const {
   const std::array<double, 1> query{t};
   const GridPoint<double, 1> point =
       inputs_.pitch.locate<1>(std::span<const double>(query));
-  const auto at = [&](const GriddedTable& table, bool shared) {
-    return shared ? table.at(point) : table(t);
+  const auto at = [&](const GriddedTable& table, InputLookup how) {
+    switch (how) {
+      case InputLookup::constant:
+        return table.values()[0];
+      case InputLookup::shared:
+        return table.at(point);
+      case InputLookup::own:
+        break;
+    }
+    return table(t);
   };
-  return {inputs_.pitch.at(point), at(inputs_.aileron, inputs_share_grid_[0]),
-          at(inputs_.rudder, inputs_share_grid_[1]),
-          at(inputs_.thrust_coefficient, inputs_share_grid_[2])};
+  return {inputs_.pitch.at(point), at(inputs_.aileron, input_lookup_[0]),
+          at(inputs_.rudder, input_lookup_[1]),
+          at(inputs_.thrust_coefficient, input_lookup_[2])};
 }
 
 double AircraftModel::time_step() const noexcept {

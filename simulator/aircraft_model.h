@@ -34,6 +34,7 @@
 #include "core/atmosphere.h"
 #include "core/gridded_table.h"
 #include "simulator/aero_buildup.h"
+#include "simulator/configured_database.h"
 #include "simulator/downwash_lag.h"
 #include "simulator/elevator_circuit.h"
 #include "simulator/pilot_model.h"
@@ -54,6 +55,9 @@ template <class T>
 using AircraftState = StateVector<T, aircraft_model::kSize>;
 
 enum class PitchInputMode { elevator, stick_force, load_factor };
+
+/// Whether a model keeps its database held at its configuration (see the constructor).
+enum class TableHolding { held, whole };
 
 /// RK4 step with the elevator circuit in the loop, s (see above).
 inline constexpr double kCircuitTimeStep = 0.005;
@@ -97,8 +101,15 @@ class AircraftModel {
   /// Throws InputError for an input table not over ("time", "s") or with another value
   /// unit than its mode needs, for invalid mass properties or circuit constants, and for
   /// a pilot gain that is zero or not finite.
-  AircraftModel(AeroDatabase database, AircraftSetup setup, AircraftInputs inputs);
+  /// `holding` held (for runs): keeps the database held at the setup's flap, and at CT when
+  /// the thrust input is one value (simulator/configured_database.h): the same values, fewer
+  /// axes to locate, for a set-up of ~20 us more on the reference database, repaid after
+  /// about 200 evaluations. whole: a copy as given, for a model evaluated once or twice
+  /// (trim checks, finite-difference linearization).
+  AircraftModel(const AeroDatabase& database, AircraftSetup setup, AircraftInputs inputs,
+                TableHolding holding = TableHolding::held);
 
+  /// The database as this model evaluates it (held: it answers only at its configuration).
   const AeroDatabase& database() const noexcept { return db_; }
   const AircraftSetup& setup() const noexcept { return setup_; }
   PitchInputMode mode() const noexcept { return inputs_.mode; }
@@ -182,7 +193,8 @@ class AircraftModel {
 
  private:
   /// The input tables at one time. Tables on the pitch table's time base (a replay's
-  /// record) share one location of t (core/gridded_table.h GridPoint: the same values).
+  /// record) share one location of t (core/gridded_table.h GridPoint: the same values);
+  /// one-value tables are not looked up.
   struct InputValues {
     double pitch, aileron, rudder, thrust_coefficient;
   };
@@ -236,7 +248,12 @@ class AircraftModel {
   AeroDatabase db_;
   AircraftSetup setup_;
   AircraftInputs inputs_;
-  std::array<bool, 3> inputs_share_grid_{};  ///< aileron, rudder, CT on the pitch grid
+  /// How aileron, rudder and CT are read: on the pitch table's located point (same time
+  /// base), as their one value (a single-breakpoint table that holds it: the lookup's
+  /// value for any finite t), or by a lookup of their own.
+  enum class InputLookup { own, shared, constant };
+  std::array<InputLookup, 3> input_lookup_{};
+  void choose_input_lookups();
   PilotModel pilot_;
 };
 

@@ -32,7 +32,7 @@ AircraftState<double> model_derivative(const AeroDatabase& db, const AircraftSet
     case 2: t.rudder += delta; break;
     default: t.thrust_coefficient += delta; break;
   }
-  return AircraftModel(db, setup, trim_inputs(t)).derivative(0.0, x);
+  return AircraftModel(db, setup, trim_inputs(t), TableHolding::whole).derivative(0.0, x);
 }
 
 bool before(const std::complex<double>& l, const std::complex<double>& r) {

@@ -22,7 +22,8 @@ double pilot_gain(const AeroDatabase& db, const AircraftSetup& setup,
       AircraftInputs{PitchInputMode::stick_force, time_table("stick_force", "N", {0.0}, {0.0}),
                      time_table("aileron", "rad", {0.0}, {0.0}),
                      time_table("rudder", "rad", {0.0}, {0.0}),
-                     time_table("thrust_coefficient", "1", {0.0}, {thrust_coefficient})});
+                     time_table("thrust_coefficient", "1", {0.0}, {thrust_coefficient})},
+      TableHolding::whole);  // one evaluation
   const AircraftState<double> x0 = model.steady_state(trim_body, trim_elevator);
   AircraftState<J> x = x0.cast<J>();
   const int de = aircraft_model::Circuit::kBegin + elevator_circuit::kElevatorAngle;

@@ -126,7 +126,8 @@ PushoverRun replay_pilot_run(const AeroDatabase& db, const PushoverRequest& r,
   const AircraftModel probe(
       db, setup,
       inputs(run.trim, PitchInputMode::elevator,
-             time_table("elevator", "rad", {0.0}, {run.trim.elevator})));
+             time_table("elevator", "rad", {0.0}, {run.trim.elevator})),
+      TableHolding::whole);  // one evaluation
   const AircraftState<double> x0 = probe.steady_state(run.trim.body, run.trim.elevator);
   const bool stick = r.command == PushoverCommandMode::stick;
   const OutputChannel channel = stick ? OutputChannel::stick_force : OutputChannel::elevator;

@@ -228,7 +228,7 @@ std::string degrees(double rad) { return fmt::format("{:+.1f} deg", units::rad_t
 
 double full_model_residual(const AeroDatabase& db, const AircraftSetup& setup,
                            const TrimResult& t) {
-  const AircraftModel model(db, setup, trim_inputs(t));
+  const AircraftModel model(db, setup, trim_inputs(t), TableHolding::whole);  // one evaluation
   const AircraftState<double> x = model.steady_state(t.body, t.elevator);
   const AircraftState<double> dx = model.derivative(0.0, x);
   double worst = 0.0;

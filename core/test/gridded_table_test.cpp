@@ -173,6 +173,36 @@ TEST_CASE("gridded_table: locate agrees with a linear scan", "[gridded_table]") 
   }
 }
 
+TEST_CASE("gridded_table: locate on evenly spaced axes agrees with a linear scan",
+          "[gridded_table]") {
+  // The spacing guess must land on the scan's cell for every query, including
+  // breakpoints and their neighbouring doubles on axes that are even only to rounding.
+  std::vector<std::vector<double>> axes;
+  std::vector<double> time, degrees, nearly, two_points{0.0, 1.0}, three{-1.0, 0.5, 2.0};
+  for (int i = 0; i <= 1000; ++i) time.push_back(0.02 * i);  // 0.02 is not a binary fraction
+  for (int i = -30; i <= 30; ++i) degrees.push_back(0.0523 + i * 0.017453292519943295);
+  for (int i = 0; i < 50; ++i) nearly.push_back(i + 1e-7 * std::sin(i));
+  axes = {time, degrees, nearly, two_points, three};
+  std::mt19937_64 rng(5);
+  for (const std::vector<double>& b : axes) {
+    const TableGrid grid({Axis{"x", "1", b, OutOfRange::extrapolate}});
+    std::vector<double> queries{b.front() - 7.0, b.back() + 7.0, -INFINITY, INFINITY, NAN};
+    for (const double x : b) {
+      queries.push_back(x);
+      queries.push_back(std::nextafter(x, -INFINITY));
+      queries.push_back(std::nextafter(x, INFINITY));
+    }
+    std::uniform_real_distribution<double> u(b.front() - 1.0, b.back() + 1.0);
+    for (int i = 0; i < 2000; ++i) queries.push_back(u(rng));
+    for (const double x : queries) {
+      std::size_t expected = 0;
+      for (std::size_t i = 0; i + 2 < b.size(); ++i)
+        if (b[i + 1] <= x) expected = i + 1;
+      CHECK(grid.locate(0, x) == expected);
+    }
+  }
+}
+
 TEST_CASE("gridded_table: Jet derivative w.r.t. the query matches finite differences",
           "[gridded_table]") {
   using J = ceres::Jet<double, 4>;

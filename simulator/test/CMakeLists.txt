@@ -21,3 +21,8 @@ tailsim_add_test(NAME pushover_test
 tailsim_add_test(NAME vn_diagram_test
   SOURCES tail_limits_test.cpp vn_diagram_test.cpp
   LIBS tailsim_simulator tailsim_database_builder)
+
+# The database held at a run's flap and CT against the whole reference database.
+tailsim_add_test(NAME configured_database_test
+  SOURCES configured_database_test.cpp
+  LIBS tailsim_simulator tailsim_database_builder Ceres::ceres)
