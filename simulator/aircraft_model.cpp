@@ -1,8 +1,8 @@
 #include "simulator/aircraft_model.h"
 
 #include <array>
-#include <optional>
 #include <cmath>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <utility>
