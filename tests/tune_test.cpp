@@ -150,12 +150,8 @@ Recovery recover(unsigned truth_seed, unsigned noise_seed, int maneuvers, double
   return recover(kParams, truth_seed, noise_seed, test::doublet_campaign(maneuvers, duration));
 }
 
-
-}  // namespace
-
-TEST_CASE("tuning recovers a seeded truth within 3 bounds", "[tune]") {
-  const auto t0 = std::chrono::steady_clock::now();
-  const Recovery r = recover(7, 11, 20, 6.0);
+// The run converged and every estimate lies within 3 Cramer-Rao bounds of its truth.
+void require_within_3_bounds(const Recovery& r) {
   INFO(r.result.message);
   REQUIRE(r.result.ok());
   for (std::size_t i = 0; i < r.truth.size(); ++i) {
@@ -164,6 +160,14 @@ TEST_CASE("tuning recovers a seeded truth within 3 bounds", "[tune]") {
     CHECK(p.crb > 0.0);
     CHECK(std::abs(p.value - r.truth[i]) < 3.0 * p.crb);
   }
+}
+
+}  // namespace
+
+TEST_CASE("tuning recovers a seeded truth within 3 bounds", "[tune]") {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Recovery r = recover(7, 11, 20, 6.0);
+  require_within_3_bounds(r);
   // White noise of the generator's sizes: the residual standard deviations are those sizes
   // (5 % for the sample sizes here, 20 x 301 samples).
   const test::NoiseSpec n;
@@ -199,14 +203,7 @@ TEST_CASE("lateral tuning recovers a seeded truth within 3 bounds", "[tune]") {
   // output. Started from the reference (scales 1); all ten outputs are fitted.
   const auto t0 = std::chrono::steady_clock::now();
   const Recovery r = recover(kLateralParams, 5, 13, test::lateral_doublet_campaign(12, 8.0), test::lateral_noise());
-  INFO(r.result.message);
-  REQUIRE(r.result.ok());
-  for (std::size_t i = 0; i < r.truth.size(); ++i) {
-    const auto& p = r.result.parameters[i];
-    INFO(p.name << ": truth " << r.truth[i] << " estimate " << p.value << " crb " << p.crb);
-    CHECK(p.crb > 0.0);
-    CHECK(std::abs(p.value - r.truth[i]) < 3.0 * p.crb);
-  }
+  require_within_3_bounds(r);
   const test::NoiseSpec n = test::lateral_noise();
   const double sd[10] = {n.alpha, n.q, n.theta, n.airspeed, n.az, n.beta, n.p, n.r, n.phi, n.ay};
   REQUIRE(r.result.outputs.size() == 10);
