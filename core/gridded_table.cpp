@@ -1,6 +1,7 @@
 #include "core/gridded_table.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <set>
 
@@ -69,11 +70,25 @@ TableGrid::TableGrid(std::vector<Axis> axes) : axes_(std::move(axes)) {
   for (std::size_t i = 0; i < axes_.size(); ++i) {
     const std::vector<double>& b = axes_[i].breakpoints;
     if (b.size() < 3) continue;
-    const double spacing = (b.back() - b.front()) / static_cast<double>(b.size() - 1);
-    bool even = true;
-    for (std::size_t k = 1; k < b.size(); ++k)
-      even = even && std::abs((b[k] - b[k - 1]) - spacing) <= 1e-6 * spacing;
-    if (even) inverse_spacing_[i] = 1.0 / spacing;
+    const std::size_t cells = b.size() - 1;
+    double narrowest = b[1] - b[0];
+    for (std::size_t k = 2; k < b.size(); ++k) narrowest = std::min(narrowest, b[k] - b[k - 1]);
+    const double span = b.back() - b.front();
+    const double wanted = std::ceil(span / narrowest);  // inf or NaN for extreme axes: capped
+    const std::size_t buckets = !(wanted < static_cast<double>(4 * cells))
+                                    ? 4 * cells
+                                    : std::max(cells, static_cast<std::size_t>(wanted));
+    CellGuide& g = guides_[i];
+    g.per_bucket = static_cast<double>(buckets) / span;
+    g.first = guide_cells_.size();
+    g.buckets = buckets;
+    std::size_t cell = 0;
+    for (std::size_t k = 0; k < buckets; ++k) {
+      const double edge = b.front() + span * (static_cast<double>(k) / static_cast<double>(buckets));
+      while (cell + 1 < cells && b[cell + 1] <= edge) ++cell;
+      guide_cells_.push_back(static_cast<std::uint32_t>(cell));
+    }
+    guide_cells_.push_back(static_cast<std::uint32_t>(cells - 1));
   }
   size_ = 1;
   for (std::size_t i = axes_.size(); i-- > 0;) {

@@ -3,7 +3,7 @@
 /// breakpoints, looked up by multilinear interpolation (the usual form of aerodynamic
 /// databases, e.g. the Twin Otter coefficient tables after Hiltner 1998).
 ///
-/// Interpolation: along each axis the query x falls in cell [x_i, x_i+1] (binary search),
+/// Interpolation: along each axis the query x falls in cell [x_i, x_i+1] (TableGrid::locate),
 /// t = (x - x_i) / (x_i+1 - x_i), and the 2^N corner values are blended axis by axis as
 /// (1 - t) a + t b. At a breakpoint t is exactly 0 (or 1 at the last one), so every grid
 /// value is reproduced exactly. On a breakpoint the derivative w.r.t. x is that of the
@@ -25,6 +25,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <ranges>
 #include <span>
@@ -88,40 +89,52 @@ class TableGrid {
   std::size_t stride(std::size_t i) const noexcept { return strides_[i]; }
 
   /// Lower index i of the cell for x: the largest i <= n-2 with x_i <= x, or 0 below the
-  /// first breakpoint (0 for a single-breakpoint axis). On an evenly spaced axis (a time
-  /// base, alpha every degree) a guess from the spacing, stepped to that cell by comparing
-  /// with the breakpoints, so O(1) and the same index; elsewhere binary search, O(log n).
+  /// first breakpoint (0 for an axis of one or two breakpoints). The axis's range is cut
+  /// into equal buckets, about as narrow as its narrowest cell (at most 4 per cell), each
+  /// knowing the cells at its edges: the bucket of x leaves a cell or two to choose from
+  /// (O(1); a branch-free binary search where breakpoints crowd into one bucket), and
+  /// comparisons with the breakpoints then step to the right cell, so the index is the
+  /// binary search's whatever the bucket's rounding.
   std::size_t locate(std::size_t axis, double x) const {
     const std::vector<double>& b = axes_[axis].breakpoints;
-    if (const double per_step = inverse_spacing_[axis]; per_step > 0.0) {
-      const std::size_t last = b.size() - 2;
-      const double guess = (x - b.front()) * per_step;  // NaN and below: 0
-      std::size_t i = !(guess > 0.0)                      ? 0
-                      : guess >= static_cast<double>(last) ? last
-                                                           : static_cast<std::size_t>(guess);
-      while (i > 0 && b[i] > x) --i;
-      while (i < last && b[i + 1] <= x) ++i;
-      return i;
-    }
-    // Branch-free binary search over the candidate lower indices [0, n-2]: the comparison
-    // becomes a conditional move, so random queries cost no branch mispredictions.
-    const double* first = b.data();
-    for (std::size_t len = b.size() - 1; len > 1;) {
+    const CellGuide& g = guides_[axis];
+    if (g.buckets == 0) return 0;
+    const std::size_t last = b.size() - 2;
+    const double bucket = (x - b.front()) * g.per_bucket;  // NaN and below: bucket 0
+    const std::size_t k = !(bucket > 0.0) ? 0
+                          : bucket >= static_cast<double>(g.buckets - 1)
+                              ? g.buckets - 1
+                              : static_cast<std::size_t>(bucket);
+    const std::size_t lo = guide_cells_[g.first + k];
+    const std::size_t hi = guide_cells_[g.first + k + 1];
+    // The comparison becomes a conditional move: no branch mispredictions.
+    const double* cell = b.data() + lo;
+    for (std::size_t len = hi - lo + 1; len > 1;) {
       const std::size_t half = len / 2;
-      first = first[half] <= x ? first + half : first;
+      cell = cell[half] <= x ? cell + half : cell;
       len -= half;
     }
-    return static_cast<std::size_t>(first - b.data());
+    std::size_t i = static_cast<std::size_t>(cell - b.data());
+    while (i > 0 && b[i] > x) --i;
+    while (i < last && b[i + 1] <= x) ++i;
+    return i;
   }
 
   /// Equal axes (names, units, breakpoints, policies): a GridPoint serves both.
   friend bool operator==(const TableGrid& a, const TableGrid& b) { return a.axes_ == b.axes_; }
 
  private:
+  /// The buckets of one axis (see locate()): none for fewer than 3 breakpoints.
+  struct CellGuide {
+    double per_bucket = 0.0;  ///< buckets per unit of the axis
+    std::size_t first = 0;    ///< the axis's first entry in guide_cells_ (buckets + 1 of them)
+    std::size_t buckets = 0;
+  };
   std::vector<Axis> axes_;
   std::array<std::size_t, max_rank> strides_{};
-  /// 1 / spacing of an axis of 3 or more evenly spaced breakpoints (within 1e-6), else 0.
-  std::array<double, max_rank> inverse_spacing_{};
+  std::array<CellGuide, max_rank> guides_{};
+  /// Per axis, the cell of each bucket's lower edge, then n-2 for the upper end.
+  std::vector<std::uint32_t> guide_cells_;
   std::size_t size_ = 0;
 };
 
@@ -144,9 +157,12 @@ struct GridPoint {
   std::size_t grid_size = 0;  ///< values on the grid it was located on (a misuse check)
   std::size_t offset = 0;
   std::size_t active = 0;     ///< axes with more than one breakpoint
-  std::array<std::size_t, N> stride{};
-  std::array<T, N> t{};
-  std::array<T, N> one_minus_t{};
+  // Not value-initialised here: locate_point() writes every entry (zeros past `active`)
+  // with plain stores; zeroing them first compiled to a `rep stos` costing more than the
+  // location itself.
+  std::array<std::size_t, N> stride;
+  std::array<T, N> t;
+  std::array<T, N> one_minus_t;
 };
 
 /// Locates `query` (one coordinate per axis) on `grid`. `table` names the table in error
@@ -186,6 +202,11 @@ GridPoint<T, N> locate_point(const TableGrid& grid, std::span<const T> query,
     p.one_minus_t[p.active] = T(1.0) - t;
     p.t[p.active] = t;
     ++p.active;
+  }
+  for (std::size_t d = p.active; d < N; ++d) {
+    p.stride[d] = 0;
+    p.one_minus_t[d] = T(0.0);
+    p.t[d] = T(0.0);
   }
   return p;
 }

@@ -17,10 +17,12 @@ namespace tailsim {
 template <class T, std::size_t N>
 class SharedGridQuery {
  public:
+  // The point is made in place: assigning a returned one copies it with wide loads of
+  // values just stored narrow, a store-forwarding stall per query.
   SharedGridQuery(const GriddedTable& first, const std::array<T, N>& query, bool shared)
-      : query_(query), shared_(shared) {
-    if (shared_) point_ = first.template locate<N>(std::span<const T>(query_));
-  }
+      : query_(query),
+        shared_(shared),
+        point_(shared ? first.template locate<N>(std::span<const T>(query_)) : GridPoint<T, N>{}) {}
 
   /// Precondition when shared: table's grid equals first's.
   T operator()(const GriddedTable& table) const {

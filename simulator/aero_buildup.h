@@ -18,7 +18,9 @@
 /// it. Templated on the scalar T (double, ceres::Jet): one set of equations for both.
 /// `adjust` (aero_adjustments.h; default none) scales or increments chosen tables in T.
 
+#include <array>
 #include <cmath>
+#include <optional>
 
 #include "core/aero_database.h"
 #include "core/shared_grid_query.h"
@@ -118,9 +120,10 @@ AeroBuildup<T> aero_buildup(const AeroDatabase& db, const FlightCondition<T>& f,
   out.hinge_moment = qt * g.elevator_area * g.elevator_chord * out.hinge_coefficient;
 
   const LateralTables& lat = db.lateral();
-  const SharedGridQuery<T, 2> lateral_query =
-      shared.rates_and_lateral ? wing
-                               : SharedGridQuery<T, 2>(lat.cy_beta, {alpha, flap}, shared.lateral);
+  std::optional<SharedGridQuery<T, 2>> own_lateral;  // referred to, not copied (see the query)
+  if (!shared.rates_and_lateral)
+    own_lateral.emplace(lat.cy_beta, std::array<T, 2>{alpha, flap}, shared.lateral);
+  const SharedGridQuery<T, 2>& lateral_query = own_lateral ? *own_lateral : wing;
   // first: the AdjustedTable of the group's beta entry (beta, p, r, aileron, rudder follow).
   const auto lateral = [&](A first, const GriddedTable& beta, const GriddedTable& p,
                            const GriddedTable& r, const GriddedTable& da, const GriddedTable& dr) {

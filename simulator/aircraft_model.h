@@ -131,19 +131,31 @@ class AircraftModel {
     const ElevatorCircuitState<T> circuit = Circuit::get(x);
     const bool prescribed = inputs_.mode == PitchInputMode::elevator;
     const InputValues u = inputs_at(t);
-    AircraftEvaluation<T> e;
-    e.elevator = prescribed ? T(u.pitch) : T(circuit[elevator_circuit::kElevatorAngle]);
-    e.epsilon_lagged = x[Downwash::kBegin];
-    e.aero = aero_at(u, body, e.elevator, e.epsilon_lagged, e, adjust);
+    const AirData<T> air = air_data(body);
+    const T elevator = prescribed ? T(u.pitch) : T(circuit[elevator_circuit::kElevatorAngle]);
+    const T& epsilon_lagged = x[Downwash::kBegin];
+    // Built in place, not assigned: copying a returned build-up reads values just stored
+    // (a store-forwarding stall per wide load), and zeroing the whole derivative compiled
+    // to a slow `rep stos`; each slot of it is written below instead.
+    AircraftEvaluation<T> e{.derivative = {},
+                            .aero = aero_at(u, body, air, elevator, epsilon_lagged, adjust),
+                            .airspeed = air.airspeed,
+                            .alpha = air.alpha,
+                            .beta = air.beta,
+                            .dynamic_pressure = air.dynamic_pressure,
+                            .elevator = elevator,
+                            .stick_force = T(0.0),
+                            .epsilon_lagged = epsilon_lagged,
+                            .load_factors = {}};
     e.load_factors = load_factors(e.aero.wrench, T(setup_.mass.mass));
     const MassProperties<T> mass{T(setup_.mass.mass), T(setup_.mass.ixx), T(setup_.mass.iyy),
                                  T(setup_.mass.izz), T(setup_.mass.ixz)};
 
-    e.derivative.setZero();
-    const RigidBodyState<T> body_rate = rigid_body_derivative(body, e.aero.wrench, mass);
-    Body::view(e.derivative) = body_rate;
-    const T alpha_rate =
-        angle_of_attack_rate(body[rb::kU], body[rb::kW], body_rate[rb::kU], body_rate[rb::kW]);
+    Body::view(e.derivative) = rigid_body_derivative(body, e.aero.wrench, mass);
+    Circuit::view(e.derivative).setZero();
+    Pilot::view(e.derivative).setZero();
+    const T alpha_rate = angle_of_attack_rate(body[rb::kU], body[rb::kW], e.derivative[rb::kU],
+                                              e.derivative[rb::kW]);
     e.derivative[Downwash::kBegin] = downwash_lag_derivative(
         e.epsilon_lagged, e.aero.epsilon, T(e.aero.depsilon_dalpha * alpha_rate),
         T(db_.tail_geometry().downwash_lag_length / e.airspeed));
@@ -181,11 +193,11 @@ class AircraftModel {
     using namespace aircraft_model;
     AircraftState<T> x = AircraftState<T>::Zero();
     Body::view(x) = body;
-    AircraftEvaluation<T> e;
     const InputValues u = inputs_at(t);
-    const T epsilon = aero_at(u, body, elevator, T(0.0), e).epsilon;  // eps needs no eps_lag
+    const AirData<T> air = air_data(body);
+    const T epsilon = aero_at(u, body, air, elevator, T(0.0)).epsilon;  // eps needs no eps_lag
     x[Downwash::kBegin] = epsilon;
-    const T hinge = aero_at(u, body, elevator, epsilon, e).hinge_moment;
+    const T hinge = aero_at(u, body, air, elevator, epsilon).hinge_moment;
     Circuit::view(x) = elevator_circuit_at_rest(elevator, hinge, setup_.circuit);
     Pilot::view(x) = pilot_.at_rest(elevator, T(setup_.pilot_gain));
     return x;
@@ -205,33 +217,43 @@ class AircraftModel {
     return {setup_.flap, T(u.thrust_coefficient), setup_.ice};
   }
 
-  // The build-up with the inputs u; fills the air data of e.
   template <class T>
-  AeroBuildup<T> aero_at(const InputValues& u, const RigidBodyState<T>& body, const T& elevator,
-                         const T& epsilon_lagged, AircraftEvaluation<T>& e,
-                         const AeroAdjustments<T>& adjust = {}) const {
+  struct AirData {
+    T airspeed, alpha, beta, dynamic_pressure;
+  };
+
+  template <class T>
+  AirData<T> air_data(const RigidBodyState<T>& body) const {
     namespace rb = rigid_body;
-    e.airspeed = airspeed(body);
-    e.alpha = angle_of_attack(body);
-    e.beta = sideslip(body);
+    const T v = airspeed(body);
     const double h = scalar_part(body[rb::kAltitude]);
     const double rho = standard_density(h);
+    T qbar;
     if constexpr (std::is_arithmetic_v<T>) {
-      e.dynamic_pressure = 0.5 * rho * e.airspeed * e.airspeed;
+      qbar = 0.5 * rho * v * v;
     } else {
       // A Jet carries d rho/dh (central difference over +-1 m of the double atmosphere;
       // its truncation error is ~1e-10 relative): the scalar part is rho itself.
       const double drho_dh = 0.5 * (standard_density(h + 1.0) - standard_density(h - 1.0));
       const T rho_t = rho + drho_dh * (body[rb::kAltitude] - h);
-      e.dynamic_pressure = 0.5 * rho_t * e.airspeed * e.airspeed;
+      qbar = 0.5 * rho_t * v * v;
     }
-    const FlightCondition<T> f{.airspeed = e.airspeed,
-                               .alpha = e.alpha,
-                               .beta = e.beta,
+    return {v, angle_of_attack(body), sideslip(body), qbar};
+  }
+
+  // The build-up with the inputs u at the air data `air`.
+  template <class T>
+  AeroBuildup<T> aero_at(const InputValues& u, const RigidBodyState<T>& body,
+                         const AirData<T>& air, const T& elevator, const T& epsilon_lagged,
+                         const AeroAdjustments<T>& adjust = {}) const {
+    namespace rb = rigid_body;
+    const FlightCondition<T> f{.airspeed = air.airspeed,
+                               .alpha = air.alpha,
+                               .beta = air.beta,
                                .p = body[rb::kP],
                                .q = body[rb::kQ],
                                .r = body[rb::kR],
-                               .dynamic_pressure = e.dynamic_pressure};
+                               .dynamic_pressure = air.dynamic_pressure};
     const ControlSurfaces<T> c{elevator, T(u.aileron), T(u.rudder)};
     return aero_buildup(db_, f, c, configuration<T>(u), epsilon_lagged, adjust);
   }

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <ceres/jet.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -173,16 +174,28 @@ TEST_CASE("gridded_table: locate agrees with a linear scan", "[gridded_table]") 
   }
 }
 
-TEST_CASE("gridded_table: locate on evenly spaced axes agrees with a linear scan",
+TEST_CASE("gridded_table: locate's buckets agree with a linear scan on any spacing",
           "[gridded_table]") {
-  // The spacing guess must land on the scan's cell for every query, including
-  // breakpoints and their neighbouring doubles on axes that are even only to rounding.
+  // The bucket guess must end on the scan's cell for every query, including breakpoints
+  // and their neighbouring doubles: on even axes (some even only to rounding), on uneven
+  // ones like the tail's refined alpha axis, and on axes whose narrowest cell is far below
+  // the bucket cap (crowded buckets, searched within).
   std::vector<std::vector<double>> axes;
   std::vector<double> time, degrees, nearly, two_points{0.0, 1.0}, three{-1.0, 0.5, 2.0};
   for (int i = 0; i <= 1000; ++i) time.push_back(0.02 * i);  // 0.02 is not a binary fraction
   for (int i = -30; i <= 30; ++i) degrees.push_back(0.0523 + i * 0.017453292519943295);
   for (int i = 0; i < 50; ++i) nearly.push_back(i + 1e-7 * std::sin(i));
-  axes = {time, degrees, nearly, two_points, three};
+  std::vector<double> refined;  // 1 deg steps with extra points near stall, in radians
+  for (int i = -24; i <= 12; ++i) refined.push_back(i * 0.017453292519943295);
+  for (const double d : {-21.35, -20.54, -18.6, -16.66, -14.72, -13.44})
+    refined.push_back(d * 0.017453292519943295);
+  std::sort(refined.begin(), refined.end());
+  std::vector<double> crowded;  // 100 points within 1e-7, then one far away
+  for (int i = 0; i < 100; ++i) crowded.push_back(1e-9 * i);
+  crowded.push_back(1000.0);
+  std::vector<double> geometric;  // six decades
+  for (int i = 0; i <= 60; ++i) geometric.push_back(std::pow(10.0, 0.1 * i - 3.0));
+  axes = {time, degrees, nearly, two_points, three, refined, crowded, geometric};
   std::mt19937_64 rng(5);
   for (const std::vector<double>& b : axes) {
     const TableGrid grid({Axis{"x", "1", b, OutOfRange::extrapolate}});
@@ -194,6 +207,8 @@ TEST_CASE("gridded_table: locate on evenly spaced axes agrees with a linear scan
     }
     std::uniform_real_distribution<double> u(b.front() - 1.0, b.back() + 1.0);
     for (int i = 0; i < 2000; ++i) queries.push_back(u(rng));
+    std::uniform_real_distribution<double> first_cells(b.front(), b[std::min<std::size_t>(b.size() - 1, 10)]);
+    for (int i = 0; i < 500; ++i) queries.push_back(first_cells(rng));
     for (const double x : queries) {
       std::size_t expected = 0;
       for (std::size_t i = 0; i + 2 < b.size(); ++i)
