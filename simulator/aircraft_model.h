@@ -134,9 +134,8 @@ class AircraftModel {
     const AirData<T> air = air_data(body);
     const T elevator = prescribed ? T(u.pitch) : T(circuit[elevator_circuit::kElevatorAngle]);
     const T& epsilon_lagged = x[Downwash::kBegin];
-    // Built in place, not assigned: copying a returned build-up reads values just stored
-    // (a store-forwarding stall per wide load), and zeroing the whole derivative compiled
-    // to a slow `rep stos`; each slot of it is written below instead.
+    // The build-up is made in place, not assigned: copying a returned one reads values
+    // just stored (a store-forwarding stall per wide load).
     AircraftEvaluation<T> e{.derivative = {},
                             .aero = aero_at(u, body, air, elevator, epsilon_lagged, adjust),
                             .airspeed = air.airspeed,
