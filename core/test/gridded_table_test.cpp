@@ -157,6 +157,16 @@ TEST_CASE("gridded_table: multilinear functions are reproduced on non-uniform gr
   }
 }
 
+namespace {
+// The cell locate() must return, by a linear scan: the largest i <= n-2 with b_i <= x, or 0.
+std::size_t scanned_cell(const std::vector<double>& b, double x) {
+  std::size_t cell = 0;
+  for (std::size_t i = 0; i + 2 < b.size(); ++i)
+    if (b[i + 1] <= x) cell = i + 1;
+  return cell;
+}
+}  // namespace
+
 TEST_CASE("gridded_table: locate agrees with a linear scan", "[gridded_table]") {
   std::mt19937_64 rng(3);
   const TableGrid grid(random_axes(rng, {41}));
@@ -167,10 +177,7 @@ TEST_CASE("gridded_table: locate agrees with a linear scan", "[gridded_table]") 
   std::uniform_real_distribution<double> u(b.front() - 0.5, b.back() + 0.5);
   for (int i = 0; i < 500; ++i) queries.push_back(u(rng));
   for (const double x : queries) {
-    std::size_t expected = 0;
-    for (std::size_t i = 0; i + 2 < b.size(); ++i)
-      if (b[i + 1] <= x) expected = i + 1;
-    CHECK(grid.locate(0, x) == expected);
+    CHECK(grid.locate(0, x) == scanned_cell(b, x));
   }
 }
 
@@ -210,10 +217,7 @@ TEST_CASE("gridded_table: locate's buckets agree with a linear scan on any spaci
     std::uniform_real_distribution<double> first_cells(b.front(), b[std::min<std::size_t>(b.size() - 1, 10)]);
     for (int i = 0; i < 500; ++i) queries.push_back(first_cells(rng));
     for (const double x : queries) {
-      std::size_t expected = 0;
-      for (std::size_t i = 0; i + 2 < b.size(); ++i)
-        if (b[i + 1] <= x) expected = i + 1;
-      CHECK(grid.locate(0, x) == expected);
+      CHECK(grid.locate(0, x) == scanned_cell(b, x));
     }
   }
 }
