@@ -148,6 +148,15 @@ int major_version(std::string_view version) {
   return major;
 }
 
+// Whether sub's axes are grid's (equal, policies included) in the same order, some of
+// grid's left out. Axis names are unique in a grid, so the first match is the only one.
+bool axes_within(const TableGrid& sub, const TableGrid& grid) {
+  std::size_t k = 0;
+  for (const Axis& a : grid.axes())
+    if (k < sub.rank() && sub.axes()[k] == a) ++k;
+  return k == sub.rank();
+}
+
 }  // namespace
 
 std::string_view to_string(DatabaseKind kind) {
@@ -210,6 +219,12 @@ AeroDatabase::AeroDatabase(DatabaseIdentity identity, WingGeometry wing, TailGeo
   shared_.tail_clean = tail_shared(tail_clean_);
   shared_.tail_iced = tail_shared(tail_iced_);
   shared_.downwash = same(downwash_.epsilon, {&downwash_.depsilon_dalpha});
+  const TableGrid& config = wing_body_.cx.grid();
+  const auto eta_held = [&](const TailTables& t) {
+    return t.eta.grid().size() == 1 && axes_within(t.eta.grid(), config);
+  };
+  shared_.eta_held_clean = eta_held(tail_clean_);
+  shared_.eta_held_iced = eta_held(tail_iced_);
 }
 
 void write_aero_database(const std::filesystem::path& path, const AeroDatabase& db, Publish mode) {

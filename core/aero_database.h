@@ -105,9 +105,16 @@ struct SharedGrids {
   bool tail_clean = false;          ///< CL_t, CD_t, Cm_t, Ch_t of the clean tail
   bool tail_iced = false;           ///< the same of the iced tail
   bool downwash = false;            ///< epsilon, depsilon_dalpha
+  /// eta_t of the tail has one value and its axes are the wing-body grid's, queried with
+  /// the same coordinates just before: its value is that one value, its checks already made.
+  bool eta_held_clean = false;
+  bool eta_held_iced = false;
 
   bool tail(IceState ice) const noexcept {
     return ice == IceState::clean ? tail_clean : tail_iced;
+  }
+  bool eta_held(IceState ice) const noexcept {
+    return ice == IceState::clean ? eta_held_clean : eta_held_iced;
   }
 };
 

@@ -28,12 +28,8 @@ void check_range(double altitude_m, const char* kind) {
   }
 }
 
-struct PressureTemperature {
-  double pressure_Pa, temperature_K;
-};
-
 // Unchecked: the geometric form may reach a geopotential altitude just below -5000 m.
-PressureTemperature pressure_temperature(double h) {
+StaticAir static_air_at(double h) {
   if (h <= isa::kTropopauseAltitude) {
     const double t = isa::kSeaLevelTemperature + isa::kTroposphereLapseRate * h;
     const double p = isa::kSeaLevelPressure *
@@ -49,13 +45,8 @@ PressureTemperature pressure_temperature(double h) {
   return {p, kTropopauseTemperature};
 }
 
-// The ideal-gas density, the expression air_state() uses.
-double gas_law_density(double pressure_Pa, double temperature_K) {
-  return pressure_Pa * isa::kMolarMass / (isa::kGasConstant * temperature_K);
-}
-
 AtmosphereState at_geopotential(double h) {
-  const PressureTemperature a = pressure_temperature(h);
+  const StaticAir a = static_air_at(h);
   return air_state(a.pressure_Pa, a.temperature_K);
 }
 
@@ -75,10 +66,9 @@ AtmosphereState standard_atmosphere(double geometric_altitude_m) {
   return at_geopotential(geopotential_altitude(geometric_altitude_m));
 }
 
-double standard_density(double geometric_altitude_m) {
+StaticAir standard_static_air(double geometric_altitude_m) {
   check_range(geometric_altitude_m, "geometric");
-  const PressureTemperature a = pressure_temperature(geopotential_altitude(geometric_altitude_m));
-  return gas_law_density(a.pressure_Pa, a.temperature_K);
+  return static_air_at(geopotential_altitude(geometric_altitude_m));
 }
 
 AtmosphereState standard_atmosphere_geopotential(double geopotential_altitude_m) {
@@ -93,16 +83,15 @@ AtmosphereState air_state(double pressure_Pa, double temperature_K) {
                             number(pressure_Pa) + " Pa and " +
                             number(temperature_K) + " K");
   }
-  const double rho = gas_law_density(pressure_Pa, temperature_K);
+  const StaticAir a{pressure_Pa, temperature_K};
+  const double rho = a.density_kg_m3();
   const double mu = isa::kSutherlandBeta * std::pow(temperature_K, 1.5) /
                     (temperature_K + isa::kSutherlandConstant);
   return AtmosphereState{
       .temperature_K = temperature_K,
       .pressure_Pa = pressure_Pa,
       .density_kg_m3 = rho,
-      .speed_of_sound_m_s =
-          std::sqrt(isa::kHeatCapacityRatio * isa::kGasConstant * temperature_K /
-                    isa::kMolarMass),
+      .speed_of_sound_m_s = a.speed_of_sound_m_s(),
       .dynamic_viscosity_Pa_s = mu,
       .kinematic_viscosity_m2_s = mu / rho,
   };

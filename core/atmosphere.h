@@ -7,6 +7,8 @@
 /// The 1976 tables are printed against geometric altitude Z; H = r0 Z / (r0 + Z).
 /// A pilot's pressure altitude is a geopotential altitude: use the _geopotential form.
 
+#include <cmath>
+
 namespace tailsim {
 
 /// Static air properties at one point, SI.
@@ -46,9 +48,25 @@ double geometric_altitude(double geopotential_altitude_m);
 /// Throws std::out_of_range naming the altitude and the valid range.
 AtmosphereState standard_atmosphere(double geometric_altitude_m);
 
-/// standard_atmosphere(Z).density_kg_m3, bit for bit, without the other properties (the
-/// simulator's per-stage density: one pow instead of two). Throws as standard_atmosphere.
-double standard_density(double geometric_altitude_m);
+/// The static pressure and temperature of the standard atmosphere at one altitude, from
+/// which the other properties follow as standard_atmosphere() computes them, bit for bit.
+/// The simulator's per-stage air: one pow, and no viscosity it does not use.
+struct StaticAir {
+  double pressure_Pa = 0.0;
+  double temperature_K = 0.0;
+
+  /// The ideal gas of molar mass M0.
+  double density_kg_m3() const noexcept {
+    return pressure_Pa * isa::kMolarMass / (isa::kGasConstant * temperature_K);
+  }
+  double speed_of_sound_m_s() const noexcept {
+    return std::sqrt(isa::kHeatCapacityRatio * isa::kGasConstant * temperature_K /
+                     isa::kMolarMass);
+  }
+};
+
+/// standard_atmosphere(Z)'s pressure and temperature. Throws as standard_atmosphere.
+StaticAir standard_static_air(double geometric_altitude_m);
 
 /// Standard atmosphere at geopotential (= pressure) altitude H in [-5000, 20000] m.
 /// Throws std::out_of_range naming the altitude and the valid range.

@@ -7,7 +7,11 @@ of each and the ratio old/new (> 1: new is faster). CPU time, not wall time: on 
 machine wall time mostly measures the others.
 
   scripts/bench_compare.py OLD_BINARY NEW_BINARY [--rounds 3] [--stat median|min]
-                           [-- benchmark args...]
+                           [--cpu N] [-- benchmark args...]
+
+--cpu N runs both on CPU N only. On this VM kind the two vCPUs need not be equal: on
+2026-12-20 one ran the RK4 step 1.7x slower than the other, whichever binary it was
+given, so an unpinned run measured where the scheduler put each binary, not the binary.
 
 Example (old = a build of the base commit in another worktree):
   scripts/bench_compare.py /tmp/old/tailsim_simulator_bench \\
@@ -15,6 +19,7 @@ Example (old = a build of the base commit in another worktree):
 """
 import argparse
 import json
+import os
 import statistics
 import subprocess
 import sys
@@ -40,7 +45,10 @@ def main():
     p.add_argument("--stat", choices=("median", "min"), default="median",
                    help="min: the fastest round of each, for a VM whose speed jumps between "
                         "modes (the slow rounds measure the neighbours)")
+    p.add_argument("--cpu", type=int, help="pin both binaries to this CPU")
     a = p.parse_args(argv)
+    if a.cpu is not None:
+        os.sched_setaffinity(0, {a.cpu})  # the benchmark processes inherit it
     times = {"old": {}, "new": {}}
     pair = (("old", a.old), ("new", a.new))
     for r in range(a.rounds):

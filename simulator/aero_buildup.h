@@ -104,7 +104,8 @@ AeroBuildup<T> aero_buildup(const AeroDatabase& db, const FlightCondition<T>& f,
   const TailTables& tail = db.tail(k.ice);
   const T flow = alpha - epsilon_lagged + f.q * g.arm / f.airspeed;
   out.alpha_tail = flow + g.incidence;
-  out.eta_t = tail.eta(flap, ct);
+  // A held eta_t is its one value: its axes' checks are the wing-body lookup's, just made.
+  out.eta_t = shared.eta_held(k.ice) ? T(tail.eta.values()[0]) : tail.eta(flap, ct);
   const T qt = out.eta_t * f.dynamic_pressure;
   const SharedGridQuery<T, 2> at_tail(tail.lift, {out.alpha_tail, c.elevator},
                                       shared.tail(k.ice));

@@ -90,6 +90,7 @@ struct AircraftEvaluation {
   AircraftState<T> derivative;
   AeroBuildup<T> aero;
   T airspeed, alpha, beta, dynamic_pressure;
+  StaticAir ambient;  ///< the standard atmosphere at the altitude (its value for a Jet)
   T elevator;        ///< rad
   T stick_force;     ///< N, pull positive
   T epsilon_lagged;  ///< rad
@@ -142,6 +143,7 @@ class AircraftModel {
                             .alpha = air.alpha,
                             .beta = air.beta,
                             .dynamic_pressure = air.dynamic_pressure,
+                            .ambient = air.ambient,
                             .elevator = elevator,
                             .stick_force = T(0.0),
                             .epsilon_lagged = epsilon_lagged,
@@ -219,6 +221,7 @@ class AircraftModel {
   template <class T>
   struct AirData {
     T airspeed, alpha, beta, dynamic_pressure;
+    StaticAir ambient;
   };
 
   template <class T>
@@ -226,18 +229,20 @@ class AircraftModel {
     namespace rb = rigid_body;
     const T v = airspeed(body);
     const double h = scalar_part(body[rb::kAltitude]);
-    const double rho = standard_density(h);
+    const StaticAir ambient = standard_static_air(h);
+    const double rho = ambient.density_kg_m3();
     T qbar;
     if constexpr (std::is_arithmetic_v<T>) {
       qbar = 0.5 * rho * v * v;
     } else {
       // A Jet carries d rho/dh (central difference over +-1 m of the double atmosphere;
       // its truncation error is ~1e-10 relative): the scalar part is rho itself.
-      const double drho_dh = 0.5 * (standard_density(h + 1.0) - standard_density(h - 1.0));
+      const double drho_dh = 0.5 * (standard_static_air(h + 1.0).density_kg_m3() -
+                                    standard_static_air(h - 1.0).density_kg_m3());
       const T rho_t = rho + drho_dh * (body[rb::kAltitude] - h);
       qbar = 0.5 * rho_t * v * v;
     }
-    return {v, angle_of_attack(body), sideslip(body), qbar};
+    return {v, angle_of_attack(body), sideslip(body), qbar, ambient};
   }
 
   // The build-up with the inputs u at the air data `air`.

@@ -88,15 +88,16 @@ const T& output_value(const SimulationOutputs<T>& o, OutputChannel c) {
   return o.airspeed;
 }
 
-/// Calibrated airspeed of true airspeed v in air `air` (subsonic isentropic pitot):
+/// Calibrated airspeed of true airspeed v at static pressure p and speed of sound a
+/// (subsonic isentropic pitot):
 ///   qc = p [(1 + 0.2 M^2)^3.5 - 1],  Vc = a0 sqrt(5 [(qc/p0 + 1)^(2/7) - 1]).
 template <class T>
-T calibrated_airspeed(const T& v, const AtmosphereState& air) {
+T calibrated_airspeed(const T& v, double pressure_Pa, double speed_of_sound_m_s) {
   using std::pow;
   using std::sqrt;
   static const AtmosphereState sea_level = standard_atmosphere(0.0);
-  const T mach = v / air.speed_of_sound_m_s;
-  const T qc = air.pressure_Pa * (pow(T(1.0 + 0.2 * mach * mach), 3.5) - 1.0);
+  const T mach = v / speed_of_sound_m_s;
+  const T qc = pressure_Pa * (pow(T(1.0 + 0.2 * mach * mach), 3.5) - 1.0);
   return sea_level.speed_of_sound_m_s *
          sqrt(T(5.0 * (pow(T(qc / sea_level.pressure_Pa + 1.0), 2.0 / 7.0) - 1.0)));
 }
@@ -106,11 +107,12 @@ template <class T>
 SimulationOutputs<T> simulation_outputs(const AircraftEvaluation<T>& e,
                                         const AircraftState<T>& x) {
   namespace rb = rigid_body;
+  using std::asin;
   const RigidBodyState<T> body = aircraft_model::Body::get(x);
-  const AtmosphereState air = standard_atmosphere(scalar_part(body[rb::kAltitude]));
   SimulationOutputs<T> o;
   o.airspeed = e.airspeed;
-  o.calibrated_airspeed = calibrated_airspeed(e.airspeed, air);
+  o.calibrated_airspeed =
+      calibrated_airspeed(e.airspeed, e.ambient.pressure_Pa, e.ambient.speed_of_sound_m_s());
   o.alpha = e.alpha;
   o.beta = e.beta;
   o.p = body[rb::kP];
@@ -122,7 +124,9 @@ SimulationOutputs<T> simulation_outputs(const AircraftEvaluation<T>& e,
   o.nx = e.load_factors.x();
   o.ny = e.load_factors.y();
   o.nz = e.load_factors.z();
-  o.gamma = flight_path_angle(body);
+  // flight_path_angle(body) bit for bit: the evaluation's dh/dt is climb_rate(body)'s
+  // arithmetic, so the attitude's sines are not taken again.
+  o.gamma = asin(T(e.derivative[aircraft_model::Body::kBegin + rb::kAltitude] / e.airspeed));
   o.altitude = body[rb::kAltitude];
   o.alpha_tail = e.aero.alpha_tail;
   o.epsilon = e.aero.epsilon;

@@ -148,15 +148,18 @@ TEST_CASE("altitudes outside [-5000, 20000] m are refused with the range in the 
   CHECK_NOTHROW(tailsim::standard_atmosphere_geopotential(20000.0));
 }
 
-TEST_CASE("standard_density is the standard atmosphere's density bit for bit") {
+TEST_CASE("standard_static_air gives the standard atmosphere's properties bit for bit") {
+  const auto same = [](double z) {
+    const tailsim::StaticAir s = tailsim::standard_static_air(z);
+    const tailsim::AtmosphereState a = tailsim::standard_atmosphere(z);
+    return s.pressure_Pa == a.pressure_Pa && s.temperature_K == a.temperature_K &&
+           s.density_kg_m3() == a.density_kg_m3 && s.speed_of_sound_m_s() == a.speed_of_sound_m_s;
+  };
   // Every 7.3 m over the whole range, both layers and the tropopause itself.
-  for (double z = -5000.0; z <= 20000.0; z += 7.3)
-    REQUIRE(tailsim::standard_density(z) == tailsim::standard_atmosphere(z).density_kg_m3);
-  const double tropopause = tailsim::geometric_altitude(11000.0);
-  CHECK(tailsim::standard_density(tropopause) ==
-        tailsim::standard_atmosphere(tropopause).density_kg_m3);
-  CHECK_THROWS_AS(tailsim::standard_density(20000.5), std::out_of_range);
-  CHECK_THROWS_AS(tailsim::standard_density(std::nan("")), std::out_of_range);
+  for (double z = -5000.0; z <= 20000.0; z += 7.3) REQUIRE(same(z));
+  CHECK(same(tailsim::geometric_altitude(11000.0)));
+  CHECK_THROWS_AS(tailsim::standard_static_air(20000.5), std::out_of_range);
+  CHECK_THROWS_AS(tailsim::standard_static_air(std::nan("")), std::out_of_range);
 }
 
 TEST_CASE("air_state refuses non-physical pressure or temperature") {

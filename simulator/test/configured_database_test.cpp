@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 #include <random>
 
+#include "core/input_error.h"
 #include "core/units.h"
 #include "database_builder/reference_twin_otter.h"
 #include "simulator/aero_buildup.h"
@@ -77,6 +78,11 @@ TEST_CASE("configured database: the build-up at the held flap and CT is the whol
       REQUIRE(held.downwash().epsilon.grid().axis(1).breakpoints.size() == 1);
       REQUIRE(held.lateral().cn_r.grid().axis(1).breakpoints.size() == 1);
       REQUIRE(held.tail(IceState::iced).eta.grid().size() == 1);
+      // So the build-up takes its short cut: eta_t read, not looked up.
+      const SharedGrids& s = held.shared_grids();
+      REQUIRE(s.eta_held_clean);
+      REQUIRE(s.eta_held_iced);
+      REQUIRE_FALSE(whole.shared_grids().eta_held_clean);
       compare(whole, held, flap, ct, IceState::clean);
       compare(whole, held, flap, ct, IceState::iced);
     }
@@ -91,8 +97,24 @@ TEST_CASE("configured database: with CT moving, the flap is held only where that
   const AeroDatabase between = configured_database(whole, 15.0 * units::kDegree, std::nullopt);
   REQUIRE(between.wing_body().cx.grid().axis(1).breakpoints.size() == 5);  // kept whole
   REQUIRE(between.wing_body().cz_q.grid().axis(1).breakpoints.size() == 1);  // flap innermost
+  // CT moves: eta_t keeps its lookup.
+  REQUIRE_FALSE(on.shared_grids().eta_held_iced);
   for (const double ct : {0.0, 0.03, 0.1, 0.14}) {
     compare(whole, on, 10.0 * units::kDegree, ct, IceState::iced);
     compare(whole, between, 15.0 * units::kDegree, ct, IceState::clean);
   }
+}
+
+TEST_CASE("configured database: a build-up at another flap or CT still throws") {
+  // The short cut reads held eta_t without its own checks; the wing-body lookup, made
+  // first on the same coordinates, must still refuse a configuration the tables do not hold.
+  const AeroDatabase whole = database_builder::reference_twin_otter();
+  const AeroDatabase held = configured_database(whole, 10.0 * units::kDegree, 0.05);
+  const FlightCondition<double> f{50.0, 0.05, 0.0, 0.0, 0.0, 0.0, 1500.0};
+  const ControlSurfaces<double> c{-0.02, 0.0, 0.0};
+  CHECK_NOTHROW(aero_buildup(held, f, c, {10.0 * units::kDegree, 0.05, IceState::iced}, 0.0));
+  CHECK_THROWS_AS(aero_buildup(held, f, c, {20.0 * units::kDegree, 0.05, IceState::iced}, 0.0),
+                  InputError);
+  CHECK_THROWS_AS(aero_buildup(held, f, c, {10.0 * units::kDegree, 0.06, IceState::clean}, 0.0),
+                  InputError);
 }

@@ -32,11 +32,14 @@ TEST_CASE("calibrated airspeed in the scalar type agrees with core/airspeed", "[
     const AtmosphereState air = standard_atmosphere(h);
     for (double v : {30.0, 55.0, 90.0, 150.0}) {
       INFO("h " << h << " V " << v);
-      CHECK(calibrated_airspeed(v, air) == Approx(cas_from_tas(v, air)).epsilon(1e-12));
+      CHECK(calibrated_airspeed(v, air.pressure_Pa, air.speed_of_sound_m_s) ==
+            Approx(cas_from_tas(v, air)).epsilon(1e-12));
     }
   }
   // At sea level CAS = TAS.
-  CHECK(calibrated_airspeed(70.0, standard_atmosphere(0.0)) == Approx(70.0).epsilon(1e-12));
+  const AtmosphereState sea_level = standard_atmosphere(0.0);
+  CHECK(calibrated_airspeed(70.0, sea_level.pressure_Pa, sea_level.speed_of_sound_m_s) ==
+        Approx(70.0).epsilon(1e-12));
 }
 
 TEST_CASE("substeps land on every output time", "[simulation]") {
@@ -90,6 +93,22 @@ TEST_CASE("a run on its step's time base is the plain RK4 integration", "[simula
   const AircraftEvaluation<double> e = model.evaluate(3.0, direct);
   CHECK(last.nz == -e.aero.wrench.force.z() / (f.setup.mass.mass * units::kStandardGravity));
   CHECK(last.calibrated_airspeed < last.airspeed);  // above sea level
+  // gamma and CAS come from the evaluation's dh/dt and air: the same bits as the state's
+  // own flight_path_angle and the standard atmosphere at its altitude, at every sample.
+  AircraftState<double> x = x0;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    if (i > 0) x = rk4_step(rate, times[i - 1], x, times[i] - times[i - 1]);
+    const RigidBodyState<double> b = aircraft_model::Body::get(x);
+    const AtmosphereState air = standard_atmosphere(b[rb::kAltitude]);
+    REQUIRE(h.outputs[i].gamma == flight_path_angle(b));
+    REQUIRE(h.outputs[i].calibrated_airspeed ==
+            calibrated_airspeed(airspeed(b), air.pressure_Pa, air.speed_of_sound_m_s));
+  }
+  // gamma moved (the doublet climbs and descends), so the check above saw more than 0.
+  double gamma_max = 0.0;
+  for (const SimulationOutputs<double>& o : h.outputs)
+    gamma_max = std::max(gamma_max, std::abs(o.gamma));
+  CHECK(gamma_max > 1e-3);
   // The response is not trivial: the doublet moved q and the aileron rolled the aircraft.
   double q_max = 0.0;
   for (const SimulationOutputs<double>& o : h.outputs) q_max = std::max(q_max, std::abs(o.q));
