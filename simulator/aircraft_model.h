@@ -136,7 +136,9 @@ class AircraftModel {
     const T elevator = prescribed ? T(u.pitch) : T(circuit[elevator_circuit::kElevatorAngle]);
     const T& epsilon_lagged = x[Downwash::kBegin];
     // The build-up is made in place, not assigned: copying a returned one reads values
-    // just stored (a store-forwarding stall per wide load).
+    // just stored (a store-forwarding stall per wide load). Every member gets a run-time
+    // value (stick_force a placeholder each mode sets below): a constant one makes GCC
+    // clear the whole evaluation first with a `rep stos`.
     AircraftEvaluation<T> e{.derivative = {},
                             .aero = aero_at(u, body, air, elevator, epsilon_lagged, adjust),
                             .airspeed = air.airspeed,
@@ -145,7 +147,7 @@ class AircraftModel {
                             .dynamic_pressure = air.dynamic_pressure,
                             .ambient = air.ambient,
                             .elevator = elevator,
-                            .stick_force = T(0.0),
+                            .stick_force = elevator,
                             .epsilon_lagged = epsilon_lagged,
                             .load_factors = {}};
     e.load_factors = load_factors(e.aero.wrench, T(setup_.mass.mass));
