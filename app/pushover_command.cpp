@@ -135,7 +135,7 @@ void write_csv(const std::string& path, const simulator::PushoverRun& run) {
     for (std::size_t i = 0; i < h.time.size(); ++i) {
       const simulator::SimulationOutputs<double>& o = h.outputs[i];
       f << fmt::format("{:.4f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n",
-                       h.time[i], o.calibrated_airspeed / units::kKnot, o.nz, deg(o.q),
+                       h.time[i], o.calibrated_airspeed() / units::kKnot, o.nz, deg(o.q),
                        deg(o.theta), deg(o.alpha), deg(o.alpha_tail), deg(o.elevator),
                        o.hinge_moment / (units::kPoundForce * units::kFoot), lbf(o.stick_force),
                        i < run.command.size() ? run.command[i] : 0.0);

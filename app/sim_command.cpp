@@ -68,7 +68,7 @@ std::vector<Column> columns() {
   using I = simulator::AircraftInputs;
   return {
       {"V", "ft/s", "ft/s", [](const O& o, double, const I&) { return o.airspeed; }},
-      {"V_cas", "kt", "kt", [](const O& o, double, const I&) { return o.calibrated_airspeed; }},
+      {"V_cas", "kt", "kt", [](const O& o, double, const I&) { return o.calibrated_airspeed(); }},
       {"alpha", "deg", "deg", [](const O& o, double, const I&) { return o.alpha; }},
       {"beta", "deg", "deg", [](const O& o, double, const I&) { return o.beta; }},
       {"p", "deg/s", "deg/s", [](const O& o, double, const I&) { return o.p; }},

@@ -32,10 +32,25 @@
 
 namespace tailsim::simulator {
 
-/// One sample of the outputs, SI and rad.
+/// Calibrated airspeed of true airspeed v at static pressure p and speed of sound a
+/// (subsonic isentropic pitot):
+///   qc = p [(1 + 0.2 M^2)^3.5 - 1],  Vc = a0 sqrt(5 [(qc/p0 + 1)^(2/7) - 1]).
+template <class T>
+T calibrated_airspeed(const T& v, double pressure_Pa, double speed_of_sound_m_s) {
+  using std::pow;
+  using std::sqrt;
+  static const AtmosphereState sea_level = standard_atmosphere(0.0);
+  const T mach = v / speed_of_sound_m_s;
+  const T qc = pressure_Pa * (pow(T(1.0 + 0.2 * mach * mach), 3.5) - 1.0);
+  return sea_level.speed_of_sound_m_s *
+         sqrt(T(5.0 * (pow(T(qc / sea_level.pressure_Pa + 1.0), 2.0 / 7.0) - 1.0)));
+}
+
+/// One sample of the outputs, SI and rad. The calibrated airspeed is derived when asked
+/// for (two pow a sample, which most consumers, the tuning's Jet runs among them, never read).
 template <class T>
 struct SimulationOutputs {
-  T airspeed, calibrated_airspeed;  ///< m/s
+  T airspeed;                       ///< m/s, true
   T alpha, beta;                    ///< rad
   T p, q, r;                        ///< rad/s
   T phi, theta, psi;                ///< rad
@@ -45,10 +60,17 @@ struct SimulationOutputs {
   T alpha_tail, epsilon, epsilon_lagged, elevator;  ///< rad
   T hinge_moment;                   ///< N m, trailing edge down positive
   T stick_force;                    ///< N, pull positive
+  StaticAir ambient;                ///< standard atmosphere at the altitude (its value)
+
+  /// m/s, from airspeed and ambient (calibrated_airspeed() above).
+  T calibrated_airspeed() const {
+    return simulator::calibrated_airspeed(airspeed, ambient.pressure_Pa,
+                                          ambient.speed_of_sound_m_s());
+  }
 };
 
-/// The output channels by name, in SimulationOutputs' order (names of the flight-data
-/// vocabulary where one exists: V, alpha, ..., alt).
+/// The output channels by name, in SimulationOutputs' order with V_cas after V (names of
+/// the flight-data vocabulary where one exists: V, alpha, ..., alt).
 enum class OutputChannel {
   airspeed, calibrated_airspeed, alpha, beta, p, q, r, phi, theta, psi, nx, ny, nz, gamma,
   altitude, alpha_tail, epsilon, epsilon_lagged, elevator, hinge_moment, stick_force
@@ -61,10 +83,10 @@ inline constexpr int kOutputChannelCount = 21;
 std::string_view output_name(OutputChannel c);
 
 template <class T>
-const T& output_value(const SimulationOutputs<T>& o, OutputChannel c) {
+T output_value(const SimulationOutputs<T>& o, OutputChannel c) {
   switch (c) {
     case OutputChannel::airspeed: return o.airspeed;
-    case OutputChannel::calibrated_airspeed: return o.calibrated_airspeed;
+    case OutputChannel::calibrated_airspeed: return o.calibrated_airspeed();
     case OutputChannel::alpha: return o.alpha;
     case OutputChannel::beta: return o.beta;
     case OutputChannel::p: return o.p;
@@ -88,20 +110,6 @@ const T& output_value(const SimulationOutputs<T>& o, OutputChannel c) {
   return o.airspeed;
 }
 
-/// Calibrated airspeed of true airspeed v at static pressure p and speed of sound a
-/// (subsonic isentropic pitot):
-///   qc = p [(1 + 0.2 M^2)^3.5 - 1],  Vc = a0 sqrt(5 [(qc/p0 + 1)^(2/7) - 1]).
-template <class T>
-T calibrated_airspeed(const T& v, double pressure_Pa, double speed_of_sound_m_s) {
-  using std::pow;
-  using std::sqrt;
-  static const AtmosphereState sea_level = standard_atmosphere(0.0);
-  const T mach = v / speed_of_sound_m_s;
-  const T qc = pressure_Pa * (pow(T(1.0 + 0.2 * mach * mach), 3.5) - 1.0);
-  return sea_level.speed_of_sound_m_s *
-         sqrt(T(5.0 * (pow(T(qc / sea_level.pressure_Pa + 1.0), 2.0 / 7.0) - 1.0)));
-}
-
 /// The outputs of state x from its evaluation e (AircraftModel::evaluate at x).
 template <class T>
 SimulationOutputs<T> simulation_outputs(const AircraftEvaluation<T>& e,
@@ -111,8 +119,6 @@ SimulationOutputs<T> simulation_outputs(const AircraftEvaluation<T>& e,
   const RigidBodyState<T> body = aircraft_model::Body::get(x);
   SimulationOutputs<T> o;
   o.airspeed = e.airspeed;
-  o.calibrated_airspeed =
-      calibrated_airspeed(e.airspeed, e.ambient.pressure_Pa, e.ambient.speed_of_sound_m_s());
   o.alpha = e.alpha;
   o.beta = e.beta;
   o.p = body[rb::kP];
@@ -134,6 +140,7 @@ SimulationOutputs<T> simulation_outputs(const AircraftEvaluation<T>& e,
   o.elevator = e.elevator;
   o.hinge_moment = e.aero.hinge_moment;
   o.stick_force = e.stick_force;
+  o.ambient = e.ambient;
   return o;
 }
 

@@ -92,7 +92,7 @@ TEST_CASE("a run on its step's time base is the plain RK4 integration", "[simula
   CHECK(last.stick_force == Approx(f.setup.circuit.gearing() * last.hinge_moment).epsilon(1e-14));
   const AircraftEvaluation<double> e = model.evaluate(3.0, direct);
   CHECK(last.nz == -e.aero.wrench.force.z() / (f.setup.mass.mass * units::kStandardGravity));
-  CHECK(last.calibrated_airspeed < last.airspeed);  // above sea level
+  CHECK(last.calibrated_airspeed() < last.airspeed);  // above sea level
   // gamma and CAS come from the evaluation's dh/dt and air: the same bits as the state's
   // own flight_path_angle and the standard atmosphere at its altitude, at every sample.
   AircraftState<double> x = x0;
@@ -101,7 +101,7 @@ TEST_CASE("a run on its step's time base is the plain RK4 integration", "[simula
     const RigidBodyState<double> b = aircraft_model::Body::get(x);
     const AtmosphereState air = standard_atmosphere(b[rb::kAltitude]);
     REQUIRE(h.outputs[i].gamma == flight_path_angle(b));
-    REQUIRE(h.outputs[i].calibrated_airspeed ==
+    REQUIRE(h.outputs[i].calibrated_airspeed() ==
             calibrated_airspeed(airspeed(b), air.pressure_Pa, air.speed_of_sound_m_s));
   }
   // gamma moved (the doublet climbs and descends), so the check above saw more than 0.
