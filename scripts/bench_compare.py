@@ -10,8 +10,9 @@ machine wall time mostly measures the others.
                            [--cpu N] [-- benchmark args...]
 
 --cpu N runs both on CPU N only. On this VM kind the two vCPUs need not be equal: on
-2026-12-20 one ran the RK4 step 1.7x slower than the other, whichever binary it was
-given, so an unpinned run measured where the scheduler put each binary, not the binary.
+2026-12-20 one of them at a time ran the RK4 step 1.5-1.7x slower than the other,
+whichever binary it was given (which one changed within the hour), so an unpinned run
+measured where the scheduler put each binary, not the binary. Check both CPUs first.
 
 Example (old = a build of the base commit in another worktree):
   scripts/bench_compare.py /tmp/old/tailsim_simulator_bench \\
