@@ -122,16 +122,31 @@ class AircraftModel {
   /// kDefaultTimeStep with a prescribed elevator, kCircuitTimeStep otherwise.
   double time_step() const noexcept;
 
+  /// The input tables at one time t: linear in time, ends held. Tables on the pitch
+  /// table's time base (a replay's record) share one location of t (core/gridded_table.h
+  /// GridPoint: the same values); one-value tables are not looked up.
+  struct InputValues {
+    double pitch, aileron, rudder, thrust_coefficient;
+  };
+  InputValues inputs_at(double t) const;
+
   /// `adjust`: table adjustments of the build-up (aero_adjustments.h), default none.
   template <class T>
   AircraftEvaluation<T> evaluate(double t, const AircraftState<T>& x,
+                                 const AeroAdjustments<T>& adjust = {}) const {
+    return evaluate(inputs_at(t), x, adjust);
+  }
+
+  /// evaluate(t, x) with the inputs at t already looked up (u = inputs_at(t)): the same
+  /// result, for a run that evaluates several states at one time (simulate()).
+  template <class T>
+  AircraftEvaluation<T> evaluate(const InputValues& u, const AircraftState<T>& x,
                                  const AeroAdjustments<T>& adjust = {}) const {
     using namespace aircraft_model;
     namespace rb = rigid_body;
     const RigidBodyState<T> body = Body::get(x);
     const ElevatorCircuitState<T> circuit = Circuit::get(x);
     const bool prescribed = inputs_.mode == PitchInputMode::elevator;
-    const InputValues u = inputs_at(t);
     const AirData<T> air = air_data(body);
     const T elevator = prescribed ? T(u.pitch) : T(circuit[elevator_circuit::kElevatorAngle]);
     const T& epsilon_lagged = x[Downwash::kBegin];
@@ -207,14 +222,6 @@ class AircraftModel {
   }
 
  private:
-  /// The input tables at one time. Tables on the pitch table's time base (a replay's
-  /// record) share one location of t (core/gridded_table.h GridPoint: the same values);
-  /// one-value tables are not looked up.
-  struct InputValues {
-    double pitch, aileron, rudder, thrust_coefficient;
-  };
-  InputValues inputs_at(double t) const;
-
   template <class T>
   AeroConfiguration<T> configuration(const InputValues& u) const {
     return {setup_.flap, T(u.thrust_coefficient), setup_.ice};

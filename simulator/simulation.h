@@ -19,7 +19,10 @@
 /// output-error estimator needs d outputs / d parameters). Throws what the model throws
 /// (InputError from a table, std::out_of_range when the altitude leaves the atmosphere).
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -187,15 +190,26 @@ SimulationHistory<T> simulate(const AircraftModel& model, const AircraftState<T>
                               const AeroAdjustments<T>& adjust = {}) {
   check_time_base(times);
   const double h_max = max_step > 0.0 ? max_step : model.time_step();
-  const auto rate = [&model, &adjust](double t, const AircraftState<T>& s) {
-    return model.derivative(t, s, adjust);
+  // RK4's two middle stages share a time, and a step's last stage is most often at the
+  // next output time: the inputs are looked up once per distinct time (same values).
+  double input_time = std::numeric_limits<double>::quiet_NaN();
+  AircraftModel::InputValues u{};
+  const auto inputs_at = [&](double t) -> const AircraftModel::InputValues& {
+    if (std::bit_cast<std::uint64_t>(t) != std::bit_cast<std::uint64_t>(input_time)) {
+      u = model.inputs_at(t);
+      input_time = t;
+    }
+    return u;
+  };
+  const auto rate = [&](double t, const AircraftState<T>& s) {
+    return model.evaluate(inputs_at(t), s, adjust).derivative;
   };
   SimulationHistory<T> h;
   h.time.assign(times.begin(), times.end());
   h.outputs.reserve(times.size());
   AircraftState<T> x = x0;
   // The evaluation that gives the outputs at an output time is the next step's k1.
-  AircraftEvaluation<T> e = model.evaluate(times[0], x, adjust);
+  AircraftEvaluation<T> e = model.evaluate(inputs_at(times[0]), x, adjust);
   h.outputs.push_back(simulation_outputs(e, x));
   for (std::size_t i = 1; i < times.size(); ++i) {
     const double a = times[i - 1], span = times[i] - a;
@@ -204,7 +218,7 @@ SimulationHistory<T> simulate(const AircraftModel& model, const AircraftState<T>
     x = rk4_step_from(rate, a, x, e.derivative, dt);
     for (long k = 1; k < n; ++k) x = rk4_step(rate, a + static_cast<double>(k) * dt, x, dt);
     h.steps += n;
-    e = model.evaluate(times[i], x, adjust);
+    e = model.evaluate(inputs_at(times[i]), x, adjust);
     h.outputs.push_back(simulation_outputs(e, x));
   }
   h.final_state = x;

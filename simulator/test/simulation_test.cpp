@@ -116,6 +116,46 @@ TEST_CASE("a run on its step's time base is the plain RK4 integration", "[simula
   CHECK(std::abs(last.phi) > 0.01);
 }
 
+TEST_CASE("a run in substeps, inputs on several time bases, is plain RK4 bit for bit",
+          "[simulation]") {
+  // The run looks the inputs up once per distinct stage time; the plain steps below look
+  // them up at every stage. Stick force through the circuit (4 steps of 0.005 s per 0.02-s
+  // output), rudder on the pitch table's time base, aileron on a base of its own.
+  const Trimmed f;
+  REQUIRE(f.trim.converged);
+  const AircraftModel probe(f.db, f.setup,
+                            inputs(PitchInputMode::elevator, {0.0}, {f.trim.elevator},
+                                   f.trim.thrust_coefficient));
+  const double hold = probe.evaluate(0.0, probe.steady_state(f.trim.body, f.trim.elevator)).stick_force;
+  const std::vector<double> base{0.0, 0.3, 0.6, 0.9, 1.2};
+  AircraftInputs in = inputs(PitchInputMode::stick_force, base,
+                             {hold, hold + 40.0, hold - 40.0, hold, hold},
+                             f.trim.thrust_coefficient);
+  in.rudder = time_table("rudder", "rad", base, {0.0, 0.0, 0.01, 0.0, 0.0});
+  in.aileron = time_table("aileron", "rad", {0.0, 0.25, 0.5}, {0.0, 0.02, 0.0});
+  const AircraftModel model(f.db, f.setup, std::move(in));
+  const AircraftState<double> x0 = model.steady_state(f.trim.body, f.trim.elevator);
+  const std::vector<double> times = regular_time_base(0.0, 0.02, 60);
+  const SimulationHistory<double> h = simulate(model, x0, times);
+  CHECK(h.steps == 240);
+  const auto rate = [&model](double t, const AircraftState<double>& s) {
+    return model.derivative(t, s);
+  };
+  AircraftState<double> x = x0;
+  for (std::size_t i = 1; i < times.size(); ++i) {
+    const double a = times[i - 1], dt = (times[i] - a) / 4.0;
+    for (int k = 0; k < 4; ++k) x = rk4_step(rate, a + static_cast<double>(k) * dt, x, dt);
+    const SimulationOutputs<double> o = simulation_outputs(model, times[i], x);
+    INFO("t = " << times[i]);
+    REQUIRE(h.outputs[i].q == o.q);
+    REQUIRE(h.outputs[i].stick_force == o.stick_force);
+  }
+  CHECK(h.final_state == x);
+  // The inputs moved the aircraft in pitch and roll.
+  CHECK(std::abs(h.outputs.back().q - h.outputs.front().q) > 1e-3);
+  CHECK(std::abs(h.outputs.back().phi) > 1e-3);
+}
+
 TEST_CASE("off-step output times: the run steps to them exactly", "[simulation]") {
   // An irregular time base (substeps of 0.013/3, 0.037/8, ...) against a fine regular run:
   // both are RK4 at <= 0.005 s on a smooth response (constant mistrim elevator), so they
