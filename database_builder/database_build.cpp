@@ -314,7 +314,8 @@ BuildResult build_database(const BuildInputs& in) {
           // alpha-dot = q, by 2 l_lag/cbar deps/dalpha through the lagged downwash: an
           // equation-error q derivative holds both (docs/database-build.md, step 6).
           const double per_qhat =
-              arm_ratio + 2.0 * in.tail.downwash_lag_length / in.wing.chord * dw.gradient(a, flaps[j]);
+              arm_ratio + 2.0 * in.tail.downwash_lag_length / in.wing.chord *
+                              dw.gradient(a, flaps[j], dw_grid.thrust[0], v);
           czq[i * nf + j] = c.cz_q[i] - per_qhat * slope.cz;
           cmq[i * nf + j] = c.cm_q[i] - per_qhat * slope.cm;
         }
@@ -359,7 +360,7 @@ BuildResult build_database(const BuildInputs& in) {
     for (std::size_t j = 0; j < nf; ++j)
       for (std::size_t k = 0; k < nc; ++k) {
         eps.push_back(epsilon(a, flaps[j], k));
-        grad.push_back(dw.gradient(a, flaps[j]));
+        grad.push_back(dw.gradient(a, flaps[j], dw_grid.thrust[k], v));
       }
   const std::vector<Axis> dw_axes{clamp_axis("alpha", "rad", dw_alpha), flap_axis, ct_axis,
                                   clamp_axis("airspeed", "m/s", {v})};

@@ -23,6 +23,9 @@ constexpr double kQuadratureStep = 0.05 * kDegree;
 // Half-step of the central difference of the (piecewise-linear) lift table: exact on a
 // linear cell up to rounding, the mean of both cells' slopes on a breakpoint.
 constexpr double kSlopeStep = 1e-5;
+// Half-step in e_off of the central difference of the (bilinear) SEDPWR chart: exact inside
+// a cell, the mean of both cells' slopes on a breakpoint.
+constexpr double kChartStep = 1e-6;
 
 InputError downwash_error(const std::string& channel, std::string problem, std::string fix) {
   InputLocation where;
@@ -97,17 +100,28 @@ Axis axis(std::string name, std::string unit, std::vector<double> b, OutOfRange 
 
 }  // namespace
 
-GriddedTable approximate_sedpwr_table() {
-  std::vector<double> x = {0.0, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0};
+GriddedTable sedpwr_table() {
+  // DATCOM Fig. 4.6.3-15A: rows e_off = 1, 2, 3, 4, 5, 6, 8, 10 deg; columns x = 0 .. 1.4.
+  const std::vector<double> e_off_deg = {1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0};
+  const std::vector<double> chart = {
+      0.0, 0.28, 0.43, 0.52, 0.6,  0.61, 0.62, 0.62,  // 1 deg
+      0.0, 0.5,  0.78, 0.92, 1.05, 1.13, 1.2,  1.25,  // 2
+      0.0, 0.7,  1.05, 1.28, 1.48, 1.6,  1.7,  1.78,  // 3
+      0.0, 0.9,  1.32, 1.6,  1.82, 2.0,  2.13, 2.25,  // 4
+      0.0, 1.08, 1.6,  1.95, 2.2,  2.4,  2.54, 2.66,  // 5
+      0.0, 1.17, 1.8,  2.2,  2.47, 2.68, 2.87, 3.01,  // 6
+      0.0, 1.4,  2.1,  2.57, 2.87, 3.12, 3.31, 3.48,  // 8
+      0.0, 1.5,  2.25, 2.77, 3.1,  3.37, 3.6,  3.8};  // 10
+  std::vector<double> e_off;
+  for (const double e : e_off_deg) e_off.push_back(e * kDegree);
   std::vector<double> s;
-  for (const double xi : x) {
-    const double r = 8.0 / kPi * xi;
-    s.push_back(r / (1.0 + r));
-  }
+  for (const double c : chart) s.push_back(c / 4.0);
   return GriddedTable("sedpwr", "1",
-                      "APPROXIMATION of DATCOM Fig. 4.6.3-15 (not the figure's values): "
-                      "r/(1+r), r = (8/pi) S_w T'c/(8 Rp^2), momentum theory",
-                      {axis("thrust_parameter", "1", std::move(x), OutOfRange::clamp)},
+                      "DATCOM Fig. 4.6.3-15 (several engines) / 4, as Digital DATCOM "
+                      "tabulates it (PRPWEF)",
+                      {axis("epsilon_power_off", "rad", std::move(e_off), OutOfRange::extrapolate),
+                       axis("thrust_parameter", "1", {0.0, 0.2, 0.4, 0.6, 0.8, 1.0, 1.2, 1.4},
+                            OutOfRange::extrapolate)},
                       std::move(s));
 }
 
@@ -156,36 +170,45 @@ DownwashTables build_downwash(const GriddedTable& wing_lift, const DownwashGeome
                     nv = grid.speed.size();
   std::vector<double> eps, grad;
   eps.reserve(na * nf * nt * nv);
-  grad.reserve(na * nf);
+  grad.reserve(na * nf * nt * nv);
   for (const double a : grid.alpha) {
     const double ev = vortex_downwash(geometry, wing_lift, alpha0, a);
     const double gv = downwash_gradient_at_tail(geometry, a, lift(wing_lift, a, 0.0));
     for (const double f : flaps) {
       const double dcl = lift(wing_lift, a, f) - lift(wing_lift, a, 0.0);
-      grad.push_back(gv + flap_factor * (lift_slope(wing_lift, a, f) -
-                                         lift_slope(wing_lift, a, 0.0)));
+      const double off = ev + flap_factor * dcl;
+      const double off_gradient = gv + flap_factor * (lift_slope(wing_lift, a, f) -
+                                                       lift_slope(wing_lift, a, 0.0));
       const double down = std::min(1.0, f / power.flaps_down);
+      // The power increment is gain x SEDPWR + (flaps down) offset, gain linear in flap.
+      const double gain =
+          power.gain_flaps_up + down * (power.gain_flaps_down - power.gain_flaps_up);
+      const double offset = down * power.offset_flaps_down;
       for (const double ct : grid.thrust)
         for (const double v : grid.speed) {
-          const double s = power.sedpwr(n2d2 * ct / (v * v));
-          const double up_value = power.gain_flaps_up * s;
-          const double down_value = power.gain_flaps_down * s + power.offset_flaps_down;
-          eps.push_back(ev + flap_factor * dcl + up_value + down * (down_value - up_value));
+          const double x = n2d2 * ct / (v * v);
+          const auto sedpwr = [&](double e) { return std::clamp(power.sedpwr(e, x), 0.0, 1.0); };
+          eps.push_back(off + gain * sedpwr(off) + offset);
+          // d/dalpha through e_off: the mean of the chart's slopes on either side of e_off.
+          const double ds_de =
+              (sedpwr(off + kChartStep) - sedpwr(off - kChartStep)) / (2 * kChartStep);
+          grad.push_back(off_gradient * (1.0 + gain * ds_de));
         }
     }
   }
-  const Axis alpha_axis = axis("alpha", "rad", grid.alpha, OutOfRange::clamp);
-  const Axis flap_axis = axis("flap", "rad", flaps, OutOfRange::error);
+  const std::vector<Axis> axes{axis("alpha", "rad", grid.alpha, OutOfRange::clamp),
+                               axis("flap", "rad", flaps, OutOfRange::error),
+                               axis("CT", "1", grid.thrust, OutOfRange::clamp),
+                               axis("V", "m/s", grid.speed, OutOfRange::clamp)};
   GriddedTable epsilon(
       "epsilon", "rad",
       "downwash angle at the tail, DATCOM 4.4.1 vortex method + flap + power (Hiltner 1998 "
-      "App. E)",
-      {alpha_axis, flap_axis, axis("CT", "1", grid.thrust, OutOfRange::clamp),
-       axis("V", "m/s", grid.speed, OutOfRange::clamp)},
-      std::move(eps));
+      "App. E, DATCOM Fig. 4.6.3-15)",
+      axes, std::move(eps));
   GriddedTable gradient("depsilon_dalpha", "1",
-                        "downwash gradient at the tail (power term is alpha-independent)",
-                        {alpha_axis, flap_axis}, std::move(grad));
+                        "downwash gradient at the tail, with the power term's (through the "
+                        "power-off downwash)",
+                        axes, std::move(grad));
   return {std::move(epsilon), std::move(gradient), alpha0};
 }
 

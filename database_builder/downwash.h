@@ -10,9 +10,11 @@
 ///   b_vr = (0.78 + 0.10 (lambda - 0.4) + 0.003 Lambda_c/4[deg]) b
 /// e_v(alpha) is de/da integrated from the clean wing's zero-lift alpha (|alpha| <= 16 deg,
 /// the method fails past stall). Flaps add 22.3 deg dCL / (A b_f/(b/2)) (Fig. 4.4.1-72,
-/// slotted flap: 5.18 deg per unit dCL). Power adds SEDPWR(n^2 D^2 CT / V^2) x 9.9 deg at
-/// flaps 0, x 8.78 deg - 0.88 deg from flaps 10 deg, linear in flap between; SEDPWR is a
-/// table against S_w T'c/(8 Rp^2) (Fig. 4.6.3-15; see approximate_sedpwr_table()).
+/// slotted flap: 5.18 deg per unit dCL). Power adds SEDPWR(e_off, n^2 D^2 CT / V^2) x 9.9 deg
+/// at flaps 0, x 8.78 deg - 0.88 deg from flaps 10 deg, linear in flap between; SEDPWR is
+/// DATCOM's chart over the power-off downwash e_off and S_w T'c/(8 Rp^2) = n^2 D^2 CT / V^2
+/// (Fig. 4.6.3-15; see sedpwr_table()). The gradient includes the power term's: through
+/// e_off it depends on alpha, CT and V.
 
 #include <vector>
 
@@ -36,11 +38,15 @@ struct DownwashGeometry {
   double flap_chart_value = 22.3;                      ///< Fig. 4.4.1-72, deg
 };
 
-/// A labelled approximation of DATCOM Fig. 4.6.3-15 (the figure's values were not available):
-/// SEDPWR = r/(1 + r), r = T/(q A_disk) = (8/pi) x, x = S_w T'c/(8 Rp^2), i.e. the share of
-/// the slipstream's dynamic pressure added by the propeller (momentum theory), tabulated at
-/// x = 0 .. 4 and clamped beyond.
-GriddedTable approximate_sedpwr_table();
+/// DATCOM Fig. 4.6.3-15 (several engines), first chart, divided by 4 (the full scale of its
+/// second chart): SEDPWR over the power-off downwash at the tail e_off (rad; the chart's
+/// curves are at 1 .. 10 deg) and x = S_w T'c/(8 Rp^2) per engine (0 .. 1.4), values as
+/// Digital DATCOM tabulates them (PRPWEF, figure 4.6.3-15A). Both axes extrapolate, as
+/// DATCOM's lookup does; build_downwash() then holds the result to [0, 1], as DATCOM holds
+/// the chart's output to its second chart's 0 .. 4 input. The slipstream adds downwash in
+/// proportion to how much the wing already turns the flow: little when the wing carries
+/// little lift (e.g. at zero g), whatever the thrust.
+GriddedTable sedpwr_table();
 
 /// Propeller power effect (seed Appendix E, DATCOM §4.6.3).
 struct PowerEffect {
@@ -50,7 +56,7 @@ struct PowerEffect {
   double gain_flaps_down = 8.78 * units::kDegree;
   double offset_flaps_down = -0.88 * units::kDegree;
   double flaps_down = 10.0 * units::kDegree;           ///< where the flaps-down form applies
-  GriddedTable sedpwr = approximate_sedpwr_table();    ///< over "thrust_parameter" ("1")
+  GriddedTable sedpwr = sedpwr_table();  ///< over "epsilon_power_off" (rad), "thrust_parameter" (1)
 };
 
 struct DownwashGrid {
@@ -61,7 +67,7 @@ struct DownwashGrid {
 
 struct DownwashTables {
   GriddedTable epsilon;          ///< "epsilon" (rad) over alpha, flap, CT, V
-  GriddedTable gradient;         ///< "depsilon_dalpha" (1) over alpha, flap
+  GriddedTable gradient;         ///< "depsilon_dalpha" (1) over alpha, flap, CT, V
   double alpha_zero_lift = 0.0;  ///< of the clean wing, rad
 };
 

@@ -1,6 +1,7 @@
 #include "database_builder/downwash.h"
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -104,44 +105,100 @@ TEST_CASE("epsilon tables: zero at zero lift, de/da against finite differences",
     for (const double f : {0.0, 5.0, 10.0, 20.0}) {
       const double fd = (eps(t, a * kDeg + h, f * kDeg, 0.0, v) -
                          eps(t, a * kDeg - h, f * kDeg, 0.0, v)) / (2 * h);
-      CHECK(t.gradient(a * kDeg, f * kDeg) == Approx(fd).margin(1e-7));
+      CHECK(t.gradient(a * kDeg, f * kDeg, 0.0, v) == Approx(fd).margin(1e-7));
+      // With power the slipstream term grows with the power-off downwash, so with alpha.
+      const double fd_power = (eps(t, a * kDeg + h, f * kDeg, 0.14, v) -
+                               eps(t, a * kDeg - h, f * kDeg, 0.14, v)) / (2 * h);
+      CHECK(t.gradient(a * kDeg, f * kDeg, 0.14, v) == Approx(fd_power).margin(1e-6));
     }
+  // The power term's share of the gradient is real (above at 6 deg, clean: +20 % or more).
+  CHECK(t.gradient(6 * kDeg, 0.0, 0.14, v) > 1.2 * t.gradient(6 * kDeg, 0.0, 0.0, v));
   // The seed's figure at the tail, 0.38, holds over the whole range to +-0.02.
-  for (const double a : grid.alpha) CHECK(std::abs(t.gradient(a, 0.0) - 0.38) < 0.02);
+  for (const double a : grid.alpha) CHECK(std::abs(t.gradient(a, 0.0, 0.0, v) - 0.38) < 0.02);
+}
+
+// DATCOM Fig. 4.6.3-15A as printed in Digital DATCOM (PRPWEF): rows e_off = 1, 2, 3, 4, 5,
+// 6, 8, 10 deg, columns x = 0, 0.2, ..., 1.4; typed here again as the tests' reference.
+constexpr double kChartE[8] = {1, 2, 3, 4, 5, 6, 8, 10};
+constexpr double kChart[8][8] = {{0.0, 0.28, 0.43, 0.52, 0.6, 0.61, 0.62, 0.62},
+                                 {0.0, 0.5, 0.78, 0.92, 1.05, 1.13, 1.2, 1.25},
+                                 {0.0, 0.7, 1.05, 1.28, 1.48, 1.6, 1.7, 1.78},
+                                 {0.0, 0.9, 1.32, 1.6, 1.82, 2.0, 2.13, 2.25},
+                                 {0.0, 1.08, 1.6, 1.95, 2.2, 2.4, 2.54, 2.66},
+                                 {0.0, 1.17, 1.8, 2.2, 2.47, 2.68, 2.87, 3.01},
+                                 {0.0, 1.4, 2.1, 2.57, 2.87, 3.12, 3.31, 3.48},
+                                 {0.0, 1.5, 2.25, 2.77, 3.1, 3.37, 3.6, 3.8}};
+
+// The chart's value by hand inside it: the bilinear blend of the four points around
+// (e_deg, x).
+double chart_by_hand(double e_deg, double x) {
+  int i = 0, j = static_cast<int>(x / 0.2);
+  while (i < 6 && kChartE[i + 1] <= e_deg) ++i;
+  j = std::min(j, 6);
+  const double u = (e_deg - kChartE[i]) / (kChartE[i + 1] - kChartE[i]);
+  const double w = (x - 0.2 * j) / 0.2;
+  return (1 - u) * ((1 - w) * kChart[i][j] + w * kChart[i][j + 1]) +
+         u * ((1 - w) * kChart[i + 1][j] + w * kChart[i + 1][j + 1]);
 }
 
 TEST_CASE("flap and power increments by hand", "[downwash]") {
   // Flap: 22.3/(10 x 14/32.5) = 5.176786 deg per unit dCL; at alpha = 0 dCL(10 deg) = 0.3:
   //   1.553036 deg; with CT = 0 the flaps-down power form adds -0.88 deg: 0.673036 deg.
-  // Power, CT = 0.14, V = 100 kt = 168.7810 ft/s: x = 65025 x 0.14/168.7810^2 = 0.3195666;
-  //   table cell 0.3..0.4: SEDPWR = 0.4330885 + 0.195666 (0.5046051 - 0.4330885) = 0.4470818;
-  //   flaps 0: 9.9 x 0.4470818 = 4.426110 deg; flaps 10: 8.78 x 0.4470818 - 0.88 = 3.045379;
-  //   flaps 5 (halfway): 3.735744 deg. Increments over CT = 0 at each flap setting:
-  //   4.426110, 4.175744 (= 3.735744 + 0.44), 3.925379 (= 3.045379 + 0.88) deg.
-  DownwashGrid grid{{-4 * kDeg, 0.0, 4 * kDeg}, {0.0, 0.14}, {100 * units::kKnot}};
+  DownwashGrid grid{{-4 * kDeg, 0.0, 4 * kDeg, 8 * kDeg}, {0.0, 0.14}, {100 * units::kKnot}};
   const DownwashTables t = build_downwash(wing_lift(), {}, {}, grid);
   const double v = grid.speed[0];
   CHECK(eps(t, 0.0, 10 * kDeg, 0.0, v) - eps(t, 0.0, 0.0, 0.0, v) ==
         Approx(0.673036 * kDeg).epsilon(kTyped));
-  CHECK(eps(t, 0.0, 0.0, 0.14, v) - eps(t, 0.0, 0.0, 0.0, v) ==
-        Approx(4.426110 * kDeg).epsilon(kTyped));
-  CHECK(eps(t, 0.0, 5 * kDeg, 0.14, v) - eps(t, 0.0, 5 * kDeg, 0.0, v) ==
-        Approx(4.175744 * kDeg).epsilon(kTyped));
-  CHECK(eps(t, 0.0, 10 * kDeg, 0.14, v) - eps(t, 0.0, 10 * kDeg, 0.0, v) ==
-        Approx(3.925379 * kDeg).epsilon(kTyped));
-  CHECK(eps(t, 0.0, 20 * kDeg, 0.14, v) - eps(t, 0.0, 20 * kDeg, 0.0, v) ==
-        Approx(3.925379 * kDeg).epsilon(kTyped));
+  // Power, CT = 0.14, V = 100 kt = 168.7810 ft/s: x = 65025 x 0.14/168.7810^2 = 0.3195666.
+  // At CT = 0 the chart gives 0, so the CT = 0 table is the power-off downwash (plus the
+  // flaps-down offset). The increment over it is SEDPWR(e_off, x) = chart/4 times 9.9 deg
+  // clean, 8.78 deg from flaps 10 deg.
+  const double v_ft = v / kFt;
+  const double x = 65025.0 * 0.14 / (v_ft * v_ft);  // the seed's n^2 D^2 CT / V^2, ft/s
+  CHECK(x == Approx(0.3195666).epsilon(kTyped));
+  for (const double a : {4.0, 8.0}) {
+    const double clean_off = eps(t, a * kDeg, 0.0, 0.0, v) / kDeg;
+    const double flaps_off = eps(t, a * kDeg, 10 * kDeg, 0.0, v) / kDeg + 0.88;
+    INFO("alpha " << a << " deg: e_off clean " << clean_off << ", flaps 10 " << flaps_off);
+    REQUIRE(clean_off > 1.0);  // inside the chart's rows: no extrapolation
+    REQUIRE(flaps_off < 10.0);
+    CHECK(eps(t, a * kDeg, 0.0, 0.14, v) - eps(t, a * kDeg, 0.0, 0.0, v) ==
+          Approx(9.9 * chart_by_hand(clean_off, x) / 4.0 * kDeg).epsilon(1e-9));
+    CHECK(eps(t, a * kDeg, 10 * kDeg, 0.14, v) - eps(t, a * kDeg, 10 * kDeg, 0.0, v) ==
+          Approx(8.78 * chart_by_hand(flaps_off, x) / 4.0 * kDeg).epsilon(1e-9));
+    // flaps 5 deg: gain and offset halfway, 9.34 deg and -0.44 deg.
+    const double half_off = eps(t, a * kDeg, 5 * kDeg, 0.0, v) / kDeg + 0.44;
+    CHECK(eps(t, a * kDeg, 5 * kDeg, 0.14, v) - eps(t, a * kDeg, 5 * kDeg, 0.0, v) ==
+          Approx(9.34 * chart_by_hand(half_off, x) / 4.0 * kDeg).epsilon(1e-9));
+  }
 }
 
-TEST_CASE("the SEDPWR approximation is a 0..1 curve that starts at 0", "[downwash]") {
-  // r/(1+r), r = (8/pi) x: at x = 1, r = 2.546479 and SEDPWR = 0.7180302.
-  const GriddedTable s = approximate_sedpwr_table();
-  CHECK(s(0.0) == 0.0);
-  CHECK(s(1.0) == Approx(0.7180302).epsilon(kTyped));
-  for (std::size_t k = 1; k < s.values().size(); ++k) {
-    CHECK(s.values()[k] > s.values()[k - 1]);
-    CHECK(s.values()[k] < 1.0);
-  }
+TEST_CASE("the slipstream adds downwash only where the wing turns the flow", "[downwash]") {
+  // At the zero-lift alpha (-2.5 deg) the power-off downwash is 0, below the chart's 1-deg
+  // curve: extrapolated linearly (as DATCOM's lookup does), 2 x row(1 deg) - row(2 deg). At
+  // CT 0.28, x = 0.6391332 (0.195666 of the 0.6..0.8 column): rows 0.5356533 and 0.9454366,
+  // 0.1258700, times 9.9/4: 0.31 deg however hard the thrust. At 8 deg, where e_off is about
+  // 4 deg, the same thrust adds over 3 deg.
+  DownwashGrid grid{{-2.5 * kDeg, 8 * kDeg}, {0.0, 0.28}, {100 * units::kKnot}};
+  const DownwashTables t = build_downwash(wing_lift(), {}, {}, grid);
+  const double v = grid.speed[0];
+  const double at_zero_lift = eps(t, -2.5 * kDeg, 0.0, 0.28, v) - eps(t, -2.5 * kDeg, 0.0, 0.0, v);
+  CHECK(at_zero_lift == Approx((2 * 0.5356533 - 0.9454366) * 9.9 / 4.0 * kDeg).epsilon(kTyped));
+  CHECK(at_zero_lift < 0.35 * kDeg);
+  CHECK(eps(t, 8 * kDeg, 0.0, 0.28, v) - eps(t, 8 * kDeg, 0.0, 0.0, v) > 3.0 * kDeg);
+}
+
+TEST_CASE("the SEDPWR table is DATCOM's chart over 4: 0 without thrust, rising with both",
+          "[downwash]") {
+  const GriddedTable s = sedpwr_table();
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j) {
+      INFO("e_off " << kChartE[i] << " deg, x " << 0.2 * j);
+      CHECK(s(kChartE[i] * kDeg, 0.2 * j) == Approx(kChart[i][j] / 4.0).epsilon(1e-15));
+      if (j > 0) CHECK(s(kChartE[i] * kDeg, 0.2 * j) >= s(kChartE[i] * kDeg, 0.2 * (j - 1)));
+      if (i > 0) CHECK(s(kChartE[i] * kDeg, 0.2 * j) >= s(kChartE[i - 1] * kDeg, 0.2 * j));
+    }
+  CHECK(s(3.5 * kDeg, 0.5) == Approx(chart_by_hand(3.5, 0.5) / 4.0).epsilon(1e-12));
 }
 
 TEST_CASE("downwash refuses alpha past 16 deg and non-positive speeds", "[downwash]") {

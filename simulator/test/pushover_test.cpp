@@ -99,16 +99,28 @@ TEST_CASE("replaying the clean pilot run's stick force reproduces it", "[pushove
 }
 
 TEST_CASE("alpha_t at zero g falls with decreasing airspeed (seed 6.3)", "[pushover][finding]") {
+  // The seed's Fig. 6.15: alpha_t when the pilot-model pushover reaches n = 0, clean tail,
+  // over airspeed. (The run's minimum alpha_t also counts how far the pilot then undershoots
+  // zero g, which depends on the speed in its own way: see the WARN.)
   for (double flap : {0.0, 10.0, 20.0}) {
     double previous = 0.0;
     for (double v : {110.0, 100.0, 90.0, 80.0}) {
-      const PushoverAssessment a = fly(flap, v, IceState::clean, PushoverCommandMode::pilot);
-      INFO("flap " << flap << " KCAS " << v << " min alpha_t " << a.min_alpha_tail / kDeg
-                   << " min nz " << a.min_nz);
-      REQUIRE(a.trimmed);
-      CHECK(a.min_nz <= 0.0);  // zero g reached
-      if (v < 110.0) CHECK(a.min_alpha_tail < previous);
-      previous = a.min_alpha_tail;
+      const PushoverRun r = run(flap, v, IceState::clean, PushoverCommandMode::pilot);
+      REQUIRE(r.trim.trimmed());
+      // The first sample at or below zero g (the run starts at 1 g).
+      std::size_t i = 0;
+      while (i < r.history.outputs.size() && r.history.outputs[i].nz > 0.0) ++i;
+      REQUIRE(i < r.history.outputs.size());  // zero g reached
+      const double at_zero_g = r.history.outputs[i].alpha_tail;
+      const PushoverAssessment a =
+          assess_pushover(reference(), r, tail_limit_schedule(reference().tail(IceState::clean)));
+      INFO("flap " << flap << " KCAS " << v << " alpha_t at zero g " << at_zero_g / kDeg);
+      WARN("flap " << flap << " KCAS " << v << ": alpha_t " << at_zero_g / kDeg
+                   << " deg at zero g, run minimum " << a.min_alpha_tail / kDeg << " deg at nz "
+                   << a.min_nz);
+      CHECK(a.min_alpha_tail <= at_zero_g);
+      if (v < 110.0) CHECK(at_zero_g < previous);
+      previous = at_zero_g;
     }
   }
 }
@@ -116,8 +128,9 @@ TEST_CASE("alpha_t at zero g falls with decreasing airspeed (seed 6.3)", "[pusho
 TEST_CASE("alpha_t falls with pitch rate by more than the kinematic l_t q / V", "[pushover][finding]") {
   // The seed's Fig. 6.13: alpha_t against q at zero g across a zero-g battery over airspeed
   // (pilot model, clean tail), one line per flap setting, values noted when n reaches 0.
-  // The slope is at least the tail's kinematic term l_t/V; the seed reports 0.2-0.4 deg per
-  // deg/s at every flap. Flaps 0 and 10: at flaps 20 not every airspeed reaches zero g here.
+  // The slope is more than the tail's kinematic term l_t/V and inside the seed's 0.2-0.4 deg
+  // per deg/s (every flap). Flaps 0 and 10: at flaps 20 not every airspeed reaches the
+  // profile's zero-g target here.
   // Measured slopes: see the WARN (docs/analyses.md).
   for (double flap : {0.0, 10.0}) {
     std::vector<double> q, at;
@@ -145,11 +158,13 @@ TEST_CASE("alpha_t falls with pitch rate by more than the kinematic l_t q / V", 
     const double slope = sqa / sqq;
     WARN("flaps " << flap << ": d alpha_t / d q at zero g = " << slope
                   << " deg per deg/s over q " << q.front() << " .. " << q.back()
-                  << " deg/s (kinematic l_t/V up to " << kinematic << ")");
+                  << " deg/s, alpha_t " << at.front() << " .. " << at.back()
+                  << " deg (kinematic l_t/V up to " << kinematic << ")");
     CHECK(q.front() < q.back());    // slower: more negative q at zero g
     CHECK(at.front() < at.back());  // and lower alpha_t
     CHECK(slope > kinematic);
-    CHECK(slope < 1.0);
+    CHECK(slope > 0.2);  // the seed's range
+    CHECK(slope < 0.4);
   }
 }
 
@@ -309,9 +324,9 @@ double peak_to_peak(const std::vector<double>& nz, double t0, double t1) {
 TEST_CASE("flaps 40: a pilot-model doublet dies out with the clean tail, persists iced", "[pushover][finding]") {
   // Seed §6.5 (Figs. 6.43/6.44): a +-0.05 g doublet at flaps 40 is stable with the clean tail;
   // with the iced tail it builds up toward a limit cycle. On the reference database at
-  // 90 KCAS the clean response dies out within 20 s, the iced one keeps its size for 20 s
-  // (a second build-up at 20-30 s) but then decays: no lasting limit cycle
-  // (docs/analyses.md has the peak-to-peak nz per window).
+  // 90 KCAS the clean response dies out within 20 s; the iced one grows, into a tail stall
+  // and recovery at 12-17 s, and is still oscillating at 20-30 s, but then decays: no lasting
+  // limit cycle (docs/analyses.md has the peak-to-peak nz per window).
   const std::vector<double> clean = doublet_nz(40.0, 90.0, IceState::clean, 0.05, 40.0);
   const std::vector<double> iced = doublet_nz(40.0, 90.0, IceState::iced, 0.05, 40.0);
   const double clean_early = peak_to_peak(clean, 2, 10), clean_late = peak_to_peak(clean, 20, 30);
@@ -320,6 +335,7 @@ TEST_CASE("flaps 40: a pilot-model doublet dies out with the clean tail, persist
                                                  << ", iced " << iced_early << " / " << iced_late);
   CHECK(clean_early < 0.2);                // about the 0.1-g command's own size
   CHECK(clean_late < 0.05 * clean_early);  // died out
+  CHECK(peak_to_peak(iced, 10, 20) > iced_early);  // grows
   CHECK(iced_late > 0.5 * iced_early);     // still oscillating 20 s on
   CHECK(iced_late > 20.0 * clean_late);
 }
