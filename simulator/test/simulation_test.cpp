@@ -126,7 +126,8 @@ TEST_CASE("a run in substeps, inputs on several time bases, is plain RK4 bit for
   const AircraftModel probe(f.db, f.setup,
                             inputs(PitchInputMode::elevator, {0.0}, {f.trim.elevator},
                                    f.trim.thrust_coefficient));
-  const double hold = probe.evaluate(0.0, probe.steady_state(f.trim.body, f.trim.elevator)).stick_force;
+  const double hold =
+      probe.evaluate(0.0, probe.steady_state(f.trim.body, f.trim.elevator)).stick_force;
   const std::vector<double> base{0.0, 0.3, 0.6, 0.9, 1.2};
   AircraftInputs in = inputs(PitchInputMode::stick_force, base,
                              {hold, hold + 40.0, hold - 40.0, hold, hold},
