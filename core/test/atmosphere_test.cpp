@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -102,6 +103,41 @@ TEST_CASE("layer bases in geopotential altitude match the standard's Table 4") {
   const AtmosphereState sea = tailsim::standard_atmosphere_geopotential(0.0);
   CHECK(sea.temperature_K == 288.15);
   CHECK(sea.pressure_Pa == 101325.0);
+}
+
+TEST_CASE("troposphere pressure is p0 theta^n to within 1.5 units in the last place") {
+  // (1.04 units at worst when written; the pow of a rounded theta it replaced reached 9.6.)
+  // The independent value: the barometric formula itself, p0 (1 + L H / T0)^n with
+  // n = g0 M0 / (R* |L|), in long double (64-bit significand: its own error is ~1e-19,
+  // where the double result's last place is 1.1e-16 to 2.2e-16 relative).
+  using tailsim::isa::kGasConstant, tailsim::isa::kMolarMass, tailsim::isa::kSeaLevelPressure,
+      tailsim::isa::kSeaLevelTemperature, tailsim::isa::kStandardGravity,
+      tailsim::isa::kTroposphereLapseRate;
+  const long double n = static_cast<long double>(kStandardGravity) * kMolarMass / kGasConstant /
+                        -kTroposphereLapseRate;
+  const long double lapse_over_t0 =
+      static_cast<long double>(kTroposphereLapseRate) / kSeaLevelTemperature;
+  double worst = 0.0;  // |error| in units of the reference's last place (its ulp as a double)
+  double worst_at = 0.0;
+  const auto check = [&](double h, double got) {
+    const long double want =
+        kSeaLevelPressure * std::pow(1.0L + lapse_over_t0 * static_cast<long double>(h), n);
+    const double ulp =
+        std::nextafter(static_cast<double>(want), 1e300) - static_cast<double>(want);
+    const double error = static_cast<double>(std::abs(got - want)) / ulp;
+    if (error > worst) {
+      worst = error;
+      worst_at = h;
+    }
+  };
+  // Every 0.25 m: every 512-m cell of the series many times over and both sides of each
+  // cell edge; then the lowest geopotential altitude the geometric form reaches.
+  for (double h = -5000.0; h <= 11000.0; h += 0.25)
+    check(h, tailsim::standard_atmosphere_geopotential(h).pressure_Pa);
+  check(tailsim::geopotential_altitude(-5000.0), tailsim::standard_static_air(-5000.0).pressure_Pa);
+  INFO("worst error " << worst << " ulp at H = " << worst_at << " m");
+  CHECK(worst <= 1.5);
+  CHECK(tailsim::standard_atmosphere_geopotential(0.0).pressure_Pa == kSeaLevelPressure);
 }
 
 TEST_CASE("pressure satisfies the hydrostatic equation dp/dH = -rho g0") {
