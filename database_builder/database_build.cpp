@@ -84,9 +84,17 @@ ConfigTotals tested_totals(const TotalsConfiguration& c, const std::vector<doubl
   };
   const double offset_lo = edge_offset(0), offset_hi = edge_offset(a_in.size() - 1);
   const std::size_t last = in.size() - 1;
-  const double cm_slope_lo = (in[1]->cm.value - in[0]->cm.value) / (a_in[1] - a_in[0]);
-  const double cm_slope_hi =
-      (in[last]->cm.value - in[last - 1]->cm.value) / (a_in[last] - a_in[last - 1]);
+  // Cm is continued at the edge's reference elevator, held: with the edge's slope at a
+  // constant elevator, dCm/dalpha along the reference elevator less Cm_de d(de_ref)/dalpha
+  // (the totals are at de_ref(alpha); trimmed totals have Cm = 0 along it, and their slope
+  // along it says nothing of the static stability).
+  const auto constant_elevator_slope = [&](std::size_t i, std::size_t j, std::size_t edge) {
+    const double da = a_in[j] - a_in[i];
+    return (in[j]->cm.value - in[i]->cm.value) / da -
+           in[edge]->cm_elevator.value * (in[j]->elevator - in[i]->elevator) / da;
+  };
+  const double cm_slope_lo = constant_elevator_slope(0, 1, 0);
+  const double cm_slope_hi = constant_elevator_slope(last - 1, last, last);
   for (const double a : grid) {
     t.attached_lift.push_back(lift.attached(a));
     const auto bp = std::find_if(in.begin(), in.end(), [a](const auto* p) { return p->alpha == a; });

@@ -8,7 +8,9 @@
 ///      estimates at their breakpoints; outside, the extension (lift_extension.h: stall,
 ///      mirror about the zero-lift alpha), the drag polar of the lowest-CT totals of the flap
 ///      (drag_polar.h) at the attached-flow lift plus the thrust effect -1.086 CT CL, made
-///      continuous at the range edge, and Cm continued with the edge slope; flap settings
+///      continuous at the range edge, and Cm continued with the edge's slope at a constant
+///      elevator (the slope along the reference elevator less Cm_de d(de_ref)/dalpha; the
+///      reference elevator is held at its edge value outside the range); flap settings
 ///      without flight data from the highest tested flap, lift shifted to their CLmax, CD plus
 ///      a CDmin increment, Cm extrapolated linearly in flap.
 ///   3. downwash: DATCOM (downwash.h) from the wing's lift = aircraft CL (lowest CT) minus

@@ -352,6 +352,20 @@ TrimResult trim(const AeroDatabase& db, const AircraftSetup& setup, const TrimRe
   out.alpha_tail = p.aero.alpha_tail;
   out.load_factor = p.aero.wrench.force.norm() / (setup.mass.mass * units::kStandardGravity);
 
+  // The tail tables end at the elevator stops and clamp there, so a trim that needs more
+  // elevator than a stop gives cannot converge: stopped at a stop, it is an elevator limit.
+  const double stop_tolerance = 0.05 * units::kDegree;
+  const bool at_stop = out.elevator >= setup.circuit.elevator_max - stop_tolerance ||
+                       out.elevator <= setup.circuit.elevator_min + stop_tolerance;
+  if (!s.converged && at_stop) {
+    const double stop =
+        out.elevator > 0.0 ? setup.circuit.elevator_max : setup.circuit.elevator_min;
+    out.status = TrimStatus::elevator_limit;
+    out.message = fmt::format("no trim: elevator limit {} reached (no convergence at the stop)",
+                              degrees(stop));
+    out.max_residual = s.residual;
+    return out;
+  }
   if (!s.converged) {
     const LiftCheck l = lift_check(c, s.z);
     if (l.needed > l.available) {

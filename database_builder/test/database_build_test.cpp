@@ -173,6 +173,28 @@ TEST_CASE("the reference database trims with plausible alpha and elevator", "[re
   }
 }
 
+TEST_CASE("outside the tested alpha, Cm keeps the static stability at the edge's elevator",
+          "[reference][extension]") {
+  // The reference totals are trimmed (Cm = 0 along their reference elevator, the trim line
+  // de = -(Cm0 + Cm_alpha alpha)/Cm_de), so their slope along that line is 0. Held at the
+  // edge's elevator past the tested -2 .. 12 deg, the built Cm must fall with the UIUC
+  // Cm_alpha, -1.310 per rad (reference-facts §8), not stay flat (it did until 2026-12-21:
+  // the aircraft was neutrally stable there, e.g. in every zero-g pushover).
+  const AeroDatabase db = reference_twin_otter();
+  const double cma = -1.310, cm0 = 0.040, cmde = -1.740;
+  for (const double edge : {-2.0 * kDegree, 12.0 * kDegree}) {
+    const double de = -(cm0 + cma * edge) / cmde;  // the reference elevator at the edge
+    const double beyond = edge + (edge < 0.0 ? -6.0 : 4.0) * kDegree;
+    const Coefficients at_edge = buildup(db, edge, de, 0.0, 0.0);
+    const Coefficients past = buildup(db, beyond, de, 0.0, 0.0);
+    INFO("edge " << edge / kDegree << " deg: Cm " << at_edge.cm << ", at " << beyond / kDegree
+                 << " deg " << past.cm);
+    CHECK(at_edge.cm == Approx(0.0).margin(1e-9));  // the trimmed totals
+    // The wing-body table takes the tail share at the same elevator out: exact.
+    CHECK((past.cm - at_edge.cm) / (beyond - edge) == Approx(cma).epsilon(1e-9));
+  }
+}
+
 TEST_CASE("the reference lift stalls at the CLmax built in, for every flap", "[reference]") {
   const BuildInputs in = reference_twin_otter_inputs();
   const BuildResult r = build_database(in);

@@ -321,23 +321,22 @@ double peak_to_peak(const std::vector<double>& nz, double t0, double t1) {
   return hi - lo;
 }
 
-TEST_CASE("flaps 40: a pilot-model doublet dies out with the clean tail, persists iced", "[pushover][finding]") {
+TEST_CASE("flaps 40: a pilot-model doublet dies out, clean and iced", "[pushover][finding]") {
   // Seed §6.5 (Figs. 6.43/6.44): a +-0.05 g doublet at flaps 40 is stable with the clean tail;
   // with the iced tail it builds up toward a limit cycle. On the reference database at
-  // 90 KCAS the clean response dies out within 20 s; the iced one grows, into a tail stall
-  // and recovery at 12-17 s, and is still oscillating at 20-30 s, but then decays: no lasting
-  // limit cycle (docs/analyses.md has the peak-to-peak nz per window).
+  // 90 KCAS (trim alpha -5.2 deg, alpha_t -10 deg) both die out within 20 s: the seed's
+  // iced build-up is not reproduced. Until 2026-12-21 the iced one grew into a tail stall,
+  // because the builder left the aircraft neutrally stable below its tested alpha range
+  // (docs/analyses.md, docs/database-build.md).
   const std::vector<double> clean = doublet_nz(40.0, 90.0, IceState::clean, 0.05, 40.0);
   const std::vector<double> iced = doublet_nz(40.0, 90.0, IceState::iced, 0.05, 40.0);
   const double clean_early = peak_to_peak(clean, 2, 10), clean_late = peak_to_peak(clean, 20, 30);
   const double iced_early = peak_to_peak(iced, 2, 10), iced_late = peak_to_peak(iced, 20, 30);
   WARN("peak-to-peak nz 2-10 s / 20-30 s: clean " << clean_early << " / " << clean_late
                                                  << ", iced " << iced_early << " / " << iced_late);
-  CHECK(clean_early < 0.2);                // about the 0.1-g command's own size
+  for (const double early : {clean_early, iced_early}) CHECK(early < 0.2);  // the 0.1-g command's size
   CHECK(clean_late < 0.05 * clean_early);  // died out
-  CHECK(peak_to_peak(iced, 10, 20) > iced_early);  // grows
-  CHECK(iced_late > 0.5 * iced_early);     // still oscillating 20 s on
-  CHECK(iced_late > 20.0 * clean_late);
+  CHECK(iced_late < 0.05 * iced_early);
 }
 
 TEST_CASE("dprobe", "[.dprobe]") {

@@ -9,6 +9,7 @@
 #include "core/units.h"
 #include "database_builder/reference_twin_otter.h"
 #include "simulator/linear_database.h"
+#include "simulator/trim.h"
 #include "simulator/twin_otter_mass.h"
 
 namespace {
@@ -113,6 +114,25 @@ VnGrid seed_grid() {
 }
 }  // namespace
 
+TEST_CASE("a push-over trim past the reference tail's elevator stop is an elevator limit",
+          "[vn][trim]") {
+  // The tail tables end at the stops (-26.6 .. +14.2 deg) and clamp there: a steady push that
+  // needs more trailing-edge-down elevator cannot converge, and stalls at the stop. That is
+  // the elevator limit (the V-n diagram's elevator_limit), not a failure to converge.
+  const AeroDatabase db = database_builder::reference_twin_otter();
+  AircraftSetup setup;
+  setup.mass = twin_otter_mass();
+  TrimRequest r;
+  r.airspeed = 100.0 * kKt;
+  r.calibrated = true;
+  r.altitude = 7000.0 * units::kFoot;
+  r.pitch_rate = -25.0 * kDeg;
+  const TrimResult t = trim(db, setup, r);
+  INFO(t.message << "; elevator " << t.elevator / kDeg << " deg");
+  CHECK(t.status == TrimStatus::elevator_limit);
+  CHECK(t.message.find("elevator limit +14.2 deg reached") != std::string::npos);
+}
+
 TEST_CASE("vn: reference database, parallel equals serial and the seed's trends", "[vn]") {
   const AeroDatabase db = database_builder::reference_twin_otter();
   VnGrid g = seed_grid();
@@ -151,8 +171,10 @@ TEST_CASE("vn: reference database, parallel equals serial and the seed's trends"
   for (const VnPoint& p : iced)
     if (p.stall.status == VnStatus::reached && p.hinge_break.status == VnStatus::reached)
       CHECK(p.hinge_break.nz > p.stall.nz);
-  // Iced against clean (seed §6.2): the iced tail's limit comes at a higher nz (less
-  // negative margin); the clean tail, stalling near -20 deg, is mostly elevator-limited.
+  // Iced against clean (seed §6.2): where the iced tail stalls, its limit comes at a higher
+  // nz (less negative margin) than the clean tail's, which, stalling near -20 deg, is mostly
+  // elevator-limited. At flaps 0 the elevator's stop (+14.2 deg) comes first for both: an
+  // elevator-limited point stops near the stop.
   VnGrid some;
   some.flaps = {0.0, 20.0 * kDeg, 40.0 * kDeg};
   some.thrust_coefficients = {0.0, 0.14};
@@ -164,8 +186,11 @@ TEST_CASE("vn: reference database, parallel equals serial and the seed's trends"
                  << " KCAS " << clean[i].condition.calibrated_airspeed / kKt << ": clean "
                  << to_string(clean[i].stall.status) << " nz " << clean[i].stall.nz << ", iced "
                  << to_string(ice[i].stall.status) << " nz " << ice[i].stall.nz);
-    if (ice[i].stall.status == VnStatus::not_reached) continue;  // both past -1.5 g
-    CHECK(ice[i].stall.nz > clean[i].stall.nz);
     CHECK(clean[i].stall.status != VnStatus::at_trim);
+    for (const VnPoint* p : {&clean[i], &ice[i]})
+      if (p->stall.status == VnStatus::elevator_limit)
+        CHECK(std::abs(p->stall.elevator - 14.2 * kDeg) < 0.5 * kDeg);  // last trim before it
+    if (ice[i].stall.status != VnStatus::reached) continue;  // elevator-limited or past -1.5 g
+    CHECK(ice[i].stall.nz > clean[i].stall.nz);
   }
 }
