@@ -107,7 +107,7 @@ Campaign read_campaign(const std::filesystem::path& path, const EstimatedTotals*
           "[geometry]");
   const double ft2 = kFoot * kFoot;
   const WingGeometry wing{r.need(g, "wing_area_ft2") * ft2, r.need(g, "wing_span_ft") * kFoot,
-                          r.need(g, "wing_chord_ft") * kFoot};
+                          r.need(g, "wing_chord_ft") * kFoot, std::nullopt};
   const ::tailsim::TailGeometry tail{
       .area = r.need(g, "tail_area_ft2") * ft2,
       .span = r.need(g, "tail_span_ft") * kFoot,

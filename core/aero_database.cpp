@@ -137,6 +137,9 @@ void check_geometry(const WingGeometry& w, const TailGeometry& t) {
                                      : "finite and > 0"}),
                         "give the geometry in SI units (m, m^2, rad)");
   }
+  if (const auto& r = w.moment_reference; r && !(std::isfinite(r->station) && std::isfinite(r->waterline)))
+    throw table_error("/@moment_reference_station", "the moment reference point is not finite",
+                      "give its fuselage station and waterline in m");
 }
 
 int major_version(std::string_view version) {
@@ -247,6 +250,10 @@ void write_aero_database(const std::filesystem::path& path, const AeroDatabase& 
     root.write_string_attribute("source_notes", id.source_notes);
     for (const auto& [key, value] : geometry_entries(db.wing(), db.tail_geometry()))
       root.write_double_attribute(key, *value);
+    if (const auto& r = db.wing().moment_reference) {
+      root.write_double_attribute("moment_reference_station", r->station);
+      root.write_double_attribute("moment_reference_waterline", r->waterline);
+    }
 
     const WingBodyTables& wb = db.wing_body();
     const hdf5::Group g_wb = root.create_group("wing_body");
@@ -298,6 +305,9 @@ AeroDatabase read_aero_database(const std::filesystem::path& path) {
   TailGeometry tail;
   for (const auto& [key, value] : geometry_entries(wing, tail))
     *value = root.read_double_attribute(key);
+  if (root.has_attribute("moment_reference_station"))
+    wing.moment_reference = MomentReference{root.read_double_attribute("moment_reference_station"),
+                                            root.read_double_attribute("moment_reference_waterline")};
 
   const auto tables = [&root](std::string_view group) {
     hdf5::Group g = root.open_group(group);

@@ -41,11 +41,22 @@ struct DatabaseIdentity {
   std::string source_notes;  ///< where the numbers come from
 };
 
-/// Reference geometry of the coefficients: S (m^2), b (m), mean aerodynamic chord (m).
+/// The point the moment coefficients are about, in the aircraft's structural axes: fuselage
+/// station (m, aft positive) and waterline (m, up positive), on the plane of symmetry.
+struct MomentReference {
+  double station = 0.0;
+  double waterline = 0.0;
+};
+
+/// Reference geometry of the coefficients: S (m^2), b (m), mean aerodynamic chord (m), and
+/// the moment reference point when known (a database estimated from flight data holds the
+/// mean c.g. of its maneuvers; without one, moments are about an unstated c.g. and a replay
+/// takes the record's c.g. for it).
 struct WingGeometry {
   double area = 0.0;
   double span = 0.0;
   double chord = 0.0;
+  std::optional<MomentReference> moment_reference;
 };
 
 struct TailGeometry {

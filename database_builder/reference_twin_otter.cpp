@@ -115,7 +115,7 @@ BuildInputs reference_twin_otter_inputs() {
       "1998 Table 3.1 and Appendix E; tail: SYNTHETIC OSU-like section data (Baseline clean, "
       "LEWICE iced, 100 kt) turned 3-D per seed Appendix D; downwash: DATCOM 4.4.1 per seed "
       "Appendix E; assumptions in docs/database-build.md"};
-  const WingGeometry wing{420.0 * kFoot * kFoot, 65.0 * kFoot, 6.5 * kFoot};
+  const WingGeometry wing{420.0 * kFoot * kFoot, 65.0 * kFoot, 6.5 * kFoot, std::nullopt};
   const double tail_area = 97.95 * kFoot * kFoot, tail_chord = 4.75 * kFoot;
   const double arm = 20.37 * kFoot;
   const ::tailsim::TailGeometry tail{.area = tail_area,

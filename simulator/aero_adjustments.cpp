@@ -16,6 +16,22 @@ std::string_view adjusted_table_name(AdjustedTable table) {
   return kNames[static_cast<std::size_t>(table)];
 }
 
+bool lateral_table(AdjustedTable table) {
+  switch (table) {
+    case AdjustedTable::cx_wb:
+    case AdjustedTable::cz_wb:
+    case AdjustedTable::cm_wb:
+    case AdjustedTable::czq_wb:
+    case AdjustedTable::cmq_wb:
+    case AdjustedTable::cl_t:
+    case AdjustedTable::cd_t:
+    case AdjustedTable::cm_t:
+      return false;
+    default:
+      return true;
+  }
+}
+
 std::optional<AdjustedTable> parse_adjusted_table(std::string_view name) {
   for (std::size_t i = 0; i < kNames.size(); ++i)
     if (kNames[i] == name) return static_cast<AdjustedTable>(i);

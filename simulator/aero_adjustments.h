@@ -35,6 +35,8 @@ inline constexpr int kAdjustedTableCount = 23;
 /// The database's table name ("CX_wb", "CL_t", "Cn_dr", ... as in core/aero_database.h).
 std::string_view adjusted_table_name(AdjustedTable table);
 std::optional<AdjustedTable> parse_adjusted_table(std::string_view name);
+/// A lateral-directional table (CY_beta ... Cn_dr), else longitudinal (CX_wb ... Cm_t).
+bool lateral_table(AdjustedTable table);
 
 enum class AdjustmentKind { scale, increment };
 
@@ -61,10 +63,14 @@ T hat(const AdjustmentTerm& term, const T& x) {
 }
 
 /// Terms and their current values (values[i] belongs to terms[i]); both outlive the object.
+/// `bias`, when not null: six increments of the total coefficients (CX CY CZ Cl Cm Cn, body
+/// axes, moments about the c.g.), as BuildupCorrections has in double: the trim biases a
+/// tuning estimates per maneuver.
 template <class T>
 struct AeroAdjustments {
   std::span<const AdjustmentTerm> terms;
   const T* values = nullptr;
+  const T* bias = nullptr;
 
   /// The adjusted value of `looked_up`, from table `table` at first-axis coordinate x.
   T operator()(AdjustedTable table, const T& looked_up, const T& x) const {

@@ -17,6 +17,8 @@
 /// (downwash_lag.h); the build-up also returns the unlagged eps and d eps/d alpha that drive
 /// it. Templated on the scalar T (double, ceres::Jet): one set of equations for both.
 /// `adjust` (aero_adjustments.h; default none) scales or increments chosen tables in T.
+/// A configuration may carry BuildupCorrections (below): the moment transfer to a c.g.
+/// other than the database's moment reference, and constant coefficient increments.
 
 #include <array>
 #include <cmath>
@@ -44,11 +46,30 @@ struct ControlSurfaces {
   T elevator, aileron, rudder;
 };
 
+/// What a replay of a measured maneuver adds to the build-up (simulator/replay.h):
+///   transfer  d = r_ref - r_cg (body axes, m): the database's moments are about its
+///             moment reference point, the aircraft's c.g. lies elsewhere, so
+///             M_cg = M_ref + d x F with F the aerodynamic force (thrust acts through the
+///             c.g., as above);
+///   bias      constant increments of the six total coefficients (body axes; moments about
+///             the c.g.), e.g. the start-window trim biases of a replay.
+/// All zero (the default) changes nothing.
+struct BuildupCorrections {
+  double transfer_x = 0.0, transfer_y = 0.0, transfer_z = 0.0;  ///< m
+  double cx = 0.0, cy = 0.0, cz = 0.0, cl = 0.0, cm = 0.0, cn = 0.0;
+
+  bool any() const noexcept {
+    return transfer_x != 0.0 || transfer_y != 0.0 || transfer_z != 0.0 || cx != 0.0 ||
+           cy != 0.0 || cz != 0.0 || cl != 0.0 || cm != 0.0 || cn != 0.0;
+  }
+};
+
 template <class T>
 struct AeroConfiguration {
   double flap = 0.0;              ///< rad
   T thrust_coefficient = T(0.0);  ///< CT = T / (qbar S)
   IceState ice = IceState::clean;
+  const BuildupCorrections* corrections = nullptr;  ///< none when null
 };
 
 template <class T>
@@ -141,6 +162,21 @@ AeroBuildup<T> aero_buildup(const AeroDatabase& db, const FlightCondition<T>& f,
   out.thrust = ct * qs;
   out.wrench.force = Vector3<T>(qs * cx + x_tail + out.thrust, qs * cy, qs * cz + z_tail);
   out.wrench.moment = Vector3<T>(qs * w.span * cl, qs * w.chord * cm + m_tail, qs * w.span * cn);
+  if (k.corrections != nullptr) {
+    const BuildupCorrections& b = *k.corrections;
+    const T fx = out.wrench.force.x() - out.thrust, fy = out.wrench.force.y(),
+            fz = out.wrench.force.z();
+    out.wrench.moment += Vector3<T>(b.transfer_y * fz - b.transfer_z * fy,
+                                    b.transfer_z * fx - b.transfer_x * fz,
+                                    b.transfer_x * fy - b.transfer_y * fx);
+    out.wrench.force += qs * Vector3<T>(T(b.cx), T(b.cy), T(b.cz));
+    out.wrench.moment += qs * Vector3<T>(T(w.span * b.cl), T(w.chord * b.cm), T(w.span * b.cn));
+  }
+  if (adjust.bias != nullptr) {
+    const T* b = adjust.bias;
+    out.wrench.force += qs * Vector3<T>(b[0], b[1], b[2]);
+    out.wrench.moment += qs * Vector3<T>(w.span * b[3], w.chord * b[4], w.span * b[5]);
+  }
   return out;
 }
 

@@ -57,6 +57,7 @@ AircraftModel::AircraftModel(const AeroDatabase& database, AircraftSetup setup,
                                         ? std::optional(inputs.thrust_coefficient.values()[0])
                                         : std::nullopt)),
       setup_(setup),
+      corrected_(setup.corrections.any()),
       inputs_(std::move(inputs)),
       pilot_(setup.pilot) {
   check_input(inputs_.pitch, pitch_unit(inputs_.mode));
@@ -70,6 +71,9 @@ AircraftModel::AircraftModel(const AeroDatabase& database, AircraftSetup setup,
   if (!std::isfinite(setup_.pilot_gain) || setup_.pilot_gain == 0.0)
     throw InputError({}, "the pilot gain Kp must be finite and non-zero",
                      "give Kp as the inverse steady-state q/delta_e gain (negative)");
+  if (!(std::isfinite(setup_.density_ratio) && setup_.density_ratio > 0.0))
+    throw InputError({}, "the density ratio must be finite and positive",
+                     "give the day's density over the standard one (1 for a standard day)");
   if (!setup_.circuit.is_valid(&why))
     throw InputError({}, std::string("elevator circuit: ").append(why),
                      "fix the circuit constants");

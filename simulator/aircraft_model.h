@@ -3,7 +3,8 @@
 /// reversible elevator circuit (5), pilot model (3) and lagged downwash (1) in one composite
 /// state, so one RK4 step advances them all in the same stages.
 ///
-/// Per evaluation at time t: the standard atmosphere at the altitude state (density only;
+/// Per evaluation at time t: the standard atmosphere at the altitude state (density only,
+/// times the setup's density ratio;
 /// core/atmosphere.h throws std::out_of_range outside -5 km .. 20 km), qbar = rho V^2/2,
 /// the input tables at t (linear in time, ends held), the build-up (aero_buildup.h) with the
 /// lagged downwash state, the rigid-body derivative, then
@@ -83,7 +84,17 @@ struct AircraftSetup {
   double pilot_gain = -1.0;  ///< Kp of the pilot model, rad/rad (negative, pilot_model.h)
   ElevatorCircuitParams circuit{};
   PilotModelParams pilot{};
+  /// c.g. transfer and coefficient increments of a replay (aero_buildup.h); none by default.
+  BuildupCorrections corrections{};
+  /// The day's air density over the standard atmosphere's at the same altitude (a replay of
+  /// a measured maneuver flown on a non-standard day); 1: the standard day.
+  double density_ratio = 1.0;
 };
+
+/// The setup's corrections when it has any, else null (what AeroConfiguration carries).
+inline const BuildupCorrections* corrections_of(const AircraftSetup& setup) noexcept {
+  return setup.corrections.any() ? &setup.corrections : nullptr;
+}
 
 template <class T>
 struct AircraftEvaluation {
@@ -224,7 +235,8 @@ class AircraftModel {
  private:
   template <class T>
   AeroConfiguration<T> configuration(const InputValues& u) const {
-    return {setup_.flap, T(u.thrust_coefficient), setup_.ice};
+    return {setup_.flap, T(u.thrust_coefficient), setup_.ice,
+            corrected_ ? &setup_.corrections : nullptr};
   }
 
   template <class T>
@@ -239,15 +251,18 @@ class AircraftModel {
     const T v = airspeed(body);
     const double h = scalar_part(body[rb::kAltitude]);
     const StaticAir ambient = standard_static_air(h);
-    const double rho = ambient.density_kg_m3();
+    // A standard day skips the multiply (it sits on the step's altitude -> force chain).
+    const double rho = setup_.density_ratio == 1.0 ? ambient.density_kg_m3()
+                                                   : ambient.density_kg_m3() * setup_.density_ratio;
     T qbar;
     if constexpr (std::is_arithmetic_v<T>) {
       qbar = 0.5 * rho * v * v;
     } else {
       // A Jet carries d rho/dh (central difference over +-1 m of the double atmosphere;
       // its truncation error is ~1e-10 relative): the scalar part is rho itself.
-      const double drho_dh = 0.5 * (standard_static_air(h + 1.0).density_kg_m3() -
-                                    standard_static_air(h - 1.0).density_kg_m3());
+      const double drho_dh = 0.5 * setup_.density_ratio *
+                             (standard_static_air(h + 1.0).density_kg_m3() -
+                              standard_static_air(h - 1.0).density_kg_m3());
       const T rho_t = rho + drho_dh * (body[rb::kAltitude] - h);
       qbar = 0.5 * rho_t * v * v;
     }
@@ -282,6 +297,7 @@ class AircraftModel {
 
   AeroDatabase db_;
   AircraftSetup setup_;
+  bool corrected_ = false;  ///< setup_.corrections.any()
   AircraftInputs inputs_;
   /// How aileron, rudder and CT are read: on the pitch table's located point (same time
   /// base), as their one value (a single-breakpoint table that holds it: the lookup's

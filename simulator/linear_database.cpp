@@ -150,7 +150,7 @@ LinearDatabaseInput uiuc_twin_otter_linear() {
       "aircraft.dat (reference-facts §8); wing and tail arm: Hiltner 1998 Table 3.1 and "
       "Appendix E; tail slope, hinge derivatives: seed Appendix D; assumptions in "
       "docs/aero-database.md"};
-  in.wing = WingGeometry{420.0 * kFoot * kFoot, 65.0 * kFoot, 6.5 * kFoot};
+  in.wing = WingGeometry{420.0 * kFoot * kFoot, 65.0 * kFoot, 6.5 * kFoot, std::nullopt};
   const double tail_area = 97.8 * kFoot * kFoot, tail_chord = 4.8 * kFoot;
   const double arm = 20.37 * kFoot;
   in.tail = TailGeometry{.area = tail_area,

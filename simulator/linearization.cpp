@@ -115,13 +115,15 @@ ShortPeriodDerivatives short_period_derivatives(const AeroDatabase& db, const Ai
   const double rho = standard_atmosphere(trim.body[rb::kAltitude]).density_kg_m3;
   const FlightCondition<double> f0{v, a0, trim.beta, trim.body[rb::kP], trim.body[rb::kQ],
                                    trim.body[rb::kR], 0.5 * rho * v * v};
-  const AeroConfiguration<double> k0{setup.flap, trim.thrust_coefficient, setup.ice};
+  const AeroConfiguration<double> k0{setup.flap, trim.thrust_coefficient, setup.ice,
+                                     corrections_of(setup)};
   const ControlSurfaces<double> c0{trim.elevator, trim.aileron, trim.rudder};
   const AeroBuildup<double> steady = aero_buildup(db, f0, c0, k0, 0.0);
 
   const FlightCondition<J> f{J(v),        J(a0, 0),    J(trim.beta),          J(trim.body[rb::kP]),
                              J(trim.body[rb::kQ], 1), J(trim.body[rb::kR]), J(f0.dynamic_pressure)};
-  const AeroConfiguration<J> k{setup.flap, J(trim.thrust_coefficient), setup.ice};
+  const AeroConfiguration<J> k{setup.flap, J(trim.thrust_coefficient), setup.ice,
+                               corrections_of(setup)};
   const ControlSurfaces<J> c{J(trim.elevator, 3), J(trim.aileron), J(trim.rudder)};
   const AeroBuildup<J> b = aero_buildup(db, f, c, k, J(steady.epsilon, 2));
   // Stability-axis normal force per unit mass and pitching moment per Iyy.

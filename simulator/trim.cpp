@@ -108,7 +108,8 @@ Point<T> evaluate(const Context& c, const Vector6<T>& z) {
   const FlightCondition<T> f{v, alpha, beta, x[rb::kP], x[rb::kQ], x[rb::kR],
                              T(c.dynamic_pressure)};
   const ControlSurfaces<T> s{elevator, z[4], z[5]};
-  const AeroConfiguration<T> k{c.setup.flap, p.thrust_coefficient, c.setup.ice};
+  const AeroConfiguration<T> k{c.setup.flap, p.thrust_coefficient, c.setup.ice,
+                               corrections_of(c.setup)};
   const T epsilon = aero_buildup(c.db, f, s, k, T(0.0)).epsilon;  // eps needs no eps_lag
   p.aero = aero_buildup(c.db, f, s, k, epsilon);
   const MassProperties<double>& m = c.setup.mass;
@@ -288,7 +289,7 @@ TrimResult trim(const AeroDatabase& db, const AircraftSetup& setup, const TrimRe
             setup,
             v,
             request.altitude,
-            0.5 * air.density_kg_m3 * v * v,
+            0.5 * air.density_kg_m3 * setup.density_ratio * v * v,
             request.thrust_coefficient.has_value(),
             request.thrust_coefficient.value_or(0.0),
             request.flight_path_angle,

@@ -51,7 +51,7 @@ TailTables tail_tables(const char* ice, double seed) {
 struct Parts {
   DatabaseIdentity id{"test", "a database for the tests", DatabaseKind::reference,
                       "made up; line 1\nline 2"};
-  WingGeometry wing{39.02, 19.81, 1.98};
+  WingGeometry wing{39.02, 19.81, 1.98, std::nullopt};
   TailGeometry tail{9.10, 6.30, 1.45, 6.21, -0.0175, 2.73, 0.435, 7.71};
   WingBodyTables wb{table("CX_wb", "1", {alpha(), flap(), thrust()}, 10),
                     table("CZ_wb", "1", {alpha(), flap(), thrust()}, 11),

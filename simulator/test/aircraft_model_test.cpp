@@ -12,6 +12,7 @@
 #include "core/units.h"
 #include "simulator/linear_database.h"
 #include "simulator/rk4.h"
+#include "simulator/test/short_period_reference.h"
 #include "simulator/trim.h"
 
 using namespace tailsim;
@@ -186,23 +187,10 @@ TEST_CASE("short period: full model vs the analytic second-order model", "[aircr
   }
   const double omega = std::abs(sp), zeta = -sp.real() / omega;
 
-  // Analytic model: totals of the fixture, alpha-dot terms of its tail.
-  const LinearDerivatives& d = in.totals;
-  const double rho = standard_atmosphere(kAltitude).density_kg_m3;
-  const double qs = 0.5 * rho * kSpeed * kSpeed * in.wing.area, c = in.wing.chord;
-  const double m = setup.mass.mass, iyy = setup.mass.iyy, v = kSpeed;
-  const double k = in.clean.eta * in.tail.area / in.wing.area, h = in.tail.arm / c;
-  const double tau = in.tail.downwash_lag_length / v;
-  const double cz_t = -k * in.clean.lift_slope;  // dCZ_t/d alpha_t at small angles
-  const double cz_ad = cz_t * in.depsilon_dalpha * tau, cm_ad = h * cz_ad;  // per rad/s
-  const double za = qs * d.cz_alpha / m, zq = qs * d.cz_q * c / (2 * v) / m, zad = qs * cz_ad / m;
-  const double ma = qs * c * d.cm_alpha / iyy, mq = qs * c * d.cm_q * c / (2 * v) / iyy;
-  const double mad = qs * c * cm_ad / iyy;
-  // alpha' = a11 alpha + a12 q, q' = (ma + mad a11) alpha + (mq + mad a12) q
-  const double a11 = za / (v - zad), a12 = (v + zq) / (v - zad);
-  const double trace = a11 + mq + mad * a12;
-  const double det = a11 * (mq + mad * a12) - a12 * (ma + mad * a11);
-  const double omega_sp = std::sqrt(det), zeta_sp = -trace / (2 * omega_sp);
+  // Analytic model: totals of the fixture, alpha-dot terms of its tail
+  // (simulator/test/short_period_reference.h).
+  const test::Hand hand = test::hand_short_period(in, setup, kSpeed, kAltitude);
+  const double omega_sp = hand.omega, zeta_sp = hand.zeta;
   INFO("full model: omega " << omega << " rad/s, zeta " << zeta << "; second order: omega "
                             << omega_sp << ", zeta " << zeta_sp);
   // The brief's bar, 2 %: what the two-state model leaves out (speed and pitch-attitude
