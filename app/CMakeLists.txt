@@ -14,6 +14,8 @@ add_library(tailsim_cli STATIC
   trim_command.cpp
   vn_command.cpp
   maneuver_replay.cpp
+  replay_start_window.cpp
+  replay_json.cpp
   replay_command.cpp
   sim_case.cpp
   sim_command.cpp
@@ -22,6 +24,7 @@ add_library(tailsim_cli STATIC
   tuning_parameters.cpp
   tuning_model.cpp
   tune_command.cpp
+  database_tuning.cpp
   toml_reader.cpp
   pipeline_campaign.cpp
   pipeline_run.cpp

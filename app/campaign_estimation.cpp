@@ -7,6 +7,8 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
+#include <stdexcept>
 #include <utility>
 
 #include "core/input_error.h"
@@ -145,13 +147,108 @@ struct ConfigurationFit {
   double alpha_min, alpha_max;
 };
 
+// The curve fits' highest order plus one: the bins a configuration needs for them (4).
+const int kCurveFitBins = estimation::curve_fit_order("bias") + 1;
+
+// The largest breakpoint <= alpha (above = false) or the smallest >= alpha (true); the end
+// breakpoint when none is.
+double enclosing_breakpoint(const std::vector<double>& breakpoints, double alpha, bool above) {
+  if (above) {
+    const auto it = std::lower_bound(breakpoints.begin(), breakpoints.end(), alpha);
+    return it == breakpoints.end() ? breakpoints.back() : *it;
+  }
+  const auto it = std::upper_bound(breakpoints.begin(), breakpoints.end(), alpha);
+  return it == breakpoints.begin() ? breakpoints.front() : *(it - 1);
+}
+
+// The column `term` of a local model (one bin) at every breakpoint: the coefficient of the
+// term (the constant for "bias") as the polynomial in dalpha = alpha - (the bin's mean
+// alpha) that the model's terms make with the other local variables at their reference
+// (delevator, qhat, beta, ... = 0), e.g. qhat + dalpha*qhat dalpha. Standard errors from
+// the corrected covariance (g' C g). The range [lo, hi]; breakpoints outside it are
+// extrapolated.
+estimation::BreakpointFit local_column(const estimation::AlphaBin& bin, const std::string& term,
+                                       const std::vector<double>& breakpoints, double lo,
+                                       double hi) {
+  const auto& terms = bin.fit.terms;
+  const Eigen::MatrixXd& cov =
+      bin.fit.covariance_corrected.size() > 0 ? bin.fit.covariance_corrected : bin.fit.covariance;
+  // Power of dalpha of each model term that belongs to the column, -1 for the others.
+  std::vector<int> power(terms.size(), -1);
+  int order = 0;
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    int dalpha = 0, own = 0, other = 0;
+    if (terms[i].name != "bias")
+      for (const auto& factor : split_product(terms[i].name))
+        (factor == "dalpha" ? dalpha : factor == term ? own : other) += 1;
+    if (other == 0 && own == (term == "bias" ? 0 : 1)) {
+      power[i] = dalpha;
+      order = std::max(order, dalpha);
+    }
+  }
+  estimation::BreakpointFit f;
+  f.order = order;
+  f.alpha_min = lo;
+  f.alpha_max = hi;
+  f.breakpoints = breakpoints;
+  f.coefficients = Eigen::VectorXd::Zero(order + 1);
+  const double centre = bin.alpha_centre;
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    if (power[i] < 0) continue;
+    // value (alpha - centre)^k, expanded in powers of alpha (k <= 2 here, any k works).
+    double binomial = 1.0;
+    for (int j = 0; j <= power[i]; ++j) {
+      f.coefficients[j] += terms[i].value * binomial * std::pow(-centre, power[i] - j);
+      binomial = binomial * (power[i] - j) / (j + 1);
+    }
+  }
+  for (const double a : breakpoints) {
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(terms.size()));
+    double value = 0.0;
+    for (std::size_t i = 0; i < terms.size(); ++i)
+      if (power[i] >= 0) {
+        g[static_cast<Eigen::Index>(i)] = std::pow(a - centre, power[i]);
+        value += terms[i].value * g[static_cast<Eigen::Index>(i)];
+      }
+    f.values.push_back(value);
+    f.std_errors.push_back(std::sqrt(std::max(0.0, g.dot(cov * g))));
+    f.extrapolated.push_back(a < bin.alpha_low || a > bin.alpha_high);
+  }
+  return f;
+}
+
+// The trim line delta_e(alpha) = c0 + c1 alpha of a Cm model (one bin, delevator about the
+// constant `reference`): Cm = b + a dalpha + d (delta_e - reference) = 0. Nothing when the
+// elevator term is not 3 sigma from zero.
+std::optional<std::vector<double>> trim_line(const estimation::AlphaBin& bin, double reference) {
+  if (!bin.ok()) return std::nullopt;
+  double b = 0.0, a = 0.0, d = 0.0, sigma = 0.0;
+  for (const auto& t : bin.fit.terms) {
+    if (t.name == "bias") b = t.value;
+    if (t.name == "dalpha") a = t.value;
+    if (t.name == "delevator") {
+      d = t.value;
+      sigma = t.std_error_corrected > 0.0 ? t.std_error_corrected : t.std_error;
+    }
+  }
+  if (!(std::abs(d) > 3.0 * sigma)) return std::nullopt;
+  return std::vector<double>{reference - b / d + a / d * bin.alpha_centre, -a / d};
+}
+
+// The configuration's estimates of the equations in `channels` from `maneuvers`.
 ConfigurationFit estimate_configuration(const Nominal& nominal,
                                         const std::vector<Maneuver>& maneuvers,
                                         const std::vector<double>& breakpoints,
-                                        const CampaignEstimationOptions& o) {
+                                        const CampaignEstimationOptions& o,
+                                        const std::vector<std::string>& channels) {
+  const auto wanted = [&](const std::string& channel) {
+    return std::find(channels.begin(), channels.end(), channel) != channels.end();
+  };
   const std::string where = fmt::format("configuration flap {:g} deg, CT {:g}",
                                         nominal.flap / kDegree, nominal.ct);
-  ConfigurationFit out{{nominal.flap, nominal.ct, {}, {}, {}, {}}, 0.0, 0.0};
+  ConfigurationFit out{};
+  out.report.flap = nominal.flap;
+  out.report.thrust_coefficient = nominal.ct;
   for (const auto& m : maneuvers) out.report.maneuvers.push_back(m.metadata().maneuver_id);
 
   static const std::vector<std::string> kVariables = {
@@ -161,8 +258,25 @@ ConfigurationFit estimate_configuration(const Nominal& nominal,
   const Eigen::VectorXd alpha = base.columns.col(0);
   const Eigen::VectorXd elevator = base.columns.col(5);
 
+  // Bins of the standard edges that hold enough samples: fewer than a curve fit needs, and
+  // the configuration gets one local model over the range its data cover (one bin).
+  std::size_t populated = 0;
+  {
+    std::vector<long> in_bin(o.bin_edges.size() - 1, 0);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const auto up = std::upper_bound(o.bin_edges.begin(), o.bin_edges.end(), alpha[i]) -
+                      o.bin_edges.begin();
+      if (up >= 1 && up < static_cast<std::ptrdiff_t>(o.bin_edges.size()))
+        ++in_bin[static_cast<std::size_t>(up - 1)];
+    }
+    for (const long c : in_bin) populated += c >= o.min_samples ? 1 : 0;
+  }
+  const bool local_model = populated < static_cast<std::size_t>(kCurveFitBins);
+  out.report.local_model = local_model;
+  const std::vector<double> edges =
+      local_model ? std::vector<double>{o.bin_edges.front(), o.bin_edges.back()} : o.bin_edges;
+
   // Bin of every sample (lower <= alpha < upper, as aoa_bins.h), the bins' mean alpha.
-  const auto& edges = o.bin_edges;
   const auto bins = static_cast<std::ptrdiff_t>(edges.size()) - 1;
   std::vector<std::ptrdiff_t> bin_of(static_cast<std::size_t>(n), -1);
   std::vector<double> sum(static_cast<std::size_t>(std::max<std::ptrdiff_t>(bins, 0)), 0.0);
@@ -178,31 +292,40 @@ ConfigurationFit estimate_configuration(const Nominal& nominal,
     binned_alpha.push_back(alpha[i]);
     binned_elevator.push_back(elevator[i]);
   }
-  if (binned_alpha.size() <= static_cast<std::size_t>(o.reference_elevator_order) + 1)
+  // One speed's doublets tie elevator to alpha by the dynamics, not by trim: a local model
+  // takes the reference elevator constant (its mean).
+  const int elevator_order = local_model ? 0 : o.reference_elevator_order;
+  if (binned_alpha.size() <= static_cast<std::size_t>(elevator_order) + 1)
     throw InputError({.channel = "alpha"},
                      fmt::format("{}: only {} samples inside the alpha bins", where,
                                  binned_alpha.size()),
                      "give maneuvers that cover the bins' alpha range (docs/estimation.md)");
-  out.report.reference_elevator =
-      polynomial_fit(binned_alpha, binned_elevator, o.reference_elevator_order);
+  out.report.covered_alpha_min = *std::min_element(binned_alpha.begin(), binned_alpha.end());
+  out.report.covered_alpha_max = *std::max_element(binned_alpha.begin(), binned_alpha.end());
 
-  // Local variables of every sample.
+  // Local variables of every sample (delevator about the reference elevator).
   std::map<std::string, Eigen::VectorXd> local;
-  Eigen::VectorXd dalpha(n), delevator(n);
+  Eigen::VectorXd dalpha(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto b = bin_of[static_cast<std::size_t>(i)];
     dalpha[i] = b < 0 ? 0.0 : alpha[i] - sum[static_cast<std::size_t>(b)] /
                                              count[static_cast<std::size_t>(b)];
-    delevator[i] = elevator[i] - polynomial(out.report.reference_elevator, alpha[i]);
   }
+  const auto set_reference_elevator = [&](std::vector<double> polynomial_in_alpha) {
+    out.report.reference_elevator = std::move(polynomial_in_alpha);
+    Eigen::VectorXd delevator(n);
+    for (Eigen::Index i = 0; i < n; ++i)
+      delevator[i] = elevator[i] - polynomial(out.report.reference_elevator, alpha[i]);
+    local["delevator"] = delevator;
+  };
+  set_reference_elevator(polynomial_fit(binned_alpha, binned_elevator, elevator_order));
   local["dalpha"] = dalpha;
-  local["delevator"] = delevator;
   for (const char* v : {"beta", "phat", "qhat", "rhat", "aileron", "rudder"}) {
     const auto at = std::find(kVariables.begin(), kVariables.end(), v) - kVariables.begin();
     local[v] = base.columns.col(at);
   }
 
-  for (const auto& equation : totals_equations()) {
+  const auto fit_equation = [&](const TotalsEquation& equation) {
     RegressorMatrix pool;
     pool.segments = base.segments;
     std::vector<std::string> names = equation.forced;
@@ -223,13 +346,53 @@ ConfigurationFit estimate_configuration(const Nominal& nominal,
     bin_options.stepwise = o.stepwise;
     bin_options.stepwise.forced = equation.forced;
     const Eigen::VectorXd z = estimation::stack_response(maneuvers, equation.channel);
-    out.report.equations.push_back(
-        {equation.channel, estimation::estimate_alpha_bins(pool, z, alpha, bin_options)});
+    return EquationBins{equation.channel, estimation::estimate_alpha_bins(pool, z, alpha, bin_options)};
+  };
+  const std::vector<TotalsEquation> equations =
+      local_model ? local_totals_equations() : totals_equations();
+  // A local model's reference elevator is its own trim line: one speed's doublets say
+  // nothing of trim at other alpha, the fitted Cm does (Cm = 0 along
+  // delta_e = mean - (Cm_bias + Cm_dalpha dalpha) / Cm_delevator). The tail is separated
+  // along it, as the trim elevator of a multi-speed campaign.
+  if (local_model && wanted("Cm")) {
+    const auto cm = std::find_if(equations.begin(), equations.end(),
+                                 [](const TotalsEquation& e) { return e.channel == "Cm"; });
+    const EquationBins first = fit_equation(*cm);
+    if (const std::optional<std::vector<double>> trim =
+            trim_line(first.bins.front(), out.report.reference_elevator.front()))
+      set_reference_elevator(*trim);
   }
+  for (const auto& equation : equations)
+    if (wanted(equation.channel)) out.report.equations.push_back(fit_equation(equation));
 
   out.alpha_min = -INFINITY;
   out.alpha_max = INFINITY;
+  if (local_model) {
+    // The local model's range: the breakpoints that enclose the covered alpha range (the
+    // builder needs breakpoints, and the model is extrapolated at most to the next one).
+    const double lo = enclosing_breakpoint(breakpoints, out.report.covered_alpha_min, false);
+    const double hi = enclosing_breakpoint(breakpoints, out.report.covered_alpha_max, true);
+    for (const auto& source : column_sources()) {
+      if (!wanted(source.channel)) continue;
+      const auto eq = std::find_if(out.report.equations.begin(), out.report.equations.end(),
+                                   [&](const auto& e) { return e.channel == source.channel; });
+      const estimation::AlphaBin& bin = eq->bins.front();
+      if (!bin.ok())
+        throw InputError({.channel = source.column},
+                         fmt::format("{}: the local model of {} over alpha {:.2f}..{:.2f} deg "
+                                     "failed: {}", where, source.channel,
+                                     out.report.covered_alpha_min / kDegree,
+                                     out.report.covered_alpha_max / kDegree, bin.message),
+                         "give maneuvers that excite every term of the equation");
+      out.report.columns.push_back(
+          {source.column, source.channel, source.term, local_column(bin, source.term, breakpoints, lo, hi)});
+    }
+    out.alpha_min = lo;
+    out.alpha_max = hi;
+    return out;
+  }
   for (const auto& source : column_sources()) {
+    if (!wanted(source.channel)) continue;
     const auto eq = std::find_if(out.report.equations.begin(), out.report.equations.end(),
                                  [&](const auto& e) { return e.channel == source.channel; });
     const auto series = estimation::term_series(eq->bins, source.term);
@@ -267,7 +430,63 @@ ConfigurationFit estimate_configuration(const Nominal& nominal,
   return out;
 }
 
+const std::vector<std::string> kLongitudinal = {"CX", "CZ", "Cm"};
+const std::vector<std::string> kLateral = {"CY", "Cl", "Cn"};
+const std::vector<std::string> kAllEquations = {"CX", "CZ", "Cm", "CY", "Cl", "Cn"};
+
+// The configuration's estimates: every equation from every maneuver when each informs both
+// axes; else the longitudinal equations from the maneuvers that inform them and the
+// lateral ones from theirs, merged (the reference elevator and report rows from the
+// longitudinal part, the alpha range the intersection).
+ConfigurationFit estimate_configuration(const Nominal& nominal,
+                                        const std::vector<Maneuver>& maneuvers,
+                                        const std::vector<ManeuverAxes>& axes,
+                                        const std::vector<double>& breakpoints,
+                                        const CampaignEstimationOptions& o) {
+  if (std::all_of(axes.begin(), axes.end(), [](ManeuverAxes a) { return a == ManeuverAxes::both; }))
+    return estimate_configuration(nominal, maneuvers, breakpoints, o, kAllEquations);
+  const auto subset = [&](ManeuverAxes skip) {
+    std::vector<Maneuver> s;
+    for (std::size_t i = 0; i < maneuvers.size(); ++i)
+      if (axes[i] != skip) s.push_back(maneuvers[i]);
+    if (s.empty())
+      throw InputError({.channel = "axis"},
+                       fmt::format("configuration flap {:g} deg, CT {:g}: no {} maneuver to "
+                                   "estimate the {} equations from",
+                                   nominal.flap / kDegree, nominal.ct,
+                                   skip == ManeuverAxes::lateral ? "longitudinal" : "lateral",
+                                   skip == ManeuverAxes::lateral ? "CX CZ Cm" : "CY Cl Cn"),
+                       "add maneuvers exciting that axis in this configuration");
+    return s;
+  };
+  ConfigurationFit out =
+      estimate_configuration(nominal, subset(ManeuverAxes::lateral), breakpoints, o, kLongitudinal);
+  ConfigurationFit lat =
+      estimate_configuration(nominal, subset(ManeuverAxes::longitudinal), breakpoints, o, kLateral);
+  out.report.maneuvers.clear();
+  for (const auto& m : maneuvers) out.report.maneuvers.push_back(m.metadata().maneuver_id);
+  out.report.local_model = out.report.local_model || lat.report.local_model;
+  out.report.covered_alpha_min = std::max(out.report.covered_alpha_min, lat.report.covered_alpha_min);
+  out.report.covered_alpha_max = std::min(out.report.covered_alpha_max, lat.report.covered_alpha_max);
+  for (auto& e : lat.report.equations) out.report.equations.push_back(std::move(e));
+  for (auto& c : lat.report.columns) out.report.columns.push_back(std::move(c));
+  out.alpha_min = std::max(out.alpha_min, lat.alpha_min);
+  out.alpha_max = std::min(out.alpha_max, lat.alpha_max);
+  return out;
+}
+
 }  // namespace
+
+std::vector<TotalsEquation> local_totals_equations() {
+  std::vector<TotalsEquation> e = totals_equations();
+  for (TotalsEquation& q : e) {
+    const auto square = std::find(q.forced.begin(), q.forced.end(), "dalpha*dalpha");
+    if (square == q.forced.end()) continue;
+    q.forced.erase(square);
+    q.candidates.insert(q.candidates.begin(), "dalpha*dalpha");
+  }
+  return e;
+}
 
 std::vector<TotalsEquation> totals_equations() {
   const std::vector<std::string> lateral = {"bias", "beta", "phat", "rhat", "aileron", "rudder"};
@@ -285,10 +504,15 @@ std::vector<TotalsEquation> totals_equations() {
 }
 
 CampaignEstimation estimate_campaign_totals(const std::vector<Maneuver>& maneuvers,
-                                            const CampaignEstimationOptions& o) {
+                                            const CampaignEstimationOptions& o,
+                                            const std::vector<ManeuverAxes>& axes) {
+  if (!axes.empty() && axes.size() != maneuvers.size())
+    throw std::invalid_argument("estimate_campaign_totals: one axes entry per maneuver");
   CampaignEstimation result;
   std::map<Nominal, std::vector<Maneuver>> groups;
-  for (const auto& m : maneuvers) {
+  std::map<Nominal, std::vector<ManeuverAxes>> group_axes;
+  for (std::size_t i = 0; i < maneuvers.size(); ++i) {
+    const Maneuver& m = maneuvers[i];
     const Nominal key = nominal(m, o);
     const auto ice = m.metadata().configuration.ice;
     if (ice == flight_data::IceState::unknown)
@@ -302,6 +526,7 @@ CampaignEstimation estimate_campaign_totals(const std::vector<Maneuver>& maneuve
       continue;
     }
     groups[key].push_back(conditioned(m, o.coefficients));
+    group_axes[key].push_back(axes.empty() ? ManeuverAxes::both : axes[i]);
   }
   if (groups.empty())
     throw InputError({.channel = "ice"},
@@ -318,7 +543,7 @@ CampaignEstimation estimate_campaign_totals(const std::vector<Maneuver>& maneuve
   totals.cx_includes_thrust = true;  // measured CX: aerodynamic plus propulsive
   const auto sources = column_sources();
   for (const auto& [key, group] : groups) {
-    ConfigurationFit fit = estimate_configuration(key, group, breakpoints, o);
+    ConfigurationFit fit = estimate_configuration(key, group, group_axes.at(key), breakpoints, o);
     database_builder::TotalsConfiguration c;
     c.flap = key.flap;
     c.thrust_coefficient = key.ct;

@@ -15,6 +15,10 @@
 ///      the bias is then the coefficient at (ᾱ_bin, δe_ref(ᾱ_bin), q = 0);
 ///   5. weighted curve fits of the per-bin values to the standard α breakpoints
 ///      (estimation/breakpoint_fit.h: 3rd order for the biases, 2nd for the derivatives).
+/// A configuration whose data fill fewer than four bins (with min_samples each: one speed's
+/// doublets, the NASA maneuvers) cannot be curve-fitted: it gets one local model over the
+/// whole covered range instead (one bin, the reference elevator constant, dalpha*dalpha a
+/// candidate), tabulated on the breakpoints that enclose the covered range.
 /// CX is the measured total, so the totals say cx_includes_thrust.
 
 #include <string>
@@ -48,6 +52,12 @@ struct TotalsEquation {
 /// off by f''·var(α)/2).
 std::vector<TotalsEquation> totals_equations();
 
+/// The local model's equations (one model over a configuration's whole alpha range, when
+/// its data fill fewer bins than the curve fits need): totals_equations with dalpha*dalpha
+/// a candidate, not forced (a curvature over a degree or two of alpha is mostly noise, and
+/// the model is extrapolated to the enclosing breakpoints).
+std::vector<TotalsEquation> local_totals_equations();
+
 struct CampaignEstimationOptions {
   std::vector<double> bin_edges = estimation::standard_alpha_bin_edges();  ///< rad
   long min_samples = 50;                      ///< per bin (aoa_bins.h)
@@ -74,6 +84,11 @@ struct ColumnFit {
 struct ConfigurationEstimation {
   double flap = 0.0, thrust_coefficient = 0.0;  ///< nominal
   std::vector<std::string> maneuvers;           ///< ids, input order
+  /// One local model over the covered range (fewer populated bins than the curve fits
+  /// need: a column is then that model's coefficient as a polynomial in alpha, tabulated
+  /// on the breakpoints; its range the breakpoints enclosing the covered alpha).
+  bool local_model = false;
+  double covered_alpha_min = 0.0, covered_alpha_max = 0.0;  ///< rad, the binned samples'
   std::vector<double> reference_elevator;       ///< polynomial coefficients in α (rad)
   std::vector<EquationBins> equations;
   std::vector<ColumnFit> columns;
@@ -85,10 +100,20 @@ struct CampaignEstimation {
   std::vector<std::string> skipped;  ///< "<file>: ice <state>" for maneuvers left out
 };
 
+/// Which equations a maneuver informs: longitudinal (CX CZ Cm: an elevator maneuver),
+/// lateral (CY Cl Cn: aileron and rudder), or both (a combined maneuver).
+enum class ManeuverAxes { longitudinal, lateral, both };
+
+/// `axes`: one per maneuver, empty for both on every maneuver. A configuration whose
+/// maneuvers do not all inform both axes estimates each axis's equations from its own
+/// maneuvers (a lateral maneuver's small alpha and elevator motion would otherwise bias the
+/// longitudinal equations, and the reverse).
 /// Throws InputError for a missing configuration key, a maneuver without the channels, a
-/// column that cannot be fitted (naming configuration, equation and term), or totals that
-/// fail database_builder::validate (e.g. an incomplete flap × CT grid).
+/// column that cannot be fitted (naming configuration, equation and term), a configuration
+/// without maneuvers for one axis, or totals that fail database_builder::validate (e.g. an
+/// incomplete flap × CT grid).
 CampaignEstimation estimate_campaign_totals(const std::vector<flight_data::Maneuver>& maneuvers,
-                                            const CampaignEstimationOptions& options = {});
+                                            const CampaignEstimationOptions& options = {},
+                                            const std::vector<ManeuverAxes>& axes = {});
 
 }  // namespace tailsim::cli

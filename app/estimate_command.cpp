@@ -19,6 +19,7 @@
 #include "app/campaign_estimation.h"
 #include "app/estimate_output_error.h"
 #include "app/exit_code.h"
+#include "app/json_number.h"
 #include "app/toml_reader.h"
 #include "core/input_error.h"
 #include "core/units.h"
@@ -307,8 +308,6 @@ EquationResult estimate(const Equation& e, const Model& model, const std::string
   return r;
 }
 
-// Non-finite figures (an exact fit's partial F) are JSON null.
-Json number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
 
 Json equation_json(const EquationResult& r) {
   Json terms = Json::object();
@@ -316,12 +315,12 @@ Json equation_json(const EquationResult& r) {
     terms[t.name] = {{"value", t.value},
                      {"stderr", t.std_error},
                      {"stderr_corrected", t.std_error_corrected},
-                     {"partial_f", number(t.partial_f)}};
+                     {"partial_f", json_number(t.partial_f)}};
   }
   Json j = {{"terms", terms},
             {"r2", r.fit.r2},
             {"pse", r.pse},
-            {"press", number(r.fit.press)},
+            {"press", json_number(r.fit.press)},
             {"fit_stderr", std::sqrt(r.fit.s2)},
             {"samples", r.fit.samples}};
   Json steps = Json::array();
@@ -329,18 +328,18 @@ Json equation_json(const EquationResult& r) {
     for (const auto& s : r.stepwise->steps) {
       steps.push_back({{"action", estimation::to_string(s.action)},
                        {"term", s.term},
-                       {"partial_f", number(s.partial_f)},
-                       {"entry_threshold", number(s.entry_threshold)},
+                       {"partial_f", json_number(s.partial_f)},
+                       {"entry_threshold", json_number(s.entry_threshold)},
                        {"pse", s.pse},
                        {"r2", s.r2},
                        {"note", s.note}});
     }
     Json left_out = Json::object();
     for (const auto& c : r.stepwise->left_out) {
-      left_out[c.name] = {{"partial_f", number(c.partial_f)}, {"note", c.note}};
+      left_out[c.name] = {{"partial_f", json_number(c.partial_f)}, {"note", c.note}};
     }
     j["sigma2_max"] = r.stepwise->sigma2_max;
-    j["entry_threshold"] = number(r.stepwise->steps.back().entry_threshold);
+    j["entry_threshold"] = json_number(r.stepwise->steps.back().entry_threshold);
     j["left_out"] = left_out;
   }
   j["steps"] = steps;

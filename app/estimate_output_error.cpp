@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/exit_code.h"
+#include "app/json_number.h"
 #include "core/input_error.h"
 #include "estimation/oe_lateral_model.h"
 #include "estimation/oe_longitudinal_model.h"
@@ -33,7 +34,6 @@ std::pair<std::string, std::string> split(const std::string& name) {
   return {name.substr(0, dot), name.substr(dot + 1)};
 }
 
-Json number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
 
 Json parameter_json(const estimation::OeParameter& p) {
   Json j = {{"value", p.value}};
@@ -71,7 +71,7 @@ Json result_json(const OeResult& r, const std::string& model,
   for (const int i : r.free_index) names.push_back(r.parameters[static_cast<std::size_t>(i)].name);
   for (Eigen::Index a = 0; a < r.correlation.rows(); ++a) {
     Json row = Json::array();
-    for (Eigen::Index b = 0; b < r.correlation.cols(); ++b) row.push_back(number(r.correlation(a, b)));
+    for (Eigen::Index b = 0; b < r.correlation.cols(); ++b) row.push_back(json_number(r.correlation(a, b)));
     matrix.push_back(row);
   }
   return {{"method", "oe"},

@@ -4,6 +4,7 @@
 #include <span>
 #include <string>
 
+#include "core/atmosphere.h"
 #include "core/input_error.h"
 #include "core/units.h"
 
@@ -18,33 +19,74 @@ std::vector<double> values_or_zero(const flight_data::Maneuver& m, const char* n
   return std::vector<double>(m.samples(), 0.0);
 }
 
-double first_or_zero(const flight_data::Maneuver& m, const char* name) {
-  return m.has(name) ? m.values(name)[0] : 0.0;
+double at_or_zero(const flight_data::Maneuver& m, const char* name, std::size_t k) {
+  return m.has(name) ? m.values(name)[k] : 0.0;
+}
+
+// r_ref - r_cg in body axes (x forward, z down) from structural coordinates (station aft,
+// buttline right, waterline up), m.
+simulator::BuildupCorrections transfer(const MomentReference& ref, const std::array<double, 3>& cg) {
+  simulator::BuildupCorrections c;
+  c.transfer_x = cg[0] - ref.station;
+  c.transfer_y = -cg[1];
+  c.transfer_z = cg[2] - ref.waterline;
+  return c;
+}
+
+// The day's air density over the standard atmosphere's at the recorded altitude: the mean
+// over the record's first second of rho (else 2 qbar / V^2) / rho_std(alt); 1 when the
+// record has neither.
+double density_ratio(const flight_data::Maneuver& m) {
+  const bool rho = m.has("rho");
+  if (!rho && !m.has("qbar")) return 1.0;
+  const std::span<const double> t = m.time(), alt = m.values("alt");
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (; n < m.samples() && (n == 0 || t[n] - t[0] <= 1.0); ++n) {
+    const double v = m.values("V")[n];
+    const double measured = rho ? m.values("rho")[n] : 2.0 * m.values("qbar")[n] / (v * v);
+    sum += measured / standard_static_air(alt[n]).density_kg_m3();
+  }
+  const double ratio = sum / static_cast<double>(n);
+  if (!(std::isfinite(ratio) && ratio > 0.0)) {
+    InputLocation where{.file = m.metadata().source_file};
+    where.channel = rho ? "rho" : "qbar";
+    throw InputError(where, "the recorded air density is not positive over the first second",
+                     "fix the density or dynamic-pressure channel");
+  }
+  return ratio;
 }
 
 }  // namespace
 
-ManeuverReplay replay_record(const flight_data::Maneuver& m, double wing_area) {
+simulator::RigidBodyState<double> measured_state(const flight_data::Maneuver& m, std::size_t k) {
   namespace rb = simulator::rigid_body;
+  simulator::RigidBodyState<double> x = simulator::RigidBodyState<double>::Zero();
+  // Maneuver::values throws an InputError naming the file and the channels available.
+  const double v = m.values("V")[k], alpha = m.values("alpha")[k], beta = at_or_zero(m, "beta", k);
+  x[rb::kU] = v * std::cos(alpha) * std::cos(beta);
+  x[rb::kV] = v * std::sin(beta);
+  x[rb::kW] = v * std::sin(alpha) * std::cos(beta);
+  x[rb::kP] = at_or_zero(m, "p", k);
+  x[rb::kQ] = at_or_zero(m, "q", k);
+  x[rb::kR] = at_or_zero(m, "r", k);
+  x[rb::kPhi] = at_or_zero(m, "phi", k);
+  x[rb::kTheta] = m.values("theta")[k];
+  x[rb::kPsi] = at_or_zero(m, "psi", k);
+  x[rb::kAltitude] = m.values("alt")[k];
+  return x;
+}
+
+ManeuverReplay replay_record(const flight_data::Maneuver& m, const AeroDatabase& db) {
   ManeuverReplay r;
+  r.source_file = m.metadata().source_file;
   const std::span<const double> t = m.time();
   r.record.time.assign(t.begin(), t.end());
-  // Maneuver::channel throws an InputError naming the file and the channels available.
   const std::span<const double> de = m.values("elevator");
   r.record.elevator.assign(de.begin(), de.end());
   r.record.aileron = values_or_zero(m, "aileron");
   r.record.rudder = values_or_zero(m, "rudder");
-  const double v = m.values("V")[0], alpha = m.values("alpha")[0], beta = first_or_zero(m, "beta");
-  r.record.initial[rb::kU] = v * std::cos(alpha) * std::cos(beta);
-  r.record.initial[rb::kV] = v * std::sin(beta);
-  r.record.initial[rb::kW] = v * std::sin(alpha) * std::cos(beta);
-  r.record.initial[rb::kP] = first_or_zero(m, "p");
-  r.record.initial[rb::kQ] = first_or_zero(m, "q");
-  r.record.initial[rb::kR] = first_or_zero(m, "r");
-  r.record.initial[rb::kPhi] = first_or_zero(m, "phi");
-  r.record.initial[rb::kTheta] = m.values("theta")[0];
-  r.record.initial[rb::kPsi] = first_or_zero(m, "psi");
-  r.record.initial[rb::kAltitude] = m.values("alt")[0];
+  r.record.initial = measured_state(m, 0);
 
   const flight_data::Metadata& md = m.metadata();
   if (m.has("thrust") && m.has("qbar")) {
@@ -59,20 +101,52 @@ ManeuverReplay replay_record(const flight_data::Maneuver& m, double wing_area) {
         throw InputError(where, std::string("qbar is not positive at sample ").append(std::to_string(i)),
                          "fix the dynamic-pressure channel (CT = thrust / (qbar S))");
       }
-      r.record.thrust_coefficient.push_back(thrust / (qbar[i] * wing_area));
+      r.record.thrust_coefficient.push_back(thrust / (qbar[i] * db.wing().area));
     }
   } else if (md.configuration.thrust_coefficient) {
     r.record.thrust_coefficient.assign(m.samples(), *md.configuration.thrust_coefficient);
   }
+  r.setup.density_ratio = density_ratio(m);
   r.setup.flap = md.configuration.flap_rad.value_or(0.0);
   r.setup.ice = md.configuration.ice == flight_data::IceState::iced ? IceState::iced : IceState::clean;
   if (md.mass_properties) {
     const flight_data::MassProperties& p = *md.mass_properties;
     r.setup.mass = {p.mass_kg, p.ixx_kg_m2, p.iyy_kg_m2, p.izz_kg_m2, p.ixz_kg_m2};
+    if (p.cg_m && db.wing().moment_reference) {
+      r.setup.corrections = transfer(*db.wing().moment_reference, *p.cg_m);
+      r.cg_transferred = true;
+    }
   } else {
     r.setup.mass = {10000.0 * units::kPoundMass, 26189.0, 33459.0, 47918.0, 1490.0};
   }
   return r;
+}
+
+ManeuverReplay replay_record(const flight_data::Maneuver& m, const AeroDatabase& db,
+                             const ReplayStart& start) {
+  ManeuverReplay r = replay_record(m, db);
+  if (!start.window) return r;
+  // A trimmed CT is held at its value for the window's model: the biases are measured
+  // against it, and a second trim would cancel the X-force bias it is meant to carry.
+  if (r.record.thrust_coefficient.empty()) {
+    const simulator::ReplaySetup s = simulator::make_replay(db, r.setup, r.record);
+    r.record.thrust_coefficient.assign(m.samples(), s.trim_thrust_coefficient);
+  }
+  const StartWindow w = estimate_start_window(db, m, r.record, r.setup, *start.window);
+  r.record.initial = w.initial;
+  simulator::BuildupCorrections& c = r.setup.corrections;
+  c.cx = w.bias.cx, c.cy = w.bias.cy, c.cz = w.bias.cz;
+  c.cl = w.bias.cl, c.cm = w.bias.cm, c.cn = w.bias.cn;
+  r.start = w;
+  return r;
+}
+
+simulator::SimulationHistory<double> run_replay(const AeroDatabase& db, const ManeuverReplay& r) {
+  try {
+    return simulator::replay(db, r.setup, r.record);
+  } catch (const InputError& e) {
+    throw e.in_file(r.source_file);
+  }
 }
 
 std::optional<std::vector<double>> simulated_channel(const std::string& name,

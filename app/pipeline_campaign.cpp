@@ -4,8 +4,23 @@
 
 #include "app/toml_reader.h"
 #include "core/units.h"
+#include "simulator/replay.h"
 
 namespace tailsim::cli {
+namespace {
+
+// A channel the replay compares (maneuver_replay.h): a simulator output or ax, ay, az.
+bool replayed_channel(std::string_view name) {
+  return simulator::output_channel(name).has_value() || name == "ax" || name == "ay" ||
+         name == "az";
+}
+
+}  // namespace
+
+std::vector<std::string> default_primary_channels(const std::string& axis) {
+  if (axis == "lateral") return {"beta", "p", "r"};
+  return {"alpha", "q", "theta"};
+}
 
 PipelineCampaign read_pipeline_campaign(const std::filesystem::path& path) {
   const TomlReader r(path);
@@ -35,8 +50,32 @@ PipelineCampaign read_pipeline_campaign(const std::filesystem::path& path) {
   }
 
   const toml::table& p = r.table(root, "pipeline");
-  r.known(p, {"build", "nasa_folder", "nasa"}, "[pipeline]");
+  r.known(p, {"build", "nasa_folder", "nasa", "replay_start", "start_window_max_s", "tune"},
+          "[pipeline]");
   c.build = r.relative(*r.text(p, "build", true));
+  const std::string start = r.text(p, "replay_start").value_or("measured");
+  if (start == "window") {
+    StartWindowOptions w;
+    w.max_duration = r.number(p, "start_window_max_s").value_or(w.max_duration);
+    if (!(w.max_duration >= w.min_duration && w.max_duration <= 60.0))
+      r.fail(p.get("start_window_max_s")->source(), "start_window_max_s",
+             fmt::format("a start window of {:g} s", w.max_duration),
+             fmt::format("give {:g} .. 60 s", w.min_duration));
+    c.replay_start.window = w;
+  } else if (start != "measured") {
+    r.fail(p.get("replay_start")->source(), "replay_start",
+           fmt::format("unknown replay start '{}'", start),
+           "write replay_start = \"measured\" or \"window\"");
+  } else if (p.contains("start_window_max_s")) {
+    r.fail(p.get("start_window_max_s")->source(), "start_window_max_s",
+           "a start window for replays that start from the measured first sample",
+           "write replay_start = \"window\" or drop the key");
+  }
+  const toml::table& tune = r.table(p, "tune", false);
+  if (!tune.empty()) {
+    r.known(tune, {"params"}, "[pipeline.tune]");
+    c.tune = TuneStep{*r.text(tune, "params", true)};
+  }
   if (const auto folder = r.text(p, "nasa_folder")) c.nasa_folder = r.relative(*folder);
   for (const toml::table* n : r.tables(p, "nasa", false)) {
     r.known(*n, {"file", "model"}, "[[pipeline.nasa]]");
@@ -47,15 +86,49 @@ PipelineCampaign read_pipeline_campaign(const std::filesystem::path& path) {
   r.known(acceptance, {"longitudinal", "lateral", "peaks", "truth_recovery"}, "[acceptance]");
   for (const char* axis : {"longitudinal", "lateral"}) {
     const toml::table& a = r.table(acceptance, axis);
-    r.known(a, {"theil_u_max"}, fmt::format("[acceptance.{}]", axis));
-    const toml::table& limits = r.table(a, "theil_u_max");
-    for (const auto& [channel, node] : limits) {
+    const std::string where = fmt::format("[acceptance.{}]", axis);
+    r.known(a, {"theil_u_max", "primary_channels", "mean_theil_u_max", "below_reference"}, where);
+    const auto channel_named = [&](const toml::node& node, std::string_view channel) {
+      if (!replayed_channel(channel))
+        r.fail(node.source(), std::string(channel),
+               fmt::format("{} names channel '{}', which no replay compares", where, channel),
+               "use a replayed channel: V alpha beta p q r phi theta psi alt ax ay az");
+    };
+    for (const auto& [channel, node] : r.table(a, "theil_u_max", false)) {
       const auto v = node.value<double>();
       if (!v || !(*v > 0.0))
         r.fail(node.source(), std::string(channel.str()), "a Theil U limit is not a positive number",
                "write channel = 0.10");
+      channel_named(node, channel.str());
       c.theil_u_max[axis][std::string(channel.str())] = *v;
     }
+    MeanTheilLimit mean;
+    if (const toml::array* list = a["primary_channels"].as_array()) {
+      for (const toml::node& n : *list) {
+        const auto name = n.value<std::string>();
+        if (!name) r.fail(n.source(), "primary_channels", "a channel name is not a string",
+                          "write primary_channels = [\"alpha\", \"q\", \"theta\"]");
+        channel_named(n, *name);
+        mean.channels.push_back(*name);
+      }
+      if (mean.channels.empty())
+        r.fail(a.get("primary_channels")->source(), "primary_channels", "no primary channels",
+               "name at least one channel");
+    } else if (a.contains("primary_channels")) {
+      r.fail(a.get("primary_channels")->source(), "primary_channels", "not an array of names",
+             "write primary_channels = [\"alpha\", \"q\", \"theta\"]");
+    } else {
+      mean.channels = default_primary_channels(axis);
+    }
+    mean.max = r.number(a, "mean_theil_u_max");
+    if (mean.max && !(*mean.max > 0.0))
+      r.fail(a.get("mean_theil_u_max")->source(), "mean_theil_u_max",
+             "a Theil U limit is not a positive number", "write mean_theil_u_max = 0.12");
+    mean.below_reference = r.boolean(a, "below_reference").value_or(false);
+    if (c.theil_u_max[axis].empty() && !mean.max && !mean.below_reference)
+      r.fail(a.source(), "theil_u_max", fmt::format("{} sets no limit", where),
+             "give theil_u_max per channel, mean_theil_u_max or below_reference = true");
+    c.mean_theil_u[axis] = std::move(mean);
   }
   const toml::table& peaks = r.table(acceptance, "peaks", false);
   if (!peaks.empty()) {
@@ -80,7 +153,7 @@ PipelineCampaign read_pipeline_campaign(const std::filesystem::path& path) {
     // The generator's descriptive keys (inputs, configuration) are the files' metadata too;
     // only the split, axis and file matter here.
     r.known(*m, {"id", "file", "split", "axis", "elevator_input", "aileron_input", "rudder_input",
-                 "flap_deg", "thrust_coefficient", "ice", "kcas_kt"},
+                 "flap_deg", "thrust_coefficient", "ice", "kcas_kt", "notes"},
             "[[maneuver]]");
     PipelineManeuver pm;
     pm.id = *r.text(*m, "id", true);
@@ -94,10 +167,24 @@ PipelineCampaign read_pipeline_campaign(const std::filesystem::path& path) {
     if (pm.axis != "longitudinal" && pm.axis != "lateral" && pm.axis != "combined")
       r.fail(m->get("axis")->source(), "axis", fmt::format("unknown axis '{}'", pm.axis),
              "write longitudinal, lateral or combined");
+    if (const auto flap = r.number(*m, "flap_deg")) pm.flap = *flap * units::kDegree;
+    pm.thrust_coefficient = r.number(*m, "thrust_coefficient");
+    if (const auto ice = r.text(*m, "ice")) {
+      pm.ice = flight_data::parse_ice_state(*ice);
+      if (!pm.ice || *pm.ice == flight_data::IceState::unknown)
+        r.fail(m->get("ice")->source(), "ice", fmt::format("unknown ice state '{}'", *ice),
+               "write ice = \"clean\" or \"iced\"");
+    }
+    for (const PipelineManeuver& other : c.maneuvers)
+      if (other.id == pm.id)
+        r.fail(m->get("id")->source(), "id", fmt::format("maneuver id '{}' is listed twice", pm.id),
+               "give every [[maneuver]] its own id");
     if (!std::filesystem::is_regular_file(pm.file))
       r.fail(m->get("file")->source(), "file",
              fmt::format("maneuver file {} does not exist", pm.file.string()),
-             "regenerate the campaign or fix the path (relative to the campaign file)");
+             c.synthetic ? "regenerate the campaign or fix the path (relative to the campaign file)"
+                         : "put the flight data where the path (relative to the campaign file) "
+                           "says, or fix the path");
     c.maneuvers.push_back(std::move(pm));
   }
   return c;

@@ -13,15 +13,24 @@
 #include <string>
 #include <vector>
 
+#include "app/replay_start_window.h"
+#include "flight_data/maneuver.h"
+
 namespace tailsim::cli {
 
 inline constexpr const char* kDefaultPipelineCampaign = "data/campaign/campaign.toml";
 
+/// A [[maneuver]] entry. flap_deg and ice state the maneuver's nominal configuration:
+/// used in place of the record's (which must agree: flap within 1 deg, the same ice
+/// state when it says one); thrust_coefficient fills in a record that says none.
 struct PipelineManeuver {
   std::string id;
   std::filesystem::path file;
   bool validation = false;   ///< held out of estimation, replayed
   std::string axis;          ///< longitudinal, lateral or combined
+  std::optional<double> flap;                 ///< rad
+  std::optional<flight_data::IceState> ice;
+  std::optional<double> thrust_coefficient;
 };
 
 /// Limits on one axis's validation maneuvers: Theil U per channel (maneuver channel names).
@@ -34,7 +43,26 @@ struct PeakLimits {
   double peak_time = 0.0;   ///< |shift of the peak|, s
 };
 
-/// A real maneuver estimated by output error and replayed with its own estimates.
+/// The mean Theil U over an axis's primary channels, on each validation maneuver of the
+/// axis: at most `max`, and (below_reference) below the same replay's mean with the
+/// built-in reference database.
+struct MeanTheilLimit {
+  std::vector<std::string> channels;
+  std::optional<double> max;
+  bool below_reference = false;
+};
+
+/// The primary channels of an axis when the campaign names none: alpha q theta
+/// (longitudinal), beta p r (lateral).
+std::vector<std::string> default_primary_channels(const std::string& axis);
+
+/// Output error of database tables through the nonlinear simulator on the estimation
+/// maneuvers, from the candidate ([pipeline.tune]; docs/output-error.md).
+struct TuneStep {
+  std::string params;  ///< tailsim tune --params
+};
+
+/// A real maneuver fitted by output error (the fit, not a replay through the database).
 struct NasaManeuver {
   std::string file;   ///< inside the NASA folder
   std::string model;  ///< output-error model (sidpac-lat, sidpac-lon, lat, lon)
@@ -50,14 +78,18 @@ struct PipelineCampaign {
   /// truth (real flight data), truth recovery is skipped.
   std::string truth;
   std::map<std::string, TheilLimits> theil_u_max;  ///< by axis: longitudinal, lateral
+  std::map<std::string, MeanTheilLimit> mean_theil_u;  ///< by axis; primary channels always set
   std::optional<PeakLimits> peaks;
   std::map<std::string, double> recovery_max_abs;  ///< table path ("/wing_body/CZ_wb") -> bound
   std::filesystem::path nasa_folder;               ///< empty: none
   std::vector<NasaManeuver> nasa;
+  ReplayStart replay_start;                        ///< how validation replays start
+  std::optional<TuneStep> tune;
 };
 
 /// InputError naming file, line and key for a bad file; a listed maneuver file that does
-/// not exist is an error too (nothing is run on a partial campaign).
+/// not exist is an error too (nothing is run on a partial campaign), and so is a Theil U
+/// limit or primary channel that names no replayed channel.
 PipelineCampaign read_pipeline_campaign(const std::filesystem::path& path);
 
 }  // namespace tailsim::cli

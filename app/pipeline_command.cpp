@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/exit_code.h"
+#include "app/json_number.h"
+#include "app/replay_json.h"
 #include "app/pipeline_campaign.h"
 #include "app/pipeline_report.h"
 #include "app/pipeline_run.h"
@@ -35,7 +37,6 @@ struct PipelineArgs {
   bool json = false;
 };
 
-Json number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
 
 // True when `candidate` holds exactly the tables of `published` (same paths, grids and
 // values bit for bit).
@@ -84,23 +85,61 @@ Publication publish(const PipelineArgs& a, const PipelineCampaign& campaign,
 }
 
 Json result_json(const PipelineResult& r, const Publication& p, const fs::path& report) {
+  const bool tuned = r.tune.has_value();
   Json validation = Json::array();
   for (const auto& v : r.validation) {
     Json channels = Json::object();
-    for (const auto& c : v.channels)
-      channels[c.channel] = {{"theil_u", number(c.fit.theil_u)},
-                             {"rms", number(c.fit.rms)},
-                             {"corr", number(c.fit.correlation)},
-                             {"peak_error", number(c.fit.peak_error)},
-                             {"peak_value_error", number(c.fit.peak_value_error)},
-                             {"peak_time_shift_s", number(c.fit.peak_time_shift)},
-                             {"trim_error", number(c.fit.trim_error)},
-                             {"theil_u_max", c.theil_u_max ? Json(*c.theil_u_max) : Json(nullptr)}};
-    validation.push_back({{"maneuver", v.plan.id},
-                          {"axis", v.plan.axis},
-                          {"passed", v.passed()},
-                          {"failures", v.failures},
-                          {"channels", channels}});
+    for (const auto& c : v.channels) {
+      Json j = fit_json(c.fit);
+      j["theil_u_reference"] = json_number(c.theil_u_reference);
+      if (tuned) j["theil_u_tuned"] = json_number(c.theil_u_tuned);
+      j["theil_u_max"] = c.theil_u_max ? Json(*c.theil_u_max) : Json(nullptr);
+      channels[c.channel] = std::move(j);
+    }
+    Json means = Json::object();
+    for (const auto& m : v.means) {
+      Json j = {{"channels", m.limit.channels},
+                {"theil_u", json_number(m.candidate)},
+                {"theil_u_reference", json_number(m.reference)}};
+      if (tuned) j["theil_u_tuned"] = json_number(m.tuned);
+      j["max"] = m.limit.max ? Json(*m.limit.max) : Json(nullptr);
+      j["below_reference"] = m.limit.below_reference;
+      means[m.axis] = std::move(j);
+    }
+    Json entry = {{"maneuver", v.plan.id},
+                  {"data", v.synthetic ? "synthetic" : "real"},
+                  {"axis", v.plan.axis},
+                  {"passed", v.passed()},
+                  {"failures", v.failures},
+                  {"mean_theil_u", means},
+                  {"channels", channels}};
+    if (v.candidate.start) entry["start_window"] = start_window_json(*v.candidate.start);
+    if (v.reference.start) entry["start_window_reference"] = start_window_json(*v.reference.start);
+    if (!v.reference.ok()) entry["reference_failure"] = v.reference.failure;
+    if (v.tuned && !v.tuned->ok()) entry["tuned_failure"] = v.tuned->failure;
+    validation.push_back(std::move(entry));
+  }
+  Json tune = nullptr;
+  if (r.tune) {
+    Json stages = Json::array();
+    for (const TuneStage& stage : r.tune->stages) {
+      Json params = Json::object();
+      for (std::size_t i = 0; i < stage.parameters.size(); ++i) {
+        const estimation::OeParameter& p = stage.result.parameters[i];
+        params[stage.parameters[i].name] = {{"initial", stage.start[static_cast<Eigen::Index>(i)]},
+                                            {"value", p.value},
+                                            {"crb", json_number(p.crb)},
+                                            {"stderr_corrected", json_number(p.stderr_corrected)}};
+      }
+      stages.push_back({{"axis", stage.axis},
+                        {"maneuvers", stage.maneuvers},
+                        {"status", estimation::to_string(stage.result.status)},
+                        {"cost_initial", stage.result.cost_initial},
+                        {"cost_final", stage.result.cost_final},
+                        {"iterations", stage.result.iterations},
+                        {"params", params}});
+    }
+    tune = {{"database", r.tune->database.string()}, {"stages", stages}};
   }
   Json tables = Json::object();
   bool recovered = true;
@@ -117,9 +156,9 @@ Json result_json(const PipelineResult& r, const Publication& p, const fs::path& 
   for (const auto& n : r.nasa) {
     Json outputs = Json::object();
     for (std::size_t j = 0; j < n.outputs.size(); ++j)
-      outputs[n.outputs[j]] = {{"theil_u", number(n.fits[j].theil_u)},
-                               {"rms", number(n.fits[j].rms)},
-                               {"corr", number(n.fits[j].correlation)}};
+      outputs[n.outputs[j]] = {{"theil_u", json_number(n.fits[j].theil_u)},
+                               {"rms", json_number(n.fits[j].rms)},
+                               {"corr", json_number(n.fits[j].correlation)}};
     nasa.push_back({{"file", n.file}, {"model", n.model}, {"outputs", outputs}});
   }
   return {{"passed", r.passed()},
@@ -127,7 +166,9 @@ Json result_json(const PipelineResult& r, const Publication& p, const fs::path& 
           {"new_version", p.new_version},
           {"candidate", r.candidate.string()},
           {"failures", r.failures},
+          {"notes", r.notes},
           {"validation", validation},
+          {"tune", tune},
           {"truth_recovery", r.recovery.empty() ? Json(nullptr)
                                                 : Json{{"passed", recovered}, {"tables", tables}}},
           {"nasa", nasa},
@@ -136,6 +177,7 @@ Json result_json(const PipelineResult& r, const Publication& p, const fs::path& 
 }
 
 void print_summary(const PipelineResult& r, const Publication& p, const fs::path& report) {
+  for (const std::string& note : r.notes) fmt::print("note: {}\n", note);
   fmt::print("validation (Theil U; * over the limit)\n");
   fmt::print("  {:<40} {}\n", "maneuver", "channels");
   for (const auto& v : r.validation) {
@@ -144,7 +186,12 @@ void print_summary(const PipelineResult& r, const Publication& p, const fs::path
       if (c.theil_u_max)
         cells.append(fmt::format("{}{} {:.3f}{}", cells.empty() ? "" : "  ", c.channel,
                                  c.fit.theil_u, c.fit.theil_u <= *c.theil_u_max ? "" : "*"));
-    fmt::print("  {:<40} {}{}\n", v.plan.id, cells, v.simulated.time.empty() ? " (replay failed)" : "");
+    for (const auto& m : v.means)
+      if (m.limit.max || m.limit.below_reference)
+        cells.append(fmt::format("{}mean({}) {:.3f} (reference {:.3f}{})", cells.empty() ? "" : "  ",
+                                 fmt::join(m.limit.channels, ","), m.candidate, m.reference,
+                                 std::isfinite(m.tuned) ? fmt::format(", tuned {:.3f}", m.tuned) : ""));
+    fmt::print("  {:<40} {}{}\n", v.plan.id, cells, v.candidate.ok() ? "" : " (replay failed)");
   }
   if (!r.recovery.empty()) {
     fmt::print("truth recovery over the tested range (* over the bound)\n");
@@ -156,7 +203,7 @@ void print_summary(const PipelineResult& r, const Publication& p, const fs::path
                  t.bound ? fmt::format("{:.4g}", *t.bound) : "-", t.passed() ? "" : " *");
   }
   if (!r.nasa.empty()) {
-    fmt::print("NASA maneuvers, output-error model replay (Theil U)\n");
+    fmt::print("NASA maneuvers, output-error fits to their own data (Theil U)\n");
     for (const auto& n : r.nasa) {
       std::string cells;
       for (std::size_t j = 0; j < n.outputs.size(); ++j)
@@ -173,6 +220,7 @@ int run(const PipelineArgs& a) {
   const PipelineCampaign campaign = read_pipeline_campaign(a.campaign);
   PipelineOptions o;
   o.candidate = fs::path(a.out) / "candidate.h5";
+  o.tuned = fs::path(a.out) / "tuned.h5";
   o.threads = a.threads;
   o.progress = [](const std::string& line) { std::fprintf(stderr, "pipeline: %s\n", line.c_str()); };
   o.progress(fmt::format("campaign  {} ({} maneuvers)", campaign.path.string(),

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -227,6 +228,16 @@ void estimates(Document& d, const PipelineCampaign& c, const PipelineResult& r) 
           ? std::string()
           : fmt::format("{} maneuvers of another ice state were not used for the totals.",
                         r.estimation.skipped.size())));
+  for (const ConfigurationEstimation& ce : r.estimation.configurations)
+    if (ce.local_model)
+      d.paragraph(fmt::format(
+          "Flap {:g} deg, CT {:g}: the data cover alpha {:.2f} .. {:.2f} deg, fewer than four "
+          "populated bins, so one local model over that range instead of bins and curve fits "
+          "(docs/estimation.md): its reference elevator is its own trim line, and it is "
+          "tabulated on the breakpoints that enclose the range (the points at the range's "
+          "edges are extrapolated).",
+          ce.flap / kDegree, ce.thrust_coefficient, ce.covered_alpha_min / kDegree,
+          ce.covered_alpha_max / kDegree));
   const database_builder::EstimatedTotals truth =
       c.truth == "reference" ? database_builder::reference_twin_otter_totals()
                              : database_builder::EstimatedTotals{};
@@ -324,44 +335,133 @@ void candidate_tables(Document& d, const PipelineResult& r) {
   }
 }
 
-void validation(Document& d, const PipelineResult& r) {
+std::string u3(double u) { return std::isfinite(u) ? f3(u) : "-"; }
+
+void validation(Document& d, const PipelineCampaign& campaign, const PipelineResult& r) {
   d.heading("Replay validation");
-  d.paragraph("Every held-out maneuver replayed from its measured initial state with its "
-              "measured surfaces through the candidate. Theil U = rms(e)/(rms(s)+rms(m)); "
-              "the measured peak is the largest excursion from the start, the simulated one "
-              "the same-sign excursion within 1 s of it (simulator/fit_metrics.h).");
+  d.paragraph(fmt::format(
+      "Every held-out maneuver replayed through the nonlinear 6-DOF simulator with its measured "
+      "surfaces, thrust and mass properties, with the candidate and, the same way, with the "
+      "built-in reference database ({}). Theil U = rms(e)/(rms(s)+rms(m)); the measured peak is "
+      "the largest excursion from the start, the simulated one the same-sign excursion within "
+      "1 s of it (simulator/fit_metrics.h). Data: real (flight test) or synthetic (flown by "
+      "tailsim's simulator).",
+      campaign.replay_start.window
+          ? fmt::format("from the initial state and trim biases estimated over at most the first "
+                        "{:g} s before the first input: docs/pipeline.md \"How a replay starts\"",
+                        campaign.replay_start.window->max_duration)
+          : std::string("from the measured first sample")));
+  const bool tuned = r.tune.has_value();
+  std::vector<std::vector<std::string>> means;
+  for (const auto& v : r.validation)
+    for (const auto& m : v.means) {
+      std::vector<std::string> row{v.plan.id, v.synthetic ? "synthetic" : "real", m.axis,
+                                   fmt::format("{}", fmt::join(m.limit.channels, " ")),
+                                   u3(m.candidate), u3(m.reference)};
+      if (tuned) row.push_back(u3(m.tuned));
+      row.push_back(m.limit.max ? fmt::format("{:.2f}", *m.limit.max) : "");
+      row.push_back(m.limit.below_reference ? "below reference" : "");
+      means.push_back(std::move(row));
+    }
+  std::vector<std::string> head{"maneuver", "data", "axis", "primary channels", "mean U candidate",
+                                "mean U reference"};
+  if (tuned) head.push_back("mean U tuned");
+  head.insert(head.end(), {"limit", ""});
+  d.table(head, means);
+
   std::vector<std::vector<std::string>> rows;
   for (const auto& v : r.validation)
     for (const auto& ch : v.channels) {
       const auto [k, unit] = display(ch.channel);
-      rows.push_back({v.plan.id, ch.channel, f3(ch.fit.theil_u),
-                      ch.theil_u_max ? fmt::format("{:.2f}", *ch.theil_u_max) : "",
-                      fmt::format("{} {}", g4(ch.fit.rms * k), unit), f3(ch.fit.correlation),
-                      g4(ch.fit.trim_error * k), g4(ch.fit.peak_value_error * k),
-                      fmt::format("{:.2f}", ch.fit.peak_time_shift),
-                      !ch.theil_u_max ? "" : ch.fit.theil_u <= *ch.theil_u_max ? "ok" : "FAIL"});
+      std::vector<std::string> row{v.plan.id, ch.channel, f3(ch.fit.theil_u), u3(ch.theil_u_reference)};
+      if (tuned) row.push_back(u3(ch.theil_u_tuned));
+      row.insert(row.end(),
+                 {ch.theil_u_max ? fmt::format("{:.2f}", *ch.theil_u_max) : "",
+                  fmt::format("{} {}", g4(ch.fit.rms * k), unit), f3(ch.fit.correlation),
+                  g4(ch.fit.trim_error * k), g4(ch.fit.peak_value_error * k),
+                  fmt::format("{:.2f}", ch.fit.peak_time_shift),
+                  !ch.theil_u_max ? "" : ch.fit.theil_u <= *ch.theil_u_max ? "ok" : "FAIL"});
+      rows.push_back(std::move(row));
     }
-  d.table({"maneuver", "channel", "Theil U", "limit", "RMS", "corr", "trim error",
-           "peak value error", "peak shift (s)", ""},
-          rows);
+  head = {"maneuver", "channel", "Theil U", "U reference"};
+  if (tuned) head.push_back("U tuned");
+  head.insert(head.end(), {"limit", "RMS", "corr", "trim error", "peak value error",
+                           "peak shift (s)", ""});
+  d.table(head, rows);
+
+  std::vector<std::vector<std::string>> windows;
+  for (const auto& v : r.validation)
+    for (const auto& [name, o] : {std::pair{"candidate", &v.candidate}, {"reference", &v.reference}})
+      if (o->start)
+        windows.push_back({v.plan.id, name, fmt::format("{:.2f}", o->start->duration),
+                           fmt::format("{:+.4f}", o->start->bias.cx), fmt::format("{:+.4f}", o->start->bias.cy),
+                           fmt::format("{:+.4f}", o->start->bias.cz), fmt::format("{:+.5f}", o->start->bias.cl),
+                           fmt::format("{:+.5f}", o->start->bias.cm), fmt::format("{:+.5f}", o->start->bias.cn)});
+  if (!windows.empty()) {
+    d.paragraph("Start windows: the trim biases (constant coefficient increments) that hold the "
+                "model, at the measured states of the quiet start, at the measured forces and "
+                "moments. A large bias says how far the database is from the record's trim.");
+    d.table({"maneuver", "database", "window (s)", "dCX", "dCY", "dCZ", "dCl", "dCm", "dCn"},
+            windows);
+  }
+
   for (const auto& v : r.validation) {
     if (!v.failures.empty())
       d.paragraph(fmt::format("{}: {}", v.plan.id, fmt::join(v.failures, "; ")));
-    if (v.simulated.time.empty()) continue;
+    if (v.candidate.simulated.time.empty()) continue;
+    std::vector<std::string> judged;
+    for (const auto& m : v.means) judged.insert(judged.end(), m.limit.channels.begin(), m.limit.channels.end());
     for (const auto& ch : v.channels) {
-      if (!ch.theil_u_max) continue;  // the channels the maneuver is judged on
+      // the channels the maneuver is judged on
+      if (!ch.theil_u_max && std::find(judged.begin(), judged.end(), ch.channel) == judged.end())
+        continue;
       const auto [k, unit] = display(ch.channel);
-      const auto sim = simulated_channel(ch.channel, v.simulated);
       Figure f{fmt::format("{}: {}", v.plan.id, ch.channel), "time (s)",
                fmt::format("{} ({})", ch.channel, unit), {}};
-      f.series.push_back({"measured", v.simulated.time, scaled(v.measured.values(ch.channel), k),
-                          {}, SeriesStyle::line});
-      f.series.push_back({"simulated (candidate)", v.simulated.time, scaled(*sim, k), {},
+      const auto& time = v.candidate.simulated.time;
+      f.series.push_back({"measured", time, scaled(v.measured.values(ch.channel), k), {},
                           SeriesStyle::line});
+      f.series.push_back({"simulated (candidate)", time,
+                          scaled(*simulated_channel(ch.channel, v.candidate.simulated), k), {},
+                          SeriesStyle::line});
+      if (v.reference.ok())
+        f.series.push_back({"simulated (reference)", time,
+                            scaled(*simulated_channel(ch.channel, v.reference.simulated), k), {},
+                            SeriesStyle::line});
+      if (v.tuned && v.tuned->ok())
+        f.series.push_back({"simulated (tuned)", time,
+                            scaled(*simulated_channel(ch.channel, v.tuned->simulated), k), {},
+                            SeriesStyle::line});
       d.figure(std::move(f), slug(fmt::format("val_{}_{}", v.plan.id, ch.channel)),
-               fmt::format("{} {}: Theil U {:.3f}.", v.plan.id, ch.channel, ch.fit.theil_u));
+               fmt::format("{} {}: Theil U {:.3f} (reference {}{}).", v.plan.id, ch.channel,
+                           ch.fit.theil_u, u3(ch.theil_u_reference),
+                           tuned ? fmt::format(", tuned {}", u3(ch.theil_u_tuned)) : ""));
     }
   }
+}
+
+void tuning(Document& d, const PipelineResult& r) {
+  if (!r.tune) return;
+  d.heading("Tuning on the estimation maneuvers");
+  d.paragraph(fmt::format(
+      "The candidate tuned by output error through the nonlinear simulator (docs/output-error.md), "
+      "each axis's tables on that axis's estimation maneuvers, in the order below; written to {}. "
+      "The held-out maneuvers replayed with it are in the validation tables above (U tuned). The "
+      "candidate, not the tuned database, is what the acceptance judges and what is published.",
+      r.tune->database.string()));
+  std::vector<std::vector<std::string>> rows;
+  for (const TuneStage& stage : r.tune->stages)
+    for (std::size_t i = 0; i < stage.parameters.size(); ++i) {
+      const estimation::OeParameter& p = stage.result.parameters[i];
+      rows.push_back({stage.axis, fmt::format("{}", fmt::join(stage.maneuvers, " ")),
+                      stage.parameters[i].name, g4(stage.start[static_cast<Eigen::Index>(i)]),
+                      g4(p.value), g4(p.crb), g4(p.stderr_corrected),
+                      fmt::format("{:.6g} -> {:.6g} ({})", stage.result.cost_initial,
+                                  stage.result.cost_final, estimation::to_string(stage.result.status))});
+    }
+  d.table({"axis", "maneuvers", "parameter", "initial", "tuned", "Cramer-Rao bound",
+           "corrected sigma", "cost"},
+          rows);
 }
 
 void recovery(Document& d, const PipelineResult& r) {
@@ -385,12 +485,15 @@ void recovery(Document& d, const PipelineResult& r) {
 }
 
 void nasa(Document& d, const PipelineResult& r) {
-  d.heading("Real NASA Twin Otter maneuvers");
+  d.heading("Real NASA Twin Otter maneuvers: output-error fits");
   if (!r.nasa_note.empty()) d.paragraph(r.nasa_note);
   if (r.nasa.empty()) return;
   d.paragraph("Real flight data (NASA Glenn Twin Otter, 2002, as distributed with SIDPAC; read "
               "from ../shared, never copied). Each maneuver's derivatives estimated by output "
-              "error with its model; the fitted model's outputs against the measured ones.");
+              "error with its model; the fitted model's outputs against the measured ones. This is "
+              "a fit to the data it was estimated from, not a replay of the candidate: the "
+              "real-data campaign (data/campaigns/nasa_twin_otter.toml) replays real maneuvers "
+              "through the database.");
   std::vector<std::vector<std::string>> rows;
   for (const auto& n : r.nasa)
     for (std::size_t j = 0; j < n.outputs.size(); ++j)
@@ -440,7 +543,8 @@ fs::path write_pipeline_report(const PipelineCampaign& campaign, const PipelineR
   data_check(d, result);
   estimates(d, campaign, result);
   if (result.built) candidate_tables(d, result);
-  validation(d, result);
+  validation(d, campaign, result);
+  tuning(d, result);
   recovery(d, result);
   nasa(d, result);
   stepwise_logs(d, result);

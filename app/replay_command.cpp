@@ -3,9 +3,9 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
-#include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -13,6 +13,7 @@
 
 #include "app/database_source.h"
 #include "app/exit_code.h"
+#include "app/replay_json.h"
 #include "app/maneuver_replay.h"
 #include "core/input_error.h"
 #include "flight_data/read_maneuver.h"
@@ -27,11 +28,10 @@ struct ReplayOptions {
   std::string db;
   std::vector<std::string> files;
   bool trim_start = false;
+  double start_window = 0.0;  ///< s; 0: the measured first sample
   bool json = false;
 };
 
-// NaN (an undefined Theil U or correlation) as JSON null.
-Json number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
 
 }  // namespace
 
@@ -44,17 +44,26 @@ void add_replay_command(CLI::App& app, int& result) {
   cmd->add_flag("--trim-start", o->trim_start,
                 "Start from a trim at the measured initial airspeed, altitude and flight-path "
                 "angle (surfaces as increments) instead of the measured state");
+  cmd->add_option("--start-window", o->start_window,
+                  "Start from the initial state and trim biases estimated over the first SECONDS "
+                  "at most, before the first input (docs/pipeline.md \"How a replay starts\")")
+      ->check(CLI::Range(0.3, 60.0))
+      ->excludes("--trim-start");
   cmd->add_flag("--json", o->json, "Write one JSON document to stdout");
   cmd->callback([o, &result] {
     const AeroDatabase db = load_database(o->db);
+    ReplayStart start;
+    if (o->start_window > 0.0) start.window = StartWindowOptions{.max_duration = o->start_window};
     Json maneuvers = Json::array();
     for (const std::string& file : o->files) {
       for (const flight_data::Maneuver& m : flight_data::read_maneuvers(file)) {
-        ManeuverReplay r = replay_record(m, db.wing().area);
-        r.record.start_from_trim = o->trim_start;
         simulator::SimulationHistory<double> h;
+        std::optional<StartWindow> window;
         try {
-          h = simulator::replay(db, r.setup, r.record);
+          ManeuverReplay r = replay_record(m, db, start);
+          r.record.start_from_trim = o->trim_start;
+          window = r.start;
+          h = run_replay(db, r);
         } catch (const InputError& e) {
           throw e.in_file(file);
         } catch (const std::out_of_range& e) {
@@ -65,19 +74,20 @@ void add_replay_command(CLI::App& app, int& result) {
         const std::vector<ChannelFit> fits = replay_fit(m, h);
         if (o->json) {
           Json channels = Json::object();
-          for (const ChannelFit& f : fits)
-            channels[f.channel] = {{"rms", number(f.fit.rms)},
-                                   {"theil_u", number(f.fit.theil_u)},
-                                   {"corr", number(f.fit.correlation)},
-                                   {"peak_error", number(f.fit.peak_error)},
-                                   {"peak_error_time_s", number(f.fit.peak_error_time)},
-                                   {"peak_time_shift_s", number(f.fit.peak_time_shift)}};
-          maneuvers.push_back({{"path", file},
-                               {"maneuver", m.metadata().maneuver_id},
-                               {"samples", h.time.size()},
-                               {"channels", channels}});
+          for (const ChannelFit& f : fits) channels[f.channel] = fit_json(f.fit);
+          Json entry = {{"path", file},
+                        {"maneuver", m.metadata().maneuver_id},
+                        {"samples", h.time.size()},
+                        {"channels", channels}};
+          if (window) entry["start_window"] = start_window_json(*window);
+          maneuvers.push_back(std::move(entry));
         } else {
           fmt::print("{} (maneuver {}): {} samples\n", file, m.metadata().maneuver_id, h.time.size());
+          if (window)
+            fmt::print("  start window {:.2f} s ({} samples): trim biases CX {:+.5f} CY {:+.5f} "
+                       "CZ {:+.5f} Cl {:+.6f} Cm {:+.6f} Cn {:+.6f}\n",
+                       window->duration, window->samples, window->bias.cx, window->bias.cy,
+                       window->bias.cz, window->bias.cl, window->bias.cm, window->bias.cn);
           fmt::print("  {:<8} {:>12} {:>9} {:>9} {:>12} {:>9}\n", "channel", "rms (SI)", "theil_u",
                      "corr", "peak error", "at (s)");
           for (const ChannelFit& f : fits)

@@ -11,8 +11,7 @@
 
 #include "app/database_source.h"
 #include "app/exit_code.h"
-#include "app/tuning_model.h"
-#include "app/tuning_parameters.h"
+#include "app/database_tuning.h"
 #include "core/input_error.h"
 #include "database_builder/sha256.h"
 #include "estimation/output_error.h"
@@ -29,13 +28,9 @@ struct TuneOptions {
   std::string params;
   std::string out = "tuned.h5";
   int threads = 2;
+  double start_window = 0.0;  ///< s; 0: replays from the measured first sample
   bool json = false;
 };
-
-IceState ice_of(const flight_data::Maneuver& m) {
-  return m.metadata().configuration.ice == flight_data::IceState::iced ? IceState::iced
-                                                                        : IceState::clean;
-}
 
 int run_tune(const TuneOptions& o) {
   const AeroDatabase db = load_database(o.db);
@@ -49,25 +44,6 @@ int run_tune(const TuneOptions& o) {
     }
     sources.push_back({{"path", file}, {"sha256", database_builder::sha256_file(file)}, {"maneuvers", ids}});
   }
-  const IceState ice = ice_of(maneuvers.front());
-  for (const auto& m : maneuvers)
-    if (ice_of(m) != ice)
-      throw InputError({.file = m.metadata().source_file},
-                       "the maneuvers mix clean and iced tails",
-                       "tune the maneuvers of one ice state at a time");
-  TuningModel model(db, parse_tuning_parameters(db, o.params, ice));
-  std::vector<estimation::OeRecord> records;
-  for (const auto& m : maneuvers) {
-    try {
-      records.push_back(model.prepare(m));
-    } catch (const InputError& e) {
-      throw e.in_file(m.metadata().source_file);
-    }
-  }
-  for (std::size_t i = 0; i < records.size(); ++i)
-    for (std::size_t j = 0; j < i; ++j)
-      if (records[j].id == records[i].id) records[i].id.append(fmt::format("#{}", i));
-
   estimation::OeOptions options = tuning_options(o.threads);
   options.progress = [](const estimation::OeProgress& p) {
     if (p.r_update)
@@ -78,24 +54,14 @@ int run_tune(const TuneOptions& o) {
                    p.relaxation, p.iteration, p.cost, p.cost_change, p.step_norm,
                    p.relative_decrease);
   };
-  const Eigen::VectorXd start = model.shared_start(maneuvers);
-  estimation::OeResult r;
-  try {
-    r = estimation::output_error(model, records, start, options);
-  } catch (const std::out_of_range& e) {
-    throw InputError(InputLocation{.file = o.files.front()},
-                     std::string("a simulation left the model's range: ").append(e.what()),
-                     "check the maneuvers' initial states and the database's ranges");
-  }
-  if (!r.ok())
-    throw InputError({.channel = "--params"},
-                     fmt::format("tuning did not succeed: {}: {}", estimation::to_string(r.status),
-                                 r.message),
-                     r.status == estimation::OeStatus::singular
-                         ? "tune fewer parameters or add maneuvers that excite them"
-                         : "check the maneuvers (units, inputs) or the starting database");
-
-  const auto& params = model.parameters();
+  ReplayStart replay_start;
+  if (o.start_window > 0.0) replay_start.window = StartWindowOptions{.max_duration = o.start_window};
+  const DatabaseTuning t = tune_database(db, maneuvers, o.params, replay_start, options);
+  const estimation::OeResult& r = t.result;
+  const Eigen::VectorXd& start = t.start;
+  const IceState ice = t.ice;
+  const std::size_t record_count = maneuvers.size();
+  const auto& params = t.parameters;
   std::vector<double> values;
   Json pj = Json::object(), prov_params = Json::array();
   for (std::size_t i = 0; i < params.size(); ++i) {
@@ -118,7 +84,7 @@ int run_tune(const TuneOptions& o) {
   Json outputs = Json::object();
   for (const auto& f : r.outputs) outputs[f.name] = {{"residual_std", f.residual_std}, {"r2", f.r2}};
 
-  const AeroDatabase tuned = tuned_database(db, params, values, ice);
+  const AeroDatabase& tuned = t.tuned;
   const std::string source_hash =
       std::filesystem::is_regular_file(o.db) ? database_builder::sha256_file(o.db) : std::string("built-in");
   const ProvenanceAttributes provenance{
@@ -143,7 +109,7 @@ int run_tune(const TuneOptions& o) {
     std::puts(j.dump(2).c_str());
   } else {
     fmt::print("tuned {} parameters on {} maneuvers: cost {:.6g} -> {:.6g}, {} iterations\n",
-               params.size(), records.size(), r.cost_initial, r.cost_final, r.iterations);
+               params.size(), record_count, r.cost_initial, r.cost_final, r.iterations);
     fmt::print("  {:<14} {:>12} {:>12} {:>12}\n", "parameter", "initial", "value", "crb");
     for (std::size_t i = 0; i < params.size(); ++i)
       fmt::print("  {:<14} {:>12.6g} {:>12.6g} {:>12.3g}{}\n", params[i].name,
@@ -155,15 +121,6 @@ int run_tune(const TuneOptions& o) {
 }
 
 }  // namespace
-
-estimation::OeOptions tuning_options(unsigned threads) {
-  estimation::OeOptions o;
-  o.threads = threads;
-  o.function_tolerance = 1e-9;
-  o.parameter_tolerance = 1e-8;
-  o.cost_tolerance = 0.01;  // J's roughness (estimation/output_error.h)
-  return o;
-}
 
 void add_tune_command(CLI::App& app, int& result) {
   auto o = std::make_shared<TuneOptions>();
@@ -178,6 +135,10 @@ void add_tune_command(CLI::App& app, int& result) {
       ->required();
   cmd->add_option("--out", o->out, "Tuned candidate database file (default tuned.h5)");
   cmd->add_option("--threads", o->threads, "Solver threads (default 2)")->check(CLI::Range(1, 64));
+  cmd->add_option("--start-window", o->start_window,
+                  "Hold the trim biases estimated over the first SECONDS at most of each "
+                  "maneuver, before its first input (docs/pipeline.md \"How a replay starts\")")
+      ->check(CLI::Range(0.3, 60.0));
   cmd->add_flag("--json", o->json, "Write one JSON document to stdout");
   cmd->callback([o, &result] { result = run_tune(*o); });
 }

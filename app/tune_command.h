@@ -9,17 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "estimation/output_error.h"
 
 namespace tailsim::cli {
-
-/// The output-error options of `tailsim tune`: an inner solve stops at an accepted step that
-/// lowers the R-normalised cost by less than 0.01 (OeOptions::cost_tolerance: J's roughness
-/// at table breakpoints), at a relative cost change of 1e-9 or a relative step of 1e-8,
-/// whichever comes first. The estimator's defaults (1e-12, 1e-10, no cost tolerance) serve
-/// the linear SIDPAC-comparison models. Effect on the estimates and the time:
-/// bench/tuning_bench.cpp and docs/output-error.md.
-estimation::OeOptions tuning_options(unsigned threads);
 
 void add_tune_command(CLI::App& app, int& result);
 

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -17,13 +18,10 @@ namespace tailsim::cli {
 namespace {
 
 using estimation::OeRecord;
-bool is_lateral(simulator::AdjustedTable t) {
-  return static_cast<int>(t) >= static_cast<int>(simulator::AdjustedTable::cy_beta);
-}
 
 TuningAxes axes_of(const std::vector<TuningParameter>& parameters) {
   return std::any_of(parameters.begin(), parameters.end(),
-                     [](const TuningParameter& p) { return is_lateral(p.term.table); })
+                     [](const TuningParameter& p) { return simulator::lateral_table(p.term.table); })
              ? TuningAxes::both
              : TuningAxes::longitudinal;
 }
@@ -65,9 +63,11 @@ ceres::CostFunction* autodiff(TuningResidual f, int shared, int local, int resid
 
 }  // namespace
 
-TuningModel::TuningModel(AeroDatabase db, std::vector<TuningParameter> parameters)
+TuningModel::TuningModel(AeroDatabase db, std::vector<TuningParameter> parameters,
+                         ReplayStart start)
     : db_(std::move(db)),
       parameters_(std::move(parameters)),
+      start_(start),
       axes_(axes_of(parameters_)),
       local_names_{"V0", "alpha0", "q0", "theta0", "b_alpha", "b_az"},
       output_names_{"alpha", "q", "theta", "V", "az"} {
@@ -75,6 +75,21 @@ TuningModel::TuningModel(AeroDatabase db, std::vector<TuningParameter> parameter
     local_names_.insert(local_names_.end(), {"beta0", "p0", "r0", "phi0", "b_beta", "b_ay"});
     output_names_.insert(output_names_.end(), {"beta", "p", "r", "phi", "ay"});
   }
+  // Trim-bias increments (with a start window): the lateral ones whenever lateral tables are
+  // tuned; the longitudinal ones unless a tuned table carries a constant part (CX_wb CZ_wb
+  // Cm_wb and the tail's CL_t CD_t Cm_t), whose scale a bias would only alias.
+  const bool window = start_.window.has_value();
+  longitudinal_biases_ = window && std::none_of(parameters_.begin(), parameters_.end(),
+                                                [](const TuningParameter& p) {
+                                                  using A = simulator::AdjustedTable;
+                                                  const A t = p.term.table;
+                                                  return t != A::czq_wb && t != A::cmq_wb &&
+                                                         !simulator::lateral_table(t);
+                                                });
+  lateral_biases_ = window && axes_ == TuningAxes::both;
+  bias_local_ = local_names_.size();
+  if (longitudinal_biases_) local_names_.insert(local_names_.end(), {"dCX", "dCZ", "dCm"});
+  if (lateral_biases_) local_names_.insert(local_names_.end(), {"dCY", "dCl", "dCn"});
   for (const TuningParameter& p : parameters_) {
     terms_.push_back(p.term);
     shared_names_.push_back(p.name);
@@ -106,7 +121,12 @@ void TuningModel::run(const OeRecord& record, const T* shared, const T* local, T
     body[rb::kPhi] = local[9];
   }
   const simulator::AircraftState<T> x0 = model.steady_state(body, T(c.elevator0), c.time.front());
-  const simulator::AeroAdjustments<T> adjust{terms_, shared};
+  std::array<T, 6> bias{T(0.0), T(0.0), T(0.0), T(0.0), T(0.0), T(0.0)};  // CX CY CZ Cl Cm Cn
+  const T* b = local + bias_local_;
+  if (longitudinal_biases_) bias[0] = *b++, bias[2] = *b++, bias[4] = *b++;
+  if (lateral_biases_) bias[1] = *b++, bias[3] = *b++, bias[5] = *b++;
+  const bool biased = longitudinal_biases_ || lateral_biases_;
+  const simulator::AeroAdjustments<T> adjust{terms_, shared, biased ? bias.data() : nullptr};
   const simulator::SimulationHistory<T> h = simulator::simulate(model, x0, c.time, 0.0, adjust);
   const double g = units::kStandardGravity;
   const std::size_t m = output_names_.size();
@@ -144,7 +164,7 @@ OeRecord TuningModel::prepare(const flight_data::Maneuver& m) const {
                        fmt::format("maneuver '{}' has no '{}' channel, needed by the tuning",
                                    m.metadata().maneuver_id, name),
                        fmt::format("add the {} channel to the file", name));
-  const ManeuverReplay r = replay_record(m, db_.wing().area);
+  const ManeuverReplay r = replay_record(m, db_, start_);
   Context c{simulator::make_replay(db_, r.setup, r.record), r.record.time, r.record.elevator.front()};
   OeRecord rec;
   rec.id = m.metadata().maneuver_id;
@@ -157,12 +177,24 @@ OeRecord TuningModel::prepare(const flight_data::Maneuver& m) const {
     for (std::size_t k = 0; k < n; ++k)
       rec.z(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j)) = v[k];
   }
-  rec.local_start.resize(static_cast<Eigen::Index>(local_names_.size()));
-  rec.local_start.head(6) << m.values("V")[0], m.values("alpha")[0], m.values("q")[0],
-      m.values("theta")[0], 0.0, 0.0;
-  if (both)
-    rec.local_start.tail(6) << m.values("beta")[0], m.values("p")[0], m.values("r")[0],
-        m.values("phi")[0], 0.0, 0.0;
+  rec.local_start = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(local_names_.size()));
+  if (r.start) {  // the start window's initial state
+    namespace rb = simulator::rigid_body;
+    const simulator::RigidBodyState<double>& x0 = r.start->initial;
+    const double v0 = std::sqrt(x0[rb::kU] * x0[rb::kU] + x0[rb::kV] * x0[rb::kV] +
+                                x0[rb::kW] * x0[rb::kW]);
+    rec.local_start.head(6) << v0, std::atan2(x0[rb::kW], x0[rb::kU]), x0[rb::kQ],
+        x0[rb::kTheta], 0.0, 0.0;
+    if (both)
+      rec.local_start.segment(6, 6) << std::asin(x0[rb::kV] / v0), x0[rb::kP], x0[rb::kR],
+          x0[rb::kPhi], 0.0, 0.0;
+  } else {
+    rec.local_start.head(6) << m.values("V")[0], m.values("alpha")[0], m.values("q")[0],
+        m.values("theta")[0], 0.0, 0.0;
+    if (both)
+      rec.local_start.segment(6, 6) << m.values("beta")[0], m.values("p")[0], m.values("r")[0],
+          m.values("phi")[0], 0.0, 0.0;
+  }
   rec.c.resize(1);
   rec.c[0] = static_cast<double>(contexts_.size());
   contexts_.push_back(std::move(c));

@@ -16,12 +16,18 @@
 ///     r0, phi0, b_beta, b_ay; channels also beta, p, r, phi, ay, aileron, rudder. The
 ///     lateral motion scales with the dynamic pressure, so V0 (and alpha0) are estimated
 ///     with it: taken from the noisy first samples they bias the lateral derivatives.
-/// The other initial states are the measured first samples.
+/// The other initial states are the measured first samples. With a start window (real
+/// flight data, maneuver_replay.h), the window's trim biases are held and each maneuver's
+/// locals also carry increments on them over the whole maneuver, as SIDPAC's output error
+/// carries biases (else the tables would be tuned to fit a slow trim drift): dCY dCl dCn
+/// with lateral tables; dCX dCZ dCm unless a tuned longitudinal table has a constant part
+/// (CX_wb CZ_wb Cm_wb CL_t CD_t Cm_t: their scale factors would alias the biases).
 
 #include <deque>
 #include <string>
 #include <vector>
 
+#include "app/maneuver_replay.h"
 #include "app/tuning_parameters.h"
 #include "core/aero_database.h"
 #include "estimation/output_error_model.h"
@@ -33,7 +39,10 @@ enum class TuningAxes { longitudinal, both };
 
 class TuningModel final : public estimation::OutputErrorModel {
  public:
-  TuningModel(AeroDatabase db, std::vector<TuningParameter> parameters);
+  /// `start`: how each maneuver's replay starts (maneuver_replay.h); a start window's
+  /// trim biases are held while the tables are tuned, its initial state is the locals'
+  /// starting point.
+  TuningModel(AeroDatabase db, std::vector<TuningParameter> parameters, ReplayStart start = {});
 
   std::string name() const override { return "nonlinear-tuning"; }
   const std::vector<std::string>& shared_names() const override { return shared_names_; }
@@ -66,7 +75,11 @@ class TuningModel final : public estimation::OutputErrorModel {
   };
   AeroDatabase db_;
   std::vector<TuningParameter> parameters_;
+  ReplayStart start_;
   TuningAxes axes_;
+  bool longitudinal_biases_ = false;  ///< dCX dCZ dCm among the locals
+  bool lateral_biases_ = false;       ///< dCY dCl dCn among the locals
+  std::size_t bias_local_ = 0;        ///< index of the first bias among the locals
   std::vector<simulator::AdjustmentTerm> terms_;
   std::vector<std::string> shared_names_, local_names_, output_names_;
   mutable std::deque<Context> contexts_;

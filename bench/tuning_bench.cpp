@@ -10,7 +10,7 @@
 //
 // BM_tuning/N/L: one full estimation (R relaxation, Ceres, CRB and corrected errors) on N
 // maneuvers, 2 threads, L = 0 the estimator's default options, L = 1 tailsim tune's
-// (app/tune_command.h tuning_options: looser inner tolerances, below);
+// (app/database_tuning.h tuning_options: looser inner tolerances, below);
 // TAILSIM_BENCH_PROGRESS=1 prints every iteration on stderr. Counters: status (1 = ok),
 // iterations, relaxations, the worst |estimate - truth| / CRB over the shared block, the
 // largest |correlation| between two shared parameters, and the wall split (Jacobians, residual-only evaluations, linear
@@ -31,7 +31,7 @@
 #include <memory>
 #include <random>
 
-#include "app/tune_command.h"
+#include "app/database_tuning.h"
 #include "app/tuning_model.h"
 #include "database_builder/reference_twin_otter.h"
 #include "estimation/output_error.h"

@@ -92,3 +92,11 @@ tailsim_add_test(NAME cli_tune_test
   LIBS tailsim_cli nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tune_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
 add_dependencies(cli_tune_test tailsim)
+tailsim_add_test(NAME replay_record_test
+  SOURCES replay_record_test.cpp
+  LIBS tailsim_cli)
+tailsim_add_nasa_test(NAME cli_nasa_pipeline_test
+  SOURCES cli_nasa_pipeline_test.cpp
+  LIBS tailsim_flight_data nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_nasa_pipeline_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
+add_dependencies(cli_nasa_pipeline_test tailsim)

@@ -355,3 +355,112 @@ TEST_CASE("records without coefficient columns are conditioned from the motion",
     }
   std::printf("conditioned from motion vs coefficient columns: max |diff|/sigma %.2g\n", worst);
 }
+
+namespace {
+
+// What a local model describes: zero-terms linear in alpha, derivatives constant (it takes
+// an alpha dependence of a derivative only when stepwise selects an interaction term).
+Truth linear_truth() {
+  Truth t;
+  for (auto& [name, poly] : t.d) {
+    poly[2] = poly[3] = 0.0;
+    if (name != "CX0" && name != "CZ0" && name != "Cm0") poly[1] = 0.0;
+  }
+  return t;
+}
+
+// The point of a configuration at breakpoint alpha (rad).
+const database_builder::TotalsAtAlpha& point_at(const database_builder::TotalsConfiguration& c,
+                                                double alpha) {
+  const auto p = std::find_if(c.points.begin(), c.points.end(),
+                              [&](const auto& q) { return std::abs(q.alpha - alpha) < 1e-9; });
+  REQUIRE(p != c.points.end());
+  return *p;
+}
+
+}  // namespace
+
+TEST_CASE("one speed's maneuvers get one local model over the covered alpha range", "[campaign]") {
+  // Two maneuvers about alpha 0.5 deg (+-0.9 deg rms): fewer than four bins hold 50 samples,
+  // so no curve fit; the local model is tabulated on the breakpoints enclosing the data.
+  const Truth truth = linear_truth();
+  std::mt19937 rng(11);
+  std::vector<Maneuver> ms;
+  for (int k = 0; k < 2; ++k)
+    ms.push_back(synthetic(rng, truth, 0.0, 0.0, 0.5 * kDegree, "local" + std::to_string(k)));
+  const auto result = cli::estimate_campaign_totals(ms);
+  REQUIRE(result.configurations.size() == 1);
+  const auto& report = result.configurations.front();
+  CHECK(report.local_model);
+  const auto& c = result.totals.configurations.front();
+  // The covered range and its enclosing breakpoints (every 2 deg).
+  CHECK(report.covered_alpha_min < 0.0);
+  CHECK(report.covered_alpha_max > 1.0 * kDegree);
+  CHECK(c.alpha_min == Approx(std::floor(report.covered_alpha_min / (2 * kDegree)) * 2 * kDegree));
+  CHECK(c.alpha_max == Approx(std::ceil(report.covered_alpha_max / (2 * kDegree)) * 2 * kDegree));
+  // The reference elevator is the model's trim line: Cm = 0 along it, and its slope is
+  // -Cm_alpha / Cm_de of the truth (hand: -(-0.6) / -1.74 = -0.345).
+  const auto& p0 = point_at(c, 0.0), &p1 = point_at(c, 2.0 * kDegree);
+  const double slope = (p1.elevator - p0.elevator) / (p1.alpha - p0.alpha);
+  const double cma = truth.d.at("Cm0")[1], cmde = truth.d.at("Cmde")[0];
+  CHECK(slope == Approx(-cma / cmde).epsilon(0.03));
+  std::size_t checked = 0;
+  for (const auto& p : c.points) {
+    if (p.alpha < c.alpha_min || p.alpha > c.alpha_max) continue;
+    CHECK(std::abs(p.cm.value) < 3.0 * p.cm.std_error + 1e-12);
+    const auto want = truth_totals(truth, p.alpha, p.elevator, c.flap, c.thrust_coefficient);
+    for (const auto& [name, e] :
+         {std::pair{"CZ", p.cz}, {"CZq", p.cz_q}, {"Cmq", p.cm_q}, {"CZde", p.cz_elevator},
+          {"Cmde", p.cm_elevator}, {"Clp", p.lateral.cl_p}, {"Cnr", p.lateral.cn_r},
+          {"Cnbeta", p.lateral.cn_beta}, {"Clda", p.lateral.cl_aileron}}) {
+      INFO(name << " at alpha " << p.alpha / kDegree << " deg: " << e.value << " +- "
+                << e.std_error << ", truth " << want.at(name));
+      CHECK(std::abs(e.value - want.at(name)) < 3.0 * e.std_error);
+      ++checked;
+    }
+  }
+  CHECK(checked >= 3 * 9);  // at least three breakpoints enclose the covered range
+}
+
+TEST_CASE("each axis's equations come from the maneuvers of that axis", "[campaign]") {
+  // A longitudinal and a lateral maneuver in one configuration. The lateral one's CX CZ Cm
+  // and the longitudinal one's CY Cl Cn are spoilt: with the axes given, neither reaches the
+  // totals; without them both do.
+  const Truth truth = linear_truth();
+  std::mt19937 rng(13);
+  const auto spoilt = [](const Maneuver& m, std::initializer_list<const char*> names) {
+    std::vector<flight_data::Channel> channels = m.channels();
+    for (auto& ch : channels)
+      for (const char* n : names)
+        if (ch.name == n)
+          for (double& v : ch.si) v += 0.3;
+    return Maneuver(m.metadata(), std::move(channels));
+  };
+  const std::vector<Maneuver> ms = {
+      spoilt(synthetic(rng, truth, 0.0, 0.0, 0.5 * kDegree, "lon"), {"CY", "Cl", "Cn"}),
+      spoilt(synthetic(rng, truth, 0.0, 0.0, 0.5 * kDegree, "lat"), {"CX", "CZ", "Cm"})};
+  using cli::ManeuverAxes;
+  const auto split = cli::estimate_campaign_totals(
+      ms, {}, {ManeuverAxes::longitudinal, ManeuverAxes::lateral});
+  const auto mixed = cli::estimate_campaign_totals(ms);
+  const auto at_zero = [](const cli::CampaignEstimation& e) {
+    return point_at(e.totals.configurations.front(), 0.0);
+  };
+  const auto s = at_zero(split), m = at_zero(mixed);
+  const auto want = truth_totals(truth, 0.0, s.elevator, 0.0, 0.0);
+  const double split_cz = s.cz.value - want.at("CZ");
+  const double mixed_cz = m.cz.value - truth_totals(truth, 0.0, m.elevator, 0.0, 0.0).at("CZ");
+  const double split_clp = s.lateral.cl_p.value - want.at("Clp");
+  const double mixed_clp = m.lateral.cl_p.value - want.at("Clp");
+  WARN("CZ error " << split_cz << " (sigma " << s.cz.std_error << ") split, " << mixed_cz
+                   << " mixed; Clp error " << split_clp << " (sigma " << s.lateral.cl_p.std_error
+                   << ") split, " << mixed_clp << " mixed");
+  // Within the noise (4 sigma: two-sided p = 6e-5 for one draw), and the spoilt half of the
+  // data (0.3 on CZ) is at least ten times that without the split.
+  CHECK(std::abs(split_cz) < 4.0 * s.cz.std_error);
+  CHECK(std::abs(split_clp) < 4.0 * s.lateral.cl_p.std_error);
+  CHECK(std::abs(mixed_cz) > 10.0 * std::abs(split_cz));
+  // A configuration without a lateral maneuver cannot estimate CY Cl Cn.
+  CHECK_THROWS_AS(cli::estimate_campaign_totals({ms[0]}, {}, {ManeuverAxes::longitudinal}),
+                  InputError);
+}

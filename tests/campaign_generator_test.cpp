@@ -305,7 +305,7 @@ TEST_CASE("a noise-free maneuver replays against the truth with Theil U below 1e
     const auto path = dir.path() / (plan[i].id + ".csv");
     tailsim::cli::write_maneuver_csv(path, made);
     const auto m = read_one(path);
-    const auto r = tailsim::cli::replay_record(m, truth.wing().area);
+    const auto r = tailsim::cli::replay_record(m, truth);
     const auto h = tailsim::simulator::replay(truth, r.setup, r.record);
     // The channels the maneuver excites (acceptance.longitudinal / .lateral); the files keep
     // 7 significant digits, so the replayed surfaces and initial state carry rounding of

@@ -82,6 +82,16 @@ TEST_CASE("the shipped campaign passes, publishes, and reruns bit for bit", "[pi
   }
   CHECK(longitudinal >= 3);
 
+  // Every validation replay is judged against the same replay with the built-in reference
+  // database (here the synthetic campaign's truth: its U is the noise floor), and says what
+  // its data are.
+  for (const auto& v : j["validation"]) {
+    INFO(v["maneuver"].get<std::string>());
+    CHECK(v["data"] == "synthetic");
+    for (const auto& [name, c] : v["channels"].items()) CHECK(c.contains("theil_u_reference"));
+    REQUIRE(v["mean_theil_u"].contains(v["axis"] == "lateral" ? "lateral" : "longitudinal"));
+  }
+
   // Truth recovery: every recovered table reported, over a non-empty tested range.
   REQUIRE(j["truth_recovery"].is_object());
   CHECK(j["truth_recovery"]["tables"].size() == 20);
@@ -162,6 +172,42 @@ TEST_CASE("a bad pipeline campaign is an error naming file, line and key", "[pip
     const auto r = run_tailsim(pipeline(campaign, dir.path() / "out", dir.path() / "tables"));
     CHECK(r.exit_code == 1);
     CHECK(r.err.find("does not exist") != std::string::npos);
+  }
+  SECTION("a limit on a channel no replay compares") {
+    const fs::path campaign = campaign_copy(dir.path(), "theil_u_max = { alpha = 0.10,",
+                                            "theil_u_max = { zeta = 0.10, alpha = 0.10,");
+    const auto r = run_tailsim(pipeline(campaign, dir.path() / "out", dir.path() / "tables"));
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find("channel 'zeta', which no replay compares") != std::string::npos);
+  }
+  SECTION("a maneuver id given twice") {
+    const fs::path campaign = campaign_copy(dir.path(), "\nid = \"f00_ct000_clean_cmb_e3211_a211_rdbl_96kt\"",
+                                            "\nid = \"f00_ct000_clean_cmb_e3211_a211_rdbl_160kt\"");
+    const auto r = run_tailsim(pipeline(campaign, dir.path() / "out", dir.path() / "tables"));
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find("is listed twice") != std::string::npos);
+  }
+  SECTION("an unknown replay start") {
+    const fs::path campaign = campaign_copy(dir.path(), "[pipeline]\n", "[pipeline]\nreplay_start = \"trim\"\n");
+    const auto r = run_tailsim(pipeline(campaign, dir.path() / "out", dir.path() / "tables"));
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find("unknown replay start 'trim'") != std::string::npos);
+  }
+  SECTION("a flap setting the record contradicts") {
+    const fs::path campaign = campaign_copy(dir.path(), "flap_deg = 0\n", "flap_deg = 20\n", "[[maneuver]]");
+    const auto r = run_tailsim(pipeline(campaign, dir.path() / "out", dir.path() / "tables"));
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find("the record says flap 0.00 deg, the campaign 20 deg") != std::string::npos);
+  }
+  SECTION("a record held out and estimated from") {
+    // The first validation maneuver's file replaced by the first estimation maneuver's.
+    const std::string estimation = "f00_ct000_clean_cmb_e3211_a211_rdbl_160kt.csv";
+    const fs::path campaign = campaign_copy(dir.path(), "f00_ct000_clean_lon_e3211_105kt.csv\"",
+                                            estimation + "\"");
+    const auto r = run_tailsim(pipeline(campaign, dir.path() / "out", dir.path() / "tables"));
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find("holds the same samples as estimation maneuver") != std::string::npos);
+    CHECK(r.err.find("it is not held out") != std::string::npos);
   }
   CHECK_FALSE(fs::exists(dir.path() / "out"));
   CHECK_FALSE(fs::exists(dir.path() / "tables"));

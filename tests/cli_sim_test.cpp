@@ -15,6 +15,7 @@
 #include "core/aero_database.h"
 #include "core/atomic_file.h"
 #include "core/units.h"
+#include "database_builder/reference_twin_otter.h"
 #include "simulator/linear_database.h"
 #include "tests/run_command.h"
 #include "tests/temp_dir.h"
@@ -202,12 +203,27 @@ TEST_CASE("tailsim replay of a simulated run matches it", "[cli][replay]") {
   INFO(t.err);
   REQUIRE(t.exit_code == 0);
   CHECK(nlohmann::json::parse(t.out)["maneuvers"][0]["channels"]["q"]["theil_u"].get<double>() < 1e-6);
+  // --start-window: the run is in trim until its doublet at 1 s on the very model it is
+  // replayed with, so the window is 1 s, its trim biases vanish (to the record's rounding)
+  // and the replay is the run again.
+  const auto w = run_tailsim(std::string("replay --start-window 1.0 --db ").append(quoted(f.db)).append(" ").append(quoted(run)).append(" --json"));
+  INFO(w.err);
+  REQUIRE(w.exit_code == 0);
+  const auto wm = nlohmann::json::parse(w.out)["maneuvers"][0];
+  REQUIRE(wm.contains("start_window"));
+  CHECK(wm["start_window"]["duration_s"].get<double>() == Approx(1.0).margin(0.021));
+  for (const auto& [name, b] : wm["start_window"]["bias"].items()) {
+    INFO(name);
+    CHECK(std::abs(b.get<double>()) < 1e-9);
+  }
+  CHECK(wm["channels"]["q"]["theil_u"].get<double>() < 1e-6);
+  CHECK(run_tailsim(std::string("replay --start-window 1.0 --trim-start --db ").append(quoted(f.db)).append(" ").append(quoted(run))).exit_code == 2);
   const auto missing = run_tailsim(std::string("replay --db ").append(quoted(f.db)).append(" ").append(quoted(f.dir.path() / "none.csv")));
   CHECK(missing.exit_code == 1);
 }
 
 TEST_CASE("replay records take CT from thrust and qbar", "[cli][replay]") {
-  // CT = (thrust + thrust2) / (qbar S): 1000 N + 500 N at 2000 Pa over 10 m^2 is 0.075.
+  // CT = (thrust + thrust2) / (qbar S), S the database's: 1500 N at 2000 Pa, 2000 N at 1000 Pa.
   using tailsim::flight_data::Channel;
   const auto si = [](const char* u) { return tailsim::units::parse(u); };
   tailsim::flight_data::Metadata md;
@@ -223,10 +239,12 @@ TEST_CASE("replay records take CT from thrust and qbar", "[cli][replay]") {
                                 {"thrust2", si("N"), {500.0, 500.0, 0.0}},
                                 {"qbar", si("Pa"), {2000.0, 2000.0, 1000.0}}};
   const tailsim::flight_data::Maneuver m(md, ch);
-  const tailsim::cli::ManeuverReplay r = tailsim::cli::replay_record(m, 10.0);
+  const tailsim::AeroDatabase db = tailsim::database_builder::reference_twin_otter();
+  const double s = db.wing().area;
+  const tailsim::cli::ManeuverReplay r = tailsim::cli::replay_record(m, db);
   REQUIRE(r.record.thrust_coefficient.size() == 3);
-  CHECK(r.record.thrust_coefficient[0] == Approx(0.075).epsilon(1e-15));
-  CHECK(r.record.thrust_coefficient[2] == Approx(0.2).epsilon(1e-15));
+  CHECK(r.record.thrust_coefficient[0] == Approx(1500.0 / (2000.0 * s)).epsilon(1e-15));
+  CHECK(r.record.thrust_coefficient[2] == Approx(2000.0 / (1000.0 * s)).epsilon(1e-15));
   // Initial state from V and alpha (beta absent: 0): u = V cos alpha, w = V sin alpha.
   CHECK(r.record.initial[0] == Approx(50.0 * std::cos(0.05)).epsilon(1e-15));
   CHECK(r.record.initial[2] == Approx(50.0 * std::sin(0.05)).epsilon(1e-15));
