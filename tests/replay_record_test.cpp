@@ -35,12 +35,7 @@ constexpr double kAltitude = 7000.0 * units::kFoot;  // m
 constexpr double kSlugFt2 = units::kSlug * units::kFoot * units::kFoot;  // kg m^2
 
 TrimResult level_trim(const AeroDatabase& db, const AircraftSetup& s) {
-  TrimRequest r;
-  r.airspeed = kSpeed;
-  r.altitude = kAltitude;
-  const TrimResult t = trim(db, s, r);
-  REQUIRE(t.status == TrimStatus::converged);
-  return t;
+  return simulator::test::level_trim(db, s, kSpeed, kAltitude);
 }
 
 // The flown states of a record, SI: airspeed, alpha, theta, altitude per sample.

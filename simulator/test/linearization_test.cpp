@@ -34,12 +34,7 @@ AircraftSetup twin_otter() {
 }
 
 TrimResult level_trim(const AeroDatabase& db, const AircraftSetup& s) {
-  TrimRequest r;
-  r.airspeed = kSpeed;
-  r.altitude = kAltitude;
-  const TrimResult t = trim(db, s, r);
-  REQUIRE(t.status == TrimStatus::converged);
-  return t;
+  return simulator::test::level_trim(db, s, kSpeed, kAltitude);
 }
 
 }  // namespace

@@ -1,17 +1,32 @@
 #pragma once
-// Test references for the short period: the analytic two-state model written out by hand
-// from a linear database's input (simulator/linear_database.h), and a least-squares fit of
-// a damped sinusoid to a simulated response (its frequency and damping).
+// Test references for the short period: the level trim they are taken at, the analytic
+// two-state model written out by hand from a linear database's input
+// (simulator/linear_database.h), and a least-squares fit of a damped sinusoid to a
+// simulated response (its frequency and damping).
 
 #include <Eigen/Dense>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
 
 #include "core/atmosphere.h"
 #include "simulator/aircraft_model.h"
 #include "simulator/linear_database.h"
+#include "simulator/trim.h"
 
 namespace tailsim::simulator::test {
+
+/// The level trim at true airspeed `speed` (m/s) and `altitude` (m); the test stops unless
+/// it converges.
+inline TrimResult level_trim(const AeroDatabase& db, const AircraftSetup& s, double speed,
+                             double altitude) {
+  TrimRequest r;
+  r.airspeed = speed;
+  r.altitude = altitude;
+  const TrimResult t = trim(db, s, r);
+  REQUIRE(t.status == TrimStatus::converged);
+  return t;
+}
 
 // The analytic two-state short period (seed Ch. 4) from the fixture's own numbers, written
 // out by hand: totals for Z_a, Z_q, M_a, M_q; the lagged downwash's alpha-dot terms through
