@@ -60,13 +60,10 @@ int run_tune(const TuneOptions& o) {
   const estimation::OeResult& r = t.result;
   const Eigen::VectorXd& start = t.start;
   const IceState ice = t.ice;
-  const std::size_t record_count = maneuvers.size();
   const auto& params = t.parameters;
-  std::vector<double> values;
   Json pj = Json::object(), prov_params = Json::array();
   for (std::size_t i = 0; i < params.size(); ++i) {
     const estimation::OeParameter& p = r.parameters[i];
-    values.push_back(p.value);
     pj[params[i].name] = {{"initial", start[static_cast<Eigen::Index>(i)]}, {"value", p.value},
                           {"crb", p.crb}, {"stderr_corrected", p.stderr_corrected},
                           {"bound_exceeds_value", p.bound_exceeds_value}};
@@ -109,7 +106,7 @@ int run_tune(const TuneOptions& o) {
     std::puts(j.dump(2).c_str());
   } else {
     fmt::print("tuned {} parameters on {} maneuvers: cost {:.6g} -> {:.6g}, {} iterations\n",
-               params.size(), record_count, r.cost_initial, r.cost_final, r.iterations);
+               params.size(), maneuvers.size(), r.cost_initial, r.cost_final, r.iterations);
     fmt::print("  {:<14} {:>12} {:>12} {:>12}\n", "parameter", "initial", "value", "crb");
     for (std::size_t i = 0; i < params.size(); ++i)
       fmt::print("  {:<14} {:>12.6g} {:>12.6g} {:>12.3g}{}\n", params[i].name,
