@@ -4,7 +4,9 @@
 #   core <- windtunnel_data <- database_builder
 #   core <- simulator
 #   core <- report (figures and HTML reports)
-#   app uses them all.
+#   synthetic (tailsim's own data) uses the domain modules above;
+#   workflows (the user's jobs) uses all of them; app (the command line) uses workflows.
+# Each module has its own include root (cmake/TailsimModule.cmake), so CMake enforces it.
 cmake_minimum_required(VERSION 3.25)
 project(tailsim VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -20,6 +22,7 @@ option(TAILSIM_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(TailsimOptions)
+include(TailsimModule)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
@@ -44,7 +47,14 @@ add_subdirectory(windtunnel_data)
 add_subdirectory(database_builder)
 add_subdirectory(simulator)
 add_subdirectory(report)
+add_subdirectory(synthetic)
+add_subdirectory(workflows)
 add_subdirectory(app)
+include(TailsimInstall)
+
+# The shared test helpers (tests/*.h, included as "tests/x.h"), for tests and benchmarks.
+add_library(tailsim_test_helpers INTERFACE)
+tailsim_module(tailsim_test_helpers tests NO_INSTALL)
 
 if(TAILSIM_BUILD_TESTS)
   enable_testing()
@@ -58,6 +68,7 @@ if(TAILSIM_BUILD_TESTS)
   add_subdirectory(windtunnel_data/test)
   add_subdirectory(database_builder/test)
   add_subdirectory(report/test)
+  add_subdirectory(synthetic/test)
   add_subdirectory(tests)
 endif()
 

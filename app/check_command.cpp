@@ -62,7 +62,8 @@ Display residual_unit(const std::string& channel) {
 
 nlohmann::json result_json(const Maneuver& m, const CompatibilityResult& r) {
   nlohmann::json estimates = nlohmann::json::object(), residuals = nlohmann::json::object();
-  for (const auto& e : r.estimates) estimates[e.name] = {{"value", e.value}, {"stderr", e.std_error}};
+  for (const auto& e : r.estimates)
+    estimates[e.name] = {{"value", e.value}, {"stderr", e.std_error}};
   for (const auto& c : r.residuals) residuals[c.channel] = c.rms;
   return {{"path", m.metadata().source_file},
           {"maneuver", m.metadata().maneuver_id},
@@ -94,8 +95,9 @@ void print_result(const Maneuver& m, const CompatibilityResult& r) {
 void add_check_command(CLI::App& app, int& result) {
   auto o = std::make_shared<CheckOptions>();
   auto* cmd = app.add_subcommand(
-      "check", "Data compatibility: estimate sensor biases and scale factors by flight-path "
-               "reconstruction");
+      "check",
+      "Data compatibility: estimate sensor biases and scale factors by flight-path "
+      "reconstruction");
   cmd->add_option("FILE", o->files, "CSV, SIDPAC .mat or tailsim campaign .h5 files")->required();
   cmd->add_option("--scale-factors", o->scale_factors,
                   "Which of the alpha, beta, phi, theta scale factors to estimate: auto "

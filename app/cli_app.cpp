@@ -15,20 +15,21 @@
 #include "app/linear_command.h"
 #include "app/pipeline_command.h"
 #include "app/pushover_command.h"
-#include "app/trim_command.h"
-#include "app/vn_command.h"
 #include "app/replay_command.h"
-#include "app/tune_command.h"
 #include "app/sim_command.h"
+#include "app/trim_command.h"
+#include "app/tune_command.h"
+#include "app/vn_command.h"
 #include "core/input_error.h"
+#include "core/numerical_error.h"
 #include "tailsim_version.h"
 
 namespace tailsim::cli {
 
 int run(int argc, char** argv) {
   CLI::App app{"tailsim: flight-test data to a validated, versioned aerodynamic database"};
-  app.set_version_flag("--version",
-                       std::string("tailsim ") + TAILSIM_VERSION_STRING + " (" + TAILSIM_GIT_HASH + ")");
+  app.set_version_flag("--version", std::string("tailsim ") + TAILSIM_VERSION_STRING + " (" +
+                                        TAILSIM_GIT_HASH + ")");
   app.require_subcommand(1);
 
   // Each subcommand stores what its run returns; parsing only wires options.
@@ -61,9 +62,16 @@ int run(int argc, char** argv) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "tailsim: error: %s\n", e.what());
     return kBadInput;
+  } catch (const NumericalError& e) {
+    std::fprintf(stderr, "tailsim: numerical failure (%s): %s\n",
+                 std::string(to_string(e.failure())).c_str(), e.what());
+    return kNumericalFailure;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "tailsim: error: %s\n", e.what());
-    return kBadInput;
+    std::fprintf(stderr,
+                 "tailsim: internal error (a bug in tailsim, not in your input; please report "
+                 "it with the command line): %s\n",
+                 e.what());
+    return kInternalError;
   }
   return result;
 }

@@ -81,7 +81,8 @@ void print_info(const Maneuver& m) {
   fmt::print("  aircraft     {}\n", or_dash(meta.aircraft));
   fmt::print("  maneuver     {}   date {}\n", meta.maneuver_id, or_dash(meta.test_date));
   if (!meta.description.empty()) fmt::print("  description  {}\n", meta.description);
-  fmt::print("  samples      {} at {:.6g} Hz, {:.6g} s\n", m.samples(), m.rate_hz(), m.duration_s());
+  fmt::print("  samples      {} at {:.6g} Hz, {:.6g} s\n", m.samples(), m.rate_hz(),
+             m.duration_s());
   fmt::print("  channels     {}\n", m.channels().size());
   fmt::print("    {:<12} {:<12} {:>14} {:>14}\n", "name", "unit", "min", "max");
   for (const auto& c : m.channels()) {

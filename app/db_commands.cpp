@@ -122,8 +122,9 @@ json table_json(const hdf5::Group& root, const std::string& path) {
   const hdf5::Dataset ds = root.open_dataset(path.substr(1));
   const std::size_t slash = path.rfind('/');
   const std::string parent = path.substr(1, slash == 0 ? 0 : slash - 1);
-  const GriddedTable t = parent.empty() ? read_table(root, path.substr(slash + 1))
-                                        : read_table(root.open_group(parent), path.substr(slash + 1));
+  const GriddedTable t = parent.empty()
+                             ? read_table(root, path.substr(slash + 1))
+                             : read_table(root.open_group(parent), path.substr(slash + 1));
   json axes = json::array();
   for (std::size_t i = 0; i < t.grid().rank(); ++i) {
     const Axis& a = t.grid().axis(i);
@@ -240,8 +241,7 @@ int run_export(const DbOptions& o) {
   const fs::path file = resolve(db::Registry(o.registry), o.version);
   const AeroDatabase database = read_aero_database(file);
   db::write_jsbsim_aerodynamics(o.out, database, {o.version, db::sha256_file(file)});
-  std::fprintf(stderr, "wrote JSBSim aerodynamics of %s to %s\n", o.version.c_str(),
-               o.out.c_str());
+  std::fprintf(stderr, "wrote JSBSim aerodynamics of %s to %s\n", o.version.c_str(), o.out.c_str());
   return kSuccess;
 }
 

@@ -9,9 +9,8 @@
 #include "app/exit_code.h"
 #include "app/json_number.h"
 #include "core/input_error.h"
-#include "estimation/oe_lateral_model.h"
-#include "estimation/oe_longitudinal_model.h"
 #include "estimation/output_error.h"
+#include "workflows/output_error_fit.h"
 
 namespace tailsim::cli {
 namespace {
@@ -19,21 +18,12 @@ namespace {
 using Json = nlohmann::ordered_json;
 using estimation::OeResult;
 
-std::unique_ptr<estimation::OutputErrorModel> make_model(const std::string& name) {
-  if (name == "sidpac-lat") return estimation::make_lateral_model({.hold_initial_state = true});
-  if (name == "lat") return estimation::make_lateral_model({.hold_initial_state = false});
-  if (name == "sidpac-lon")
-    return estimation::make_longitudinal_model({.hold_initial_state = true});
-  return estimation::make_longitudinal_model({.hold_initial_state = false});
-}
-
 // "CY.beta" → equation CY, term beta.
 std::pair<std::string, std::string> split(const std::string& name) {
   const auto dot = name.find('.');
   if (dot == std::string::npos) return {"", name};
   return {name.substr(0, dot), name.substr(dot + 1)};
 }
-
 
 Json parameter_json(const estimation::OeParameter& p) {
   Json j = {{"value", p.value}};
@@ -66,12 +56,14 @@ Json result_json(const OeResult& r, const std::string& model,
     }
   }
   Json outputs = Json::object();
-  for (const auto& o : r.outputs) outputs[o.name] = {{"residual_std", o.residual_std}, {"r2", o.r2}};
+  for (const auto& o : r.outputs)
+    outputs[o.name] = {{"residual_std", o.residual_std}, {"r2", o.r2}};
   Json names = Json::array(), matrix = Json::array();
   for (const int i : r.free_index) names.push_back(r.parameters[static_cast<std::size_t>(i)].name);
   for (Eigen::Index a = 0; a < r.correlation.rows(); ++a) {
     Json row = Json::array();
-    for (Eigen::Index b = 0; b < r.correlation.cols(); ++b) row.push_back(json_number(r.correlation(a, b)));
+    for (Eigen::Index b = 0; b < r.correlation.cols(); ++b)
+      row.push_back(json_number(r.correlation(a, b)));
     matrix.push_back(row);
   }
   return {{"method", "oe"},
@@ -89,12 +81,13 @@ Json result_json(const OeResult& r, const std::string& model,
 }
 
 void print_result(const OeResult& r, const std::string& model) {
-  fmt::print("output error, model {}: {} ({} relaxation steps, {} iterations, cost {:.6g} -> "
-             "{:.6g})\n",
-             model, estimation::to_string(r.status), r.relaxations, r.iterations,
-             r.cost_initial, r.cost_final);
-  fmt::print("  {:<28} {:>13} {:>11} {:>11} {:>6}\n", "parameter", "value", "CRB",
-             "corr.sigma", "ratio");
+  fmt::print(
+      "output error, model {}: {} ({} relaxation steps, {} iterations, cost {:.6g} -> "
+      "{:.6g})\n",
+      model, estimation::to_string(r.status), r.relaxations, r.iterations, r.cost_initial,
+      r.cost_final);
+  fmt::print("  {:<28} {:>13} {:>11} {:>11} {:>6}\n", "parameter", "value", "CRB", "corr.sigma",
+             "ratio");
   for (const auto& p : r.parameters) {
     if (p.held) {
       fmt::print("  {:<28} {:>13.6g} {:>11}\n", p.name, p.value, "held");
@@ -111,10 +104,11 @@ void print_result(const OeResult& r, const std::string& model) {
   for (Eigen::Index a = 0; a < r.correlation.rows(); ++a) {
     for (Eigen::Index b = a + 1; b < r.correlation.cols(); ++b) {
       if (std::abs(r.correlation(a, b)) > 0.9) {
-        fmt::print("    correlation {} / {}: {:.3f}\n",
-                   r.parameters[static_cast<std::size_t>(r.free_index[static_cast<std::size_t>(a)])].name,
-                   r.parameters[static_cast<std::size_t>(r.free_index[static_cast<std::size_t>(b)])].name,
-                   r.correlation(a, b));
+        fmt::print(
+            "    correlation {} / {}: {:.3f}\n",
+            r.parameters[static_cast<std::size_t>(r.free_index[static_cast<std::size_t>(a)])].name,
+            r.parameters[static_cast<std::size_t>(r.free_index[static_cast<std::size_t>(b)])].name,
+            r.correlation(a, b));
       }
     }
   }
@@ -122,53 +116,21 @@ void print_result(const OeResult& r, const std::string& model) {
 
 }  // namespace
 
-bool is_output_error_model(const std::string& model) {
-  return model == "sidpac-lat" || model == "sidpac-lon" || model == "lat" || model == "lon";
-}
-
-OutputErrorFit fit_output_error(const std::vector<flight_data::Maneuver>& maneuvers,
-                                const std::string& model_name, const estimation::OeOptions& options) {
-  if (!is_output_error_model(model_name)) {
-    throw InputError({.channel = "--model"},
-                     fmt::format("output error offers the models sidpac-lat, sidpac-lon, lat "
-                                 "and lon, not '{}'", model_name),
-                     "choose one of them (model files are for --method ls|swr)");
-  }
-  const auto model = make_model(model_name);
-  OutputErrorFit fit;
-  for (const auto& m : maneuvers) fit.records.push_back(model->prepare(m));
-  // Maneuvers with the same id (e.g. two files of one maneuver) get distinct names.
-  for (std::size_t i = 0; i < fit.records.size(); ++i)
-    for (std::size_t j = 0; j < i; ++j)
-      if (fit.records[j].id == fit.records[i].id) fit.records[i].id.append(fmt::format("#{}", i));
-  fit.outputs = model->output_names();
-  fit.result = estimation::output_error(*model, fit.records, model->shared_start(maneuvers), options);
-  if (!fit.result.ok()) {
-    throw InputError({.channel = model_name},
-                     fmt::format("output error did not succeed: {}: {}",
-                                 estimation::to_string(fit.result.status), fit.result.message),
-                     fit.result.status == estimation::OeStatus::singular
-                         ? "use maneuvers that excite every parameter, or a model with fewer"
-                         : "check the data (units, inputs) or add maneuvers");
-  }
-  return fit;
-}
-
 int run_output_error(const std::vector<flight_data::Maneuver>& maneuvers,
                      const std::vector<std::string>& files, const std::string& model_name,
                      bool json) {
   estimation::OeOptions options;
   options.progress = [](const estimation::OeProgress& p) {
     if (p.r_update) {
-      std::fprintf(stderr, "oe: R update %d: cost %.6g, max R change %.3g\n", p.relaxation,
-                   p.cost, p.max_r_change);
+      std::fprintf(stderr, "oe: R update %d: cost %.6g, max R change %.3g\n", p.relaxation, p.cost,
+                   p.max_r_change);
     } else {
-      std::fprintf(stderr, "oe: step %d iteration %d: cost %.6g (-%.3g), |dp| %.3g, rel. decrease %.3g\n",
-                   p.relaxation, p.iteration, p.cost, p.cost_change, p.step_norm,
-                   p.relative_decrease);
+      std::fprintf(
+          stderr, "oe: step %d iteration %d: cost %.6g (-%.3g), |dp| %.3g, rel. decrease %.3g\n",
+          p.relaxation, p.iteration, p.cost, p.cost_change, p.step_norm, p.relative_decrease);
     }
   };
-  const OeResult result = fit_output_error(maneuvers, model_name, options).result;
+  const OeResult result = workflows::fit_output_error(maneuvers, model_name, options).result;
   if (json) {
     std::puts(result_json(result, model_name, files).dump(2).c_str());
   } else {

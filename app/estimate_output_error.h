@@ -9,27 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "estimation/output_error.h"
-#include "estimation/output_error_model.h"
 #include "flight_data/maneuver.h"
 
 namespace tailsim::cli {
-
-/// True for the model names output error offers.
-bool is_output_error_model(const std::string& model);
-
-/// An output-error fit and what it was fitted to (the simulated outputs of maneuver k are
-/// records[k].z - result.residuals[k]).
-struct OutputErrorFit {
-  std::vector<estimation::OeRecord> records;
-  std::vector<std::string> outputs;  ///< the model's output names (z's columns)
-  estimation::OeResult result;
-};
-
-/// Output error of the named model on `maneuvers`. InputError for an unknown model name or
-/// a fit that does not succeed (naming the reason).
-OutputErrorFit fit_output_error(const std::vector<flight_data::Maneuver>& maneuvers,
-                                const std::string& model, const estimation::OeOptions& options = {});
 
 /// Runs output error on `maneuvers` (already read and sliced); returns the exit code.
 int run_output_error(const std::vector<flight_data::Maneuver>& maneuvers,

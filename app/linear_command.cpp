@@ -7,12 +7,12 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "app/database_source.h"
 #include "app/exit_code.h"
 #include "app/trim_command.h"
 #include "core/units.h"
 #include "simulator/linearization.h"
 #include "simulator/step_response.h"
+#include "workflows/database_source.h"
 
 namespace tailsim::cli {
 namespace {
@@ -50,14 +50,15 @@ Json peaks_json(const sim::StepPeaks& p) {
 }
 
 void print_peaks(const char* name, const sim::StepPeaks& p) {
-  fmt::print("  {:<11} alpha {:+.4f} deg at {:.3f} s, q {:+.4f} deg/s at {:.3f} s, "
-             "alpha_t {:+.4f} deg at {:.3f} s\n",
-             name, deg(p.alpha.peak), p.alpha.peak_time, deg(p.pitch_rate.peak),
-             p.pitch_rate.peak_time, deg(p.alpha_tail.peak), p.alpha_tail.peak_time);
+  fmt::print(
+      "  {:<11} alpha {:+.4f} deg at {:.3f} s, q {:+.4f} deg/s at {:.3f} s, "
+      "alpha_t {:+.4f} deg at {:.3f} s\n",
+      name, deg(p.alpha.peak), p.alpha.peak_time, deg(p.pitch_rate.peak), p.pitch_rate.peak_time,
+      deg(p.alpha_tail.peak), p.alpha_tail.peak_time);
 }
 
 int run_linear(const TrimPointOptions& o) {
-  const AeroDatabase db = load_database(o.db);
+  const AeroDatabase db = workflows::load_database(o.db);
   const sim::AircraftSetup setup = aircraft_setup(o);
   const sim::TrimResult t = sim::trim(db, setup, trim_request(o));
   if (!t.trimmed()) {
@@ -65,10 +66,10 @@ int run_linear(const TrimPointOptions& o) {
     return kBadInput;
   }
   const sim::LinearModel lin = sim::linearize(db, setup, t);
-  const sim::ShortPeriodAnalysis sp = sim::short_period(sim::short_period_derivatives(db, setup, t));
+  const sim::ShortPeriodAnalysis sp =
+      sim::short_period(sim::short_period_derivatives(db, setup, t));
   // +1 deg (TED) step over 3 s: two-state model, linearised simulator, nonlinear simulator.
-  const sim::StepComparison step =
-      sim::compare_step_response(db, setup, t, units::kDegree, 3.0);
+  const sim::StepComparison step = sim::compare_step_response(db, setup, t, units::kDegree, 3.0);
   if (o.json) {
     Json j;
     j["short_period"] = {{"wn_rad_s", sp.frequency}, {"zeta", sp.damping}};
@@ -92,9 +93,10 @@ int run_linear(const TrimPointOptions& o) {
     std::puts(j.dump(2).c_str());
     return kSuccess;
   }
-  fmt::print("trim: alpha {:.3f} deg, elevator {:.3f} deg, gamma {:.3f} deg, CT {:.4f}, KTAS {:.2f}\n",
-             deg(t.alpha), deg(t.elevator), deg(t.flight_path_angle), t.thrust_coefficient,
-             t.true_airspeed / units::kKnot);
+  fmt::print(
+      "trim: alpha {:.3f} deg, elevator {:.3f} deg, gamma {:.3f} deg, CT {:.4f}, KTAS {:.2f}\n",
+      deg(t.alpha), deg(t.elevator), deg(t.flight_path_angle), t.thrust_coefficient,
+      t.true_airspeed / units::kKnot);
   fmt::print("short period (two-state, seed Ch. 4): wn {:.4f} rad/s, zeta {:.4f}\n", sp.frequency,
              sp.damping);
   fmt::print("  +1 deg elevator step: alpha ss {:.4f} peak {:.4f} deg at {:.3f} s\n",

@@ -12,13 +12,13 @@
 #include "app/exit_code.h"
 #include "app/json_number.h"
 #include "app/replay_json.h"
-#include "app/pipeline_campaign.h"
-#include "app/pipeline_report.h"
-#include "app/pipeline_run.h"
 #include "core/units.h"
 #include "database_builder/registry.h"
 #include "database_builder/table_diff.h"
 #include "tailsim_version.h"
+#include "workflows/pipeline_campaign.h"
+#include "workflows/pipeline_report.h"
+#include "workflows/pipeline_run.h"
 
 namespace tailsim::cli {
 namespace {
@@ -29,14 +29,13 @@ using Json = nlohmann::ordered_json;
 using units::kDegree;
 
 struct PipelineArgs {
-  std::string campaign = kDefaultPipelineCampaign;
+  std::string campaign = workflows::kDefaultPipelineCampaign;
   std::string out = "pipeline";
   std::string registry = "tables";
   std::string version;
   unsigned threads = 0;
   bool json = false;
 };
-
 
 // True when `candidate` holds exactly the tables of `published` (same paths, grids and
 // values bit for bit).
@@ -49,13 +48,12 @@ bool same_tables(const fs::path& candidate, const fs::path& published) {
 struct Publication {
   std::string version;  ///< empty: nothing published
   bool new_version = false;
-  std::string line;     ///< for the terminal and the report
+  std::string line;  ///< for the terminal and the report
 };
 
-Publication publish(const PipelineArgs& a, const PipelineCampaign& campaign,
-                    const PipelineResult& r) {
-  if (!r.passed())
-    return {"", false, "Not published: the candidate failed acceptance."};
+Publication publish(const PipelineArgs& a, const workflows::PipelineCampaign& campaign,
+                    const workflows::PipelineResult& r) {
+  if (!r.passed()) return {"", false, "Not published: the candidate failed acceptance."};
   const db::Registry registry(a.registry);
   const std::vector<db::IndexEntry> versions = registry.list();
   if (a.version.empty() && !versions.empty()) {
@@ -63,7 +61,8 @@ Publication publish(const PipelineArgs& a, const PipelineCampaign& campaign,
     if (same_tables(r.candidate, registry.resolve(newest.version)))
       return {newest.version, false,
               fmt::format("Already published: the candidate's tables are those of version {} "
-                          "in {}, bit for bit.", newest.version, a.registry)};
+                          "in {}, bit for bit.",
+                          newest.version, a.registry)};
   }
   db::SemanticVersion next{1, 0, 0};
   if (!a.version.empty()) {
@@ -74,17 +73,19 @@ Publication publish(const PipelineArgs& a, const PipelineCampaign& campaign,
   }
   db::ReleaseRequest request;
   request.version = next;
-  request.notes = fmt::format("tailsim pipeline on {} ({}): {} maneuvers, every acceptance limit "
-                              "passed", campaign.name, campaign.path.string(),
-                              campaign.maneuvers.size());
+  request.notes = fmt::format(
+      "tailsim pipeline on {} ({}): {} maneuvers, every acceptance limit "
+      "passed",
+      campaign.name, campaign.path.string(), campaign.maneuvers.size());
   request.tailsim_version = TAILSIM_VERSION_STRING;
   request.tailsim_git_hash = TAILSIM_GIT_HASH;
   const db::IndexEntry e = registry.publish(r.candidate, request);
-  return {e.version, true,
-          fmt::format("Published as version {} in {} (sha256 {}).", e.version, a.registry, e.sha256)};
+  return {
+      e.version, true,
+      fmt::format("Published as version {} in {} (sha256 {}).", e.version, a.registry, e.sha256)};
 }
 
-Json result_json(const PipelineResult& r, const Publication& p, const fs::path& report) {
+Json result_json(const workflows::PipelineResult& r, const Publication& p, const fs::path& report) {
   const bool tuned = r.tune.has_value();
   Json validation = Json::array();
   for (const auto& v : r.validation) {
@@ -106,12 +107,9 @@ Json result_json(const PipelineResult& r, const Publication& p, const fs::path& 
       j["below_reference"] = m.limit.below_reference;
       means[m.axis] = std::move(j);
     }
-    Json entry = {{"maneuver", v.plan.id},
-                  {"data", v.synthetic ? "synthetic" : "real"},
-                  {"axis", v.plan.axis},
-                  {"passed", v.passed()},
-                  {"failures", v.failures},
-                  {"mean_theil_u", means},
+    Json entry = {{"maneuver", v.plan.id},  {"data", v.synthetic ? "synthetic" : "real"},
+                  {"axis", v.plan.axis},    {"passed", v.passed()},
+                  {"failures", v.failures}, {"mean_theil_u", means},
                   {"channels", channels}};
     if (v.candidate.start) entry["start_window"] = start_window_json(*v.candidate.start);
     if (v.reference.start) entry["start_window_reference"] = start_window_json(*v.reference.start);
@@ -122,7 +120,7 @@ Json result_json(const PipelineResult& r, const Publication& p, const fs::path& 
   Json tune = nullptr;
   if (r.tune) {
     Json stages = Json::array();
-    for (const TuneStage& stage : r.tune->stages) {
+    for (const workflows::TuneStage& stage : r.tune->stages) {
       Json params = Json::object();
       for (std::size_t i = 0; i < stage.parameters.size(); ++i) {
         const estimation::OeParameter& p = stage.result.parameters[i];
@@ -169,14 +167,15 @@ Json result_json(const PipelineResult& r, const Publication& p, const fs::path& 
           {"notes", r.notes},
           {"validation", validation},
           {"tune", tune},
-          {"truth_recovery", r.recovery.empty() ? Json(nullptr)
-                                                : Json{{"passed", recovered}, {"tables", tables}}},
+          {"truth_recovery",
+           r.recovery.empty() ? Json(nullptr) : Json{{"passed", recovered}, {"tables", tables}}},
           {"nasa", nasa},
           {"nasa_note", r.nasa_note},
           {"report", report.string()}};
 }
 
-void print_summary(const PipelineResult& r, const Publication& p, const fs::path& report) {
+void print_summary(const workflows::PipelineResult& r, const Publication& p,
+                   const fs::path& report) {
   for (const std::string& note : r.notes) fmt::print("note: {}\n", note);
   fmt::print("validation (Theil U; * over the limit)\n");
   fmt::print("  {:<40} {}\n", "maneuver", "channels");
@@ -188,9 +187,10 @@ void print_summary(const PipelineResult& r, const Publication& p, const fs::path
                                  c.fit.theil_u, c.fit.theil_u <= *c.theil_u_max ? "" : "*"));
     for (const auto& m : v.means)
       if (m.limit.max || m.limit.below_reference)
-        cells.append(fmt::format("{}mean({}) {:.3f} (reference {:.3f}{})", cells.empty() ? "" : "  ",
-                                 fmt::join(m.limit.channels, ","), m.candidate, m.reference,
-                                 std::isfinite(m.tuned) ? fmt::format(", tuned {:.3f}", m.tuned) : ""));
+        cells.append(
+            fmt::format("{}mean({}) {:.3f} (reference {:.3f}{})", cells.empty() ? "" : "  ",
+                        fmt::join(m.limit.channels, ","), m.candidate, m.reference,
+                        std::isfinite(m.tuned) ? fmt::format(", tuned {:.3f}", m.tuned) : ""));
     fmt::print("  {:<40} {}{}\n", v.plan.id, cells, v.candidate.ok() ? "" : " (replay failed)");
   }
   if (!r.recovery.empty()) {
@@ -217,19 +217,22 @@ void print_summary(const PipelineResult& r, const Publication& p, const fs::path
 
 int run(const PipelineArgs& a) {
   const auto start = std::chrono::steady_clock::now();
-  const PipelineCampaign campaign = read_pipeline_campaign(a.campaign);
-  PipelineOptions o;
+  const workflows::PipelineCampaign campaign = workflows::read_pipeline_campaign(a.campaign);
+  workflows::PipelineOptions o;
   o.candidate = fs::path(a.out) / "candidate.h5";
   o.tuned = fs::path(a.out) / "tuned.h5";
   o.threads = a.threads;
-  o.progress = [](const std::string& line) { std::fprintf(stderr, "pipeline: %s\n", line.c_str()); };
+  o.progress = [](const std::string& line) {
+    std::fprintf(stderr, "pipeline: %s\n", line.c_str());
+  };
   o.progress(fmt::format("campaign  {} ({} maneuvers)", campaign.path.string(),
                          campaign.maneuvers.size()));
-  const PipelineResult r = run_pipeline(campaign, o);
+  const workflows::PipelineResult r = workflows::run_pipeline(campaign, o);
   const Publication p = publish(a, campaign, r);
-  const fs::path report = write_pipeline_report(campaign, r, p.line, a.out, a.threads);
-  o.progress(fmt::format("report    {} ({:.1f} s in all)", report.string(),
-                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()));
+  const fs::path report = workflows::write_pipeline_report(campaign, r, p.line, a.out, a.threads);
+  o.progress(
+      fmt::format("report    {} ({:.1f} s in all)", report.string(),
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()));
   if (a.json) {
     std::puts(result_json(r, p, report).dump(2).c_str());
   } else {
@@ -243,10 +246,13 @@ int run(const PipelineArgs& a) {
 void add_pipeline_command(CLI::App& app, int& result) {
   auto a = std::make_shared<PipelineArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "pipeline", "check -> estimate per alpha bin -> build -> replay validation -> publish on "
-                  "acceptance, with an HTML report");
+      "pipeline",
+      "check -> estimate per alpha bin -> build -> replay validation -> publish on "
+      "acceptance, with an HTML report");
   cmd->add_option("campaign", a->campaign,
-                  std::string("pipeline campaign TOML (default ").append(kDefaultPipelineCampaign).append(")"));
+                  std::string("pipeline campaign TOML (default ")
+                      .append(workflows::kDefaultPipelineCampaign)
+                      .append(")"));
   cmd->add_option("--out", a->out, "folder for the candidate and the report (default pipeline)");
   cmd->add_option("--registry", a->registry, "registry of published versions (default tables)");
   cmd->add_option("--version", a->version,

@@ -11,12 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "app/database_source.h"
 #include "app/exit_code.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
 #include "core/units.h"
 #include "simulator/pushover_battery.h"
+#include "workflows/database_source.h"
 
 namespace tailsim::cli {
 namespace {
@@ -61,8 +61,8 @@ PushoverRequest base_request(const PushoverOptions& o) {
   r.altitude = o.alt_ft * units::kFoot;
   r.weight_lb = o.weight_lb;
   r.command = command_mode(o.command);
-  r.profile = o.alternate ? simulator::alternate_pushover_profile()
-                          : simulator::zero_g_pushover_profile();
+  r.profile =
+      o.alternate ? simulator::alternate_pushover_profile() : simulator::zero_g_pushover_profile();
   if (o.target_option->count() > 0) r.profile.target_nz = o.target_nz;
   return r;
 }
@@ -108,12 +108,10 @@ Json result_json(const PushoverRequest& r, const PushoverAssessment& a,
   if (alternate) j["alternate"] = {{"pass", alternate_pass(a)}};
   if (run != nullptr) {
     const simulator::TrimResult& t = run->trim;
-    j["trim"] = {{"status", simulator::to_string(t.status)},
-                 {"message", t.message},
-                 {"alpha_deg", value(deg(t.alpha))},
-                 {"elevator_deg", value(deg(t.elevator))},
-                 {"ct", value(t.thrust_coefficient)},
-                 {"alpha_tail_deg", value(deg(t.alpha_tail))}};
+    j["trim"] = {
+        {"status", simulator::to_string(t.status)}, {"message", t.message},
+        {"alpha_deg", value(deg(t.alpha))},         {"elevator_deg", value(deg(t.elevator))},
+        {"ct", value(t.thrust_coefficient)},        {"alpha_tail_deg", value(deg(t.alpha_tail))}};
     j["pilot_gain"] = run->pilot_gain;
     j["events"] = {{"push_start_s", run->events.push_start},
                    {"target_reached_s", run->events.target_reached},
@@ -134,11 +132,12 @@ void write_csv(const std::string& path, const simulator::PushoverRun& run) {
     const simulator::SimulationHistory<double>& h = run.history;
     for (std::size_t i = 0; i < h.time.size(); ++i) {
       const simulator::SimulationOutputs<double>& o = h.outputs[i];
-      f << fmt::format("{:.4f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n",
-                       h.time[i], o.calibrated_airspeed() / units::kKnot, o.nz, deg(o.q),
-                       deg(o.theta), deg(o.alpha), deg(o.alpha_tail), deg(o.elevator),
-                       o.hinge_moment / (units::kPoundForce * units::kFoot), lbf(o.stick_force),
-                       i < run.command.size() ? run.command[i] : 0.0);
+      f << fmt::format(
+          "{:.4f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n",
+          h.time[i], o.calibrated_airspeed() / units::kKnot, o.nz, deg(o.q), deg(o.theta),
+          deg(o.alpha), deg(o.alpha_tail), deg(o.elevator),
+          o.hinge_moment / (units::kPoundForce * units::kFoot), lbf(o.stick_force),
+          i < run.command.size() ? run.command[i] : 0.0);
     }
     if (!f)
       throw InputError(InputLocation{.file = path}, "cannot write the output",
@@ -153,7 +152,7 @@ void print_text(const Json& j) {
     fmt::print("no trim\n");
     return;
   }
-  fmt::print("min alpha_t {:.2f} deg (q {:.2f} deg/s), nz {:.2f} .. {:.2f} g; flags", 
+  fmt::print("min alpha_t {:.2f} deg (q {:.2f} deg/s), nz {:.2f} .. {:.2f} g; flags",
              j["min_alpha_tail_deg"].get<double>(), j["q_at_min_alpha_tail_deg_s"].get<double>(),
              j["min_nz"].get<double>(), j["max_nz"].get<double>());
   for (const auto& [k, v] : j["flags"].items())
@@ -163,7 +162,7 @@ void print_text(const Json& j) {
 
 int run_single(const PushoverOptions& o) {
   check_airspeed(o.kcas);
-  const AeroDatabase db = load_database(o.db);
+  const AeroDatabase db = workflows::load_database(o.db);
   const PushoverRequest r = base_request(o);
   const simulator::PushoverRun run = simulator::run_pushover(db, r);
   simulator::PushoverCriteria criteria;
@@ -172,8 +171,10 @@ int run_single(const PushoverOptions& o) {
       simulator::assess_pushover(db, run, simulator::tail_limit_schedule(db.tail(r.ice)), criteria);
   const Json j = result_json(r, a, &run, o.alternate);
   if (a.trimmed && !o.out.empty()) write_csv(o.out, run);
-  if (o.json) std::puts(j.dump(2).c_str());
-  else print_text(j);
+  if (o.json)
+    std::puts(j.dump(2).c_str());
+  else
+    print_text(j);
   if (!a.trimmed) {
     std::fprintf(stderr, "tailsim: pushover: no trim: %s\n", run.trim.message.c_str());
     return kBadInput;
@@ -183,7 +184,7 @@ int run_single(const PushoverOptions& o) {
 }
 
 int run_battery(const PushoverOptions& o) {
-  const AeroDatabase db = load_database(o.db);
+  const AeroDatabase db = workflows::load_database(o.db);
   PushoverRequest base = base_request(o);
   std::vector<double> flaps, speeds;
   for (double f : o.flaps) flaps.push_back(units::deg_to_rad(f));
@@ -218,8 +219,9 @@ int run_battery(const PushoverOptions& o) {
 void add_pushover_command(CLI::App& app, int& result) {
   auto o = std::make_shared<PushoverOptions>();
   auto* cmd = app.add_subcommand(
-      "pushover", "Zero-g or alternate pushover (seed Ch. 6): min alpha_t, load factor, flags "
-                  "(docs/analyses.md)");
+      "pushover",
+      "Zero-g or alternate pushover (seed Ch. 6): min alpha_t, load factor, flags "
+      "(docs/analyses.md)");
   cmd->add_option("--db", o->db, "Database: 'reference' or a database .h5 file")->required();
   cmd->add_option("--flap-deg", o->flap_deg, "Flap deflection, deg")->capture_default_str();
   cmd->add_option("--kcas", o->kcas, "Calibrated airspeed, kt (required without --battery)");
@@ -233,7 +235,8 @@ void add_pushover_command(CLI::App& app, int& result) {
       ->capture_default_str();
   o->target_option = cmd->add_option("--target-nz", o->target_nz,
                                      "Target load factor, g (default 0; 0.3 with --alternate)");
-  cmd->add_option("--alt-ft", o->alt_ft, "Pressure altitude (standard day), ft")->capture_default_str();
+  cmd->add_option("--alt-ft", o->alt_ft, "Pressure altitude (standard day), ft")
+      ->capture_default_str();
   cmd->add_option("--weight-lb", o->weight_lb, "Weight, lbf")->capture_default_str();
   cmd->add_option("--lightening-fraction", o->lightening_fraction,
                   "Stick-force lightening: reduction of dFs/dn flagged, fraction")
@@ -241,16 +244,18 @@ void add_pushover_command(CLI::App& app, int& result) {
   cmd->add_flag("--alternate", o->alternate,
                 "The seed's alternate pushover (§6.6): direct push to 0.3 g; exit 1 if it fails");
   cmd->add_flag("--battery", o->battery, "Run every --flaps x --kcas-list x ice combination");
-  cmd->add_option("--flaps", o->flaps, "Battery flap deflections, deg")->delimiter(',')
+  cmd->add_option("--flaps", o->flaps, "Battery flap deflections, deg")
+      ->delimiter(',')
       ->capture_default_str();
-  cmd->add_option("--kcas-list", o->speeds, "Battery airspeeds, kt")->delimiter(',')
+  cmd->add_option("--kcas-list", o->speeds, "Battery airspeeds, kt")
+      ->delimiter(',')
       ->capture_default_str();
-  cmd->add_option("--threads", o->threads, "Battery threads (0 = all cores)")->capture_default_str();
+  cmd->add_option("--threads", o->threads, "Battery threads (0 = all cores)")
+      ->capture_default_str();
   cmd->add_option("--out", o->out, "Write the run's histories to FILE.csv");
   cmd->add_flag("--json", o->json, "Write one JSON document to stdout");
   cmd->callback([o, cmd, &result] {
-    if (!o->battery && cmd->count("--kcas") == 0)
-      throw CLI::RequiredError("--kcas (or --battery)");
+    if (!o->battery && cmd->count("--kcas") == 0) throw CLI::RequiredError("--kcas (or --battery)");
     if (o->battery && !o->out.empty())
       throw CLI::ValidationError("--out", "--out writes one run's histories, not a battery's");
     result = o->battery ? run_battery(*o) : run_single(*o);

@@ -5,19 +5,20 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "app/database_source.h"
 #include "app/exit_code.h"
 #include "app/replay_json.h"
-#include "app/maneuver_replay.h"
 #include "core/input_error.h"
+#include "core/numerical_error.h"
 #include "flight_data/read_maneuver.h"
 #include "simulator/replay.h"
+#include "workflows/database_source.h"
+#include "workflows/maneuver_replay.h"
 
 namespace tailsim::cli {
 namespace {
@@ -32,14 +33,15 @@ struct ReplayOptions {
   bool json = false;
 };
 
-
 }  // namespace
 
 void add_replay_command(CLI::App& app, int& result) {
   auto o = std::make_shared<ReplayOptions>();
   auto* cmd = app.add_subcommand(
-      "replay", "Replay maneuvers through the model with their measured surfaces; fit metrics per channel");
-  cmd->add_option("--db", o->db, "Aerodynamic database: reference or a database .h5 file")->required();
+      "replay",
+      "Replay maneuvers through the model with their measured surfaces; fit metrics per channel");
+  cmd->add_option("--db", o->db, "Aerodynamic database: reference or a database .h5 file")
+      ->required();
   cmd->add_option("FILE", o->files, "CSV, SIDPAC .mat or tailsim campaign .h5 files")->required();
   cmd->add_flag("--trim-start", o->trim_start,
                 "Start from a trim at the measured initial airspeed, altitude and flight-path "
@@ -51,30 +53,31 @@ void add_replay_command(CLI::App& app, int& result) {
       ->excludes("--trim-start");
   cmd->add_flag("--json", o->json, "Write one JSON document to stdout");
   cmd->callback([o, &result] {
-    const AeroDatabase db = load_database(o->db);
-    ReplayStart start;
-    if (o->start_window > 0.0) start.window = StartWindowOptions{.max_duration = o->start_window};
+    const AeroDatabase db = workflows::load_database(o->db);
+    workflows::ReplayStart start;
+    if (o->start_window > 0.0)
+      start.window = workflows::StartWindowOptions{.max_duration = o->start_window};
     Json maneuvers = Json::array();
     for (const std::string& file : o->files) {
       for (const flight_data::Maneuver& m : flight_data::read_maneuvers(file)) {
         simulator::SimulationHistory<double> h;
-        std::optional<StartWindow> window;
+        std::optional<workflows::StartWindow> window;
         try {
-          ManeuverReplay r = replay_record(m, db, start);
+          workflows::ManeuverReplay r = workflows::replay_record(m, db, start);
           r.record.start_from_trim = o->trim_start;
           window = r.start;
-          h = run_replay(db, r);
+          h = workflows::run_replay(db, r);
         } catch (const InputError& e) {
           throw e.in_file(file);
-        } catch (const std::out_of_range& e) {
-          throw InputError(InputLocation{.file = file},
-                           std::string("the replay left the model's range: ").append(e.what()),
-                           "check the maneuver's initial state and the database's ranges");
+        } catch (const NumericalError& e) {
+          throw NumericalError(e.failure(), file,
+                               "the replay left the model's range: " + std::string(e.what()),
+                               "check the maneuver's initial state and the database's ranges");
         }
-        const std::vector<ChannelFit> fits = replay_fit(m, h);
+        const std::vector<workflows::ChannelFit> fits = workflows::replay_fit(m, h);
         if (o->json) {
           Json channels = Json::object();
-          for (const ChannelFit& f : fits) channels[f.channel] = fit_json(f.fit);
+          for (const workflows::ChannelFit& f : fits) channels[f.channel] = fit_json(f.fit);
           Json entry = {{"path", file},
                         {"maneuver", m.metadata().maneuver_id},
                         {"samples", h.time.size()},
@@ -82,15 +85,17 @@ void add_replay_command(CLI::App& app, int& result) {
           if (window) entry["start_window"] = start_window_json(*window);
           maneuvers.push_back(std::move(entry));
         } else {
-          fmt::print("{} (maneuver {}): {} samples\n", file, m.metadata().maneuver_id, h.time.size());
+          fmt::print("{} (maneuver {}): {} samples\n", file, m.metadata().maneuver_id,
+                     h.time.size());
           if (window)
-            fmt::print("  start window {:.2f} s ({} samples): trim biases CX {:+.5f} CY {:+.5f} "
-                       "CZ {:+.5f} Cl {:+.6f} Cm {:+.6f} Cn {:+.6f}\n",
-                       window->duration, window->samples, window->bias.cx, window->bias.cy,
-                       window->bias.cz, window->bias.cl, window->bias.cm, window->bias.cn);
+            fmt::print(
+                "  start window {:.2f} s ({} samples): trim biases CX {:+.5f} CY {:+.5f} "
+                "CZ {:+.5f} Cl {:+.6f} Cm {:+.6f} Cn {:+.6f}\n",
+                window->duration, window->samples, window->bias.cx, window->bias.cy,
+                window->bias.cz, window->bias.cl, window->bias.cm, window->bias.cn);
           fmt::print("  {:<8} {:>12} {:>9} {:>9} {:>12} {:>9}\n", "channel", "rms (SI)", "theil_u",
                      "corr", "peak error", "at (s)");
-          for (const ChannelFit& f : fits)
+          for (const workflows::ChannelFit& f : fits)
             fmt::print("  {:<8} {:>12.4g} {:>9.4f} {:>9.4f} {:>12.4g} {:>9.3f}\n", f.channel,
                        f.fit.rms, f.fit.theil_u, f.fit.correlation, f.fit.peak_error,
                        f.fit.peak_error_time);

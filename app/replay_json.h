@@ -4,8 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/replay_start_window.h"
 #include "simulator/fit_metrics.h"
+#include "workflows/replay_start_window.h"
 
 namespace tailsim::cli {
 
@@ -15,6 +15,6 @@ nlohmann::ordered_json fit_json(const simulator::FitMetrics& f);
 
 /// {"duration_s", "samples", "bias": {"CX", "CY", "CZ", "Cl", "Cm", "Cn"}, "initial":
 /// {"V", "alpha", "beta", "p", "q", "r", "phi", "theta", "psi", "alt"}} (SI).
-nlohmann::ordered_json start_window_json(const StartWindow& w);
+nlohmann::ordered_json start_window_json(const workflows::StartWindow& w);
 
 }  // namespace tailsim::cli

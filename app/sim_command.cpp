@@ -13,19 +13,20 @@
 #include <string>
 #include <vector>
 
-#include "app/database_source.h"
 #include "app/exit_code.h"
-#include "app/sim_case.h"
 #include "core/airspeed.h"
 #include "core/atmosphere.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
+#include "core/numerical_error.h"
 #include "core/units.h"
 #include "flight_data/campaign_hdf5.h"
 #include "flight_data/maneuver.h"
 #include "simulator/pilot_gain.h"
 #include "simulator/simulation.h"
 #include "simulator/trim.h"
+#include "workflows/database_source.h"
+#include "workflows/sim_case.h"
 
 namespace tailsim::cli {
 namespace {
@@ -46,8 +47,8 @@ simulator::MassProperties<double> twin_otter_mass(double mass) {
 }
 
 // A table over time from case points plus an offset; a constant when the case gives none.
-GriddedTable input_table(const char* name, const char* unit, const CaseTable& t, double offset,
-                         double start_value) {
+GriddedTable input_table(const char* name, const char* unit, const workflows::CaseTable& t,
+                         double offset, double start_value) {
   if (t.empty()) return simulator::time_table(name, unit, {0.0}, {start_value});
   std::vector<double> v = t.values;
   for (double& x : v) x += offset;
@@ -60,7 +61,9 @@ struct Column {
   const char* name;
   const char* csv_unit;
   const char* unit;
-  std::function<double(const SimulationOutputs<double>&, double t, const simulator::AircraftInputs&)> si;
+  std::function<double(const SimulationOutputs<double>&, double t,
+                       const simulator::AircraftInputs&)>
+      si;
 };
 
 std::vector<Column> columns() {
@@ -80,7 +83,8 @@ std::vector<Column> columns() {
       // Specific force in body axes (what an accelerometer reads): ax = nx g, az = -nz g.
       {"ax", "g", "g", [](const O& o, double, const I&) { return o.nx * units::kStandardGravity; }},
       {"ay", "g", "g", [](const O& o, double, const I&) { return o.ny * units::kStandardGravity; }},
-      {"az", "g", "g", [](const O& o, double, const I&) { return -o.nz * units::kStandardGravity; }},
+      {"az", "g", "g",
+       [](const O& o, double, const I&) { return -o.nz * units::kStandardGravity; }},
       {"nz", "g", "g", [](const O& o, double, const I&) { return o.nz * units::kStandardGravity; }},
       {"gamma", "deg", "deg", [](const O& o, double, const I&) { return o.gamma; }},
       {"alt", "ft", "ft", [](const O& o, double, const I&) { return o.altitude; }},
@@ -91,7 +95,8 @@ std::vector<Column> columns() {
       {"alpha_tail", "deg", "deg", [](const O& o, double, const I&) { return o.alpha_tail; }},
       {"epsilon", "deg", "deg", [](const O& o, double, const I&) { return o.epsilon; }},
       {"epsilon_lag", "deg", "deg", [](const O& o, double, const I&) { return o.epsilon_lagged; }},
-      {"hinge_moment", "ftlbf", "ft-lbf", [](const O& o, double, const I&) { return o.hinge_moment; }},
+      {"hinge_moment", "ftlbf", "ft-lbf",
+       [](const O& o, double, const I&) { return o.hinge_moment; }},
       {"stick_force", "lbf", "lbf", [](const O& o, double, const I&) { return o.stick_force; }},
   };
 }
@@ -117,17 +122,20 @@ void write_csv(const std::string& path, const simulator::SimulationHistory<doubl
         f << ',' << fmt::format("{:.10g}", u[k].from_si(cols[k].si(h.outputs[i], h.time[i], in)));
       f << '\n';
     }
-    if (!f) throw InputError(InputLocation{.file = path}, "cannot write the output", "check the path and disk space");
+    if (!f)
+      throw InputError(InputLocation{.file = path}, "cannot write the output",
+                       "check the path and disk space");
   });
 }
 
 void write_h5(const std::string& path, const std::string& case_path,
               const simulator::SimulationHistory<double>& h, const simulator::AircraftInputs& in,
-              const SimCase& c) {
+              const workflows::SimCase& c) {
   std::vector<flight_data::Channel> channels;
   channels.push_back({"t", units::parse("s"), h.time});
   for (const Column& col : columns()) {
-    if (std::string(col.name) == "nz" || std::string(col.name) == "ct") continue;  // as az, metadata
+    if (std::string(col.name) == "nz" || std::string(col.name) == "ct")
+      continue;  // as az, metadata
     flight_data::Channel ch{col.name, units::parse(col.unit), {}};
     for (std::size_t i = 0; i < h.time.size(); ++i)
       ch.si.push_back(col.si(h.outputs[i], h.time[i], in));
@@ -139,11 +147,11 @@ void write_h5(const std::string& path, const std::string& case_path,
   m.maneuver_id = std::filesystem::path(case_path).stem().string();
   m.description = std::string("tailsim sim of ").append(case_path);
   m.configuration.flap_rad = c.flap;
-  m.configuration.ice =
-      c.ice == IceState::clean ? flight_data::IceState::clean : flight_data::IceState::iced;
+  m.configuration.ice = c.ice;
   if (c.thrust_coefficient.empty()) m.configuration.thrust_coefficient = in.thrust_coefficient(0.0);
   const simulator::MassProperties<double> mass = twin_otter_mass(c.mass);
-  m.mass_properties = flight_data::MassProperties{mass.mass, mass.ixx, mass.iyy, mass.izz, mass.ixz, {}};
+  m.mass_properties =
+      flight_data::MassProperties{mass.mass, mass.ixx, mass.iyy, mass.izz, mass.ixz, {}};
   const std::vector<flight_data::Maneuver> ms{flight_data::Maneuver(m, std::move(channels))};
   flight_data::write_campaign(path, ms);
 }
@@ -154,21 +162,24 @@ void add_sim_command(CLI::App& app, int& result) {
   auto o = std::make_shared<SimOptions>();
   auto* cmd = app.add_subcommand(
       "sim", "Run a simulation case (trim point plus input tables) through the 6-DOF model");
-  cmd->add_option("--db", o->db, "Aerodynamic database: reference or a database .h5 file")->required();
-  cmd->add_option("--case", o->case_file, "Case file, TOML or .json (docs/simulator.md)")->required();
+  cmd->add_option("--db", o->db, "Aerodynamic database: reference or a database .h5 file")
+      ->required();
+  cmd->add_option("--case", o->case_file, "Case file, TOML or .json (docs/simulator.md)")
+      ->required();
   cmd->add_option("--out", o->out, "Write the histories to FILE.csv or FILE.h5");
   cmd->add_flag("--json", o->json, "Write one JSON document to stdout");
   cmd->callback([o, &result] {
     if (!o->out.empty() && !ends_with(o->out, ".csv") && !ends_with(o->out, ".h5"))
       throw CLI::ValidationError("--out", "the output file must end in .csv or .h5");
-    const SimCase c = read_sim_case(o->case_file);
-    const AeroDatabase db = load_database(o->db);
+    const workflows::SimCase c = workflows::read_sim_case(o->case_file);
+    const AeroDatabase db = workflows::load_database(o->db);
     simulator::AircraftSetup setup;
     setup.flap = c.flap;
     setup.ice = c.ice;
     setup.mass = twin_otter_mass(c.mass);
-    const double v = c.true_airspeed ? *c.true_airspeed
-                                     : tas_from_cas(*c.calibrated_airspeed, standard_atmosphere(c.altitude));
+    const double v = c.true_airspeed
+                         ? *c.true_airspeed
+                         : tas_from_cas(*c.calibrated_airspeed, standard_atmosphere(c.altitude));
     const simulator::StraightTrim trim =
         simulator::trim_straight(db, setup, v, c.altitude, c.flight_path_angle);
     if (!trim.converged) {
@@ -178,7 +189,8 @@ void add_sim_command(CLI::App& app, int& result) {
       return;
     }
     if (c.mode == PitchInputMode::load_factor)
-      setup.pilot_gain = simulator::pilot_gain(db, setup, trim.body, trim.elevator, trim.thrust_coefficient);
+      setup.pilot_gain =
+          simulator::pilot_gain(db, setup, trim.body, trim.elevator, trim.thrust_coefficient);
 
     const auto inputs_with = [&](PitchInputMode mode, GriddedTable pitch) {
       return simulator::AircraftInputs{
@@ -199,10 +211,8 @@ void add_sim_command(CLI::App& app, int& result) {
           const double hold = probe.evaluate(0.0, x0).stick_force;
           return input_table("stick_force", "N", c.pitch, hold, hold);
         }
-        case PitchInputMode::load_factor:
-          return input_table("load_factor", "1", c.pitch, 0.0, 1.0);
-        case PitchInputMode::elevator:
-          break;
+        case PitchInputMode::load_factor: return input_table("load_factor", "1", c.pitch, 0.0, 1.0);
+        case PitchInputMode::elevator: break;
       }
       return input_table("elevator", "rad", c.pitch, trim.elevator, trim.elevator);
     }();
@@ -214,14 +224,16 @@ void add_sim_command(CLI::App& app, int& result) {
     simulator::SimulationHistory<double> h;
     try {
       h = simulator::simulate(model, x0, std::span<const double>(times));
-    } catch (const std::out_of_range& e) {
-      throw InputError(InputLocation{.file = c.path},
-                       std::string("the run left the model's range: ").append(e.what()),
-                       "shorten the run or soften the inputs");
+    } catch (const NumericalError& e) {
+      throw NumericalError(e.failure(), c.path,
+                           "the run left the model's range: " + std::string(e.what()),
+                           "shorten the run or soften the inputs");
     }
     if (!o->out.empty()) {
-      if (ends_with(o->out, ".csv")) write_csv(o->out, h, inputs);
-      else write_h5(o->out, c.path, h, inputs, c);
+      if (ends_with(o->out, ".csv"))
+        write_csv(o->out, h, inputs);
+      else
+        write_h5(o->out, c.path, h, inputs, c);
     }
     double min_nz = h.outputs[0].nz, max_nz = min_nz, min_at = h.outputs[0].alpha_tail;
     for (const auto& s : h.outputs) {
@@ -232,13 +244,14 @@ void add_sim_command(CLI::App& app, int& result) {
     const SimulationOutputs<double>& last = h.outputs.back();
     if (o->json) {
       const Json j{{"converged", true},
-                   {"trim", {{"alpha_deg", units::rad_to_deg(trim.alpha)},
-                             {"elevator_deg", units::rad_to_deg(trim.elevator)},
-                             {"theta_deg", units::rad_to_deg(trim.body[simulator::rigid_body::kTheta])},
-                             {"gamma_deg", units::rad_to_deg(c.flight_path_angle)},
-                             {"ct", trim.thrust_coefficient},
-                             {"true_airspeed", v},
-                             {"max_residual", trim.residual}}},
+                   {"trim",
+                    {{"alpha_deg", units::rad_to_deg(trim.alpha)},
+                     {"elevator_deg", units::rad_to_deg(trim.elevator)},
+                     {"theta_deg", units::rad_to_deg(trim.body[simulator::rigid_body::kTheta])},
+                     {"gamma_deg", units::rad_to_deg(c.flight_path_angle)},
+                     {"ct", trim.thrust_coefficient},
+                     {"true_airspeed", v},
+                     {"max_residual", trim.residual}}},
                    {"samples", h.time.size()},
                    {"duration_s", h.time.back() - h.time.front()},
                    {"steps", h.steps},
@@ -247,19 +260,22 @@ void add_sim_command(CLI::App& app, int& result) {
                    {"min_nz", min_nz},
                    {"max_nz", max_nz},
                    {"min_alpha_tail_deg", units::rad_to_deg(min_at)},
-                   {"final", {{"V", last.airspeed},
-                              {"alpha_deg", units::rad_to_deg(last.alpha)},
-                              {"theta_deg", units::rad_to_deg(last.theta)},
-                              {"alt", last.altitude},
-                              {"nz", last.nz}}}};
+                   {"final",
+                    {{"V", last.airspeed},
+                     {"alpha_deg", units::rad_to_deg(last.alpha)},
+                     {"theta_deg", units::rad_to_deg(last.theta)},
+                     {"alt", last.altitude},
+                     {"nz", last.nz}}}};
       std::puts(j.dump(2).c_str());
     } else {
-      fmt::print("{}: trim alpha {:.3f} deg, elevator {:.3f} deg, CT {:.4f}; {} samples over {:.2f} s "
-                 "({} RK4 steps of <= {} s)\n",
-                 c.path, units::rad_to_deg(trim.alpha), units::rad_to_deg(trim.elevator),
-                 trim.thrust_coefficient, h.time.size(), h.time.back(), h.steps, model.time_step());
+      fmt::print(
+          "{}: trim alpha {:.3f} deg, elevator {:.3f} deg, CT {:.4f}; {} samples over {:.2f} s "
+          "({} RK4 steps of <= {} s)\n",
+          c.path, units::rad_to_deg(trim.alpha), units::rad_to_deg(trim.elevator),
+          trim.thrust_coefficient, h.time.size(), h.time.back(), h.steps, model.time_step());
       fmt::print("  nz {:.3f} .. {:.3f} g, min alpha_tail {:.2f} deg{}\n", min_nz, max_nz,
-                 units::rad_to_deg(min_at), o->out.empty() ? "" : fmt::format("; wrote {}", o->out));
+                 units::rad_to_deg(min_at),
+                 o->out.empty() ? "" : fmt::format("; wrote {}", o->out));
     }
     result = kSuccess;
   });

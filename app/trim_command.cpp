@@ -8,11 +8,11 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "app/database_source.h"
 #include "app/exit_code.h"
 #include "core/input_error.h"
 #include "core/units.h"
 #include "simulator/twin_otter_mass.h"
+#include "workflows/database_source.h"
 
 namespace tailsim::cli {
 namespace {
@@ -52,18 +52,21 @@ Json trim_json(const TrimResult& t) {
 void print_trim(const TrimResult& t) {
   fmt::print("trim: {}\n", t.message);
   if (!t.trimmed()) return;
-  fmt::print("  KTAS {:.2f}  alpha {:.3f} deg  elevator {:.3f} deg  theta {:.3f} deg  gamma {:.3f} deg\n",
-             t.true_airspeed / units::kKnot, deg(t.alpha), deg(t.elevator),
-             deg(t.body[rb::kTheta]), deg(t.flight_path_angle));
+  fmt::print(
+      "  KTAS {:.2f}  alpha {:.3f} deg  elevator {:.3f} deg  theta {:.3f} deg  gamma {:.3f} deg\n",
+      t.true_airspeed / units::kKnot, deg(t.alpha), deg(t.elevator), deg(t.body[rb::kTheta]),
+      deg(t.flight_path_angle));
   fmt::print("  CT {:.4f}  alpha_tail {:.3f} deg  load factor {:.4f}  max residual {:.3g} SI\n",
              t.thrust_coefficient, deg(t.alpha_tail), t.load_factor, t.max_residual);
   if (t.bank != 0.0)
-    fmt::print("  bank {:.2f} deg (phi {:.3f} deg)  beta {:.3f} deg  aileron {:.3f} deg  rudder {:.3f} deg\n",
-               deg(t.bank), deg(t.body[rb::kPhi]), deg(t.beta), deg(t.aileron), deg(t.rudder));
+    fmt::print(
+        "  bank {:.2f} deg (phi {:.3f} deg)  beta {:.3f} deg  aileron {:.3f} deg  rudder {:.3f} "
+        "deg\n",
+        deg(t.bank), deg(t.body[rb::kPhi]), deg(t.beta), deg(t.aileron), deg(t.rudder));
 }
 
 int run_trim(const TrimPointOptions& o) {
-  const AeroDatabase db = load_database(o.db);
+  const AeroDatabase db = workflows::load_database(o.db);
   const TrimResult t = simulator::trim(db, aircraft_setup(o), trim_request(o));
   if (o.json)
     std::puts(trim_json(t).dump(2).c_str());
@@ -131,8 +134,9 @@ simulator::TrimRequest trim_request(const TrimPointOptions& o) {
 void add_trim_command(CLI::App& app, int& result) {
   auto o = std::make_shared<TrimPointOptions>();
   auto* cmd = app.add_subcommand(
-      "trim", "Trim the nonlinear aircraft: level, climbing or descending flight, coordinated "
-              "turns and steady pull-ups (docs/simulator.md)");
+      "trim",
+      "Trim the nonlinear aircraft: level, climbing or descending flight, coordinated "
+      "turns and steady pull-ups (docs/simulator.md)");
   add_trim_point_options(*cmd, *o, true);
   cmd->callback([o, &result] { result = run_trim(*o); });
 }

@@ -9,13 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "app/database_source.h"
 #include "app/exit_code.h"
-#include "app/database_tuning.h"
 #include "core/input_error.h"
 #include "database_builder/sha256.h"
 #include "estimation/output_error.h"
 #include "flight_data/read_maneuver.h"
+#include "workflows/database_source.h"
+#include "workflows/database_tuning.h"
 
 namespace tailsim::cli {
 namespace {
@@ -33,7 +33,7 @@ struct TuneOptions {
 };
 
 int run_tune(const TuneOptions& o) {
-  const AeroDatabase db = load_database(o.db);
+  const AeroDatabase db = workflows::load_database(o.db);
   std::vector<flight_data::Maneuver> maneuvers;
   Json sources = Json::array();
   for (const std::string& file : o.files) {
@@ -42,21 +42,24 @@ int run_tune(const TuneOptions& o) {
       ids.push_back(m.metadata().maneuver_id);
       maneuvers.push_back(std::move(m));
     }
-    sources.push_back({{"path", file}, {"sha256", database_builder::sha256_file(file)}, {"maneuvers", ids}});
+    sources.push_back(
+        {{"path", file}, {"sha256", database_builder::sha256_file(file)}, {"maneuvers", ids}});
   }
-  estimation::OeOptions options = tuning_options(o.threads);
+  estimation::OeOptions options = workflows::tuning_options(o.threads);
   options.progress = [](const estimation::OeProgress& p) {
     if (p.r_update)
       std::fprintf(stderr, "tune: R update %d: cost %.6g, max R change %.3g\n", p.relaxation,
                    p.cost, p.max_r_change);
     else
-      std::fprintf(stderr, "tune: step %d iteration %d: cost %.6g (-%.3g), |dp| %.3g, rel. decrease %.3g\n",
-                   p.relaxation, p.iteration, p.cost, p.cost_change, p.step_norm,
-                   p.relative_decrease);
+      std::fprintf(
+          stderr, "tune: step %d iteration %d: cost %.6g (-%.3g), |dp| %.3g, rel. decrease %.3g\n",
+          p.relaxation, p.iteration, p.cost, p.cost_change, p.step_norm, p.relative_decrease);
   };
-  ReplayStart replay_start;
-  if (o.start_window > 0.0) replay_start.window = StartWindowOptions{.max_duration = o.start_window};
-  const DatabaseTuning t = tune_database(db, maneuvers, o.params, replay_start, options);
+  workflows::ReplayStart replay_start;
+  if (o.start_window > 0.0)
+    replay_start.window = workflows::StartWindowOptions{.max_duration = o.start_window};
+  const workflows::DatabaseTuning t =
+      workflows::tune_database(db, maneuvers, o.params, replay_start, options);
   const estimation::OeResult& r = t.result;
   const Eigen::VectorXd& start = t.start;
   const IceState ice = t.ice;
@@ -64,8 +67,10 @@ int run_tune(const TuneOptions& o) {
   Json pj = Json::object(), prov_params = Json::array();
   for (std::size_t i = 0; i < params.size(); ++i) {
     const estimation::OeParameter& p = r.parameters[i];
-    pj[params[i].name] = {{"initial", start[static_cast<Eigen::Index>(i)]}, {"value", p.value},
-                          {"crb", p.crb}, {"stderr_corrected", p.stderr_corrected},
+    pj[params[i].name] = {{"initial", start[static_cast<Eigen::Index>(i)]},
+                          {"value", p.value},
+                          {"crb", p.crb},
+                          {"stderr_corrected", p.stderr_corrected},
                           {"bound_exceeds_value", p.bound_exceeds_value}};
     const bool scale = params[i].term.kind == simulator::AdjustmentKind::scale;
     Json e = {{"name", params[i].name},
@@ -79,11 +84,13 @@ int run_tune(const TuneOptions& o) {
     prov_params.push_back(e);
   }
   Json outputs = Json::object();
-  for (const auto& f : r.outputs) outputs[f.name] = {{"residual_std", f.residual_std}, {"r2", f.r2}};
+  for (const auto& f : r.outputs)
+    outputs[f.name] = {{"residual_std", f.residual_std}, {"r2", f.r2}};
 
   const AeroDatabase& tuned = t.tuned;
-  const std::string source_hash =
-      std::filesystem::is_regular_file(o.db) ? database_builder::sha256_file(o.db) : std::string("built-in");
+  const std::string source_hash = std::filesystem::is_regular_file(o.db)
+                                      ? database_builder::sha256_file(o.db)
+                                      : std::string("built-in");
   const ProvenanceAttributes provenance{
       {"tune_method", "output error, full nonlinear simulator (docs/output-error.md)"},
       {"tune_source_database", o.db},
@@ -99,10 +106,14 @@ int run_tune(const TuneOptions& o) {
   write_aero_database(o.out, tuned, Publish::replace, provenance);
 
   if (o.json) {
-    const Json j = {{"params", pj},          {"cost_initial", r.cost_initial},
-                    {"cost_final", r.cost_final}, {"iterations", r.iterations},
-                    {"db_out", o.out},       {"status", estimation::to_string(r.status)},
-                    {"relaxations", r.relaxations}, {"outputs", outputs}};
+    const Json j = {{"params", pj},
+                    {"cost_initial", r.cost_initial},
+                    {"cost_final", r.cost_final},
+                    {"iterations", r.iterations},
+                    {"db_out", o.out},
+                    {"status", estimation::to_string(r.status)},
+                    {"relaxations", r.relaxations},
+                    {"outputs", outputs}};
     std::puts(j.dump(2).c_str());
   } else {
     fmt::print("tuned {} parameters on {} maneuvers: cost {:.6g} -> {:.6g}, {} iterations\n",
@@ -122,8 +133,9 @@ int run_tune(const TuneOptions& o) {
 void add_tune_command(CLI::App& app, int& result) {
   auto o = std::make_shared<TuneOptions>();
   auto* cmd = app.add_subcommand(
-      "tune", "Tune database tables (scale factors, per-breakpoint increments) by output error "
-              "with the nonlinear simulator; write the tuned candidate");
+      "tune",
+      "Tune database tables (scale factors, per-breakpoint increments) by output error "
+      "with the nonlinear simulator; write the tuned candidate");
   cmd->add_option("--db", o->db, "Starting database: reference or a database .h5 file")->required();
   cmd->add_option("--maneuvers", o->files, "CSV, SIDPAC .mat or campaign .h5 maneuver files")
       ->required();

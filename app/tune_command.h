@@ -9,7 +9,6 @@
 
 #include <CLI/CLI.hpp>
 
-
 namespace tailsim::cli {
 
 void add_tune_command(CLI::App& app, int& result);

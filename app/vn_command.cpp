@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "app/database_source.h"
 #include "app/exit_code.h"
 #include "core/input_error.h"
 #include "core/units.h"
 #include "report/figure.h"
 #include "simulator/twin_otter_mass.h"
 #include "simulator/vn_diagram.h"
+#include "workflows/database_source.h"
 
 namespace tailsim::cli {
 namespace {
@@ -86,9 +86,8 @@ std::string nz_cell(const VnLimitPoint& l) {
 }
 
 void print_table(const std::vector<VnPoint>& points) {
-  fmt::print("{:>6} {:>5} {:>5} {:>9} | {:>7} {:<14} {:>8} | {:>7} {:<14} {:>8}\n", "KCAS",
-             "flap", "CT", "trim at", "nz", "tail stall", "q deg/s", "nz", "hinge break",
-             "q deg/s");
+  fmt::print("{:>6} {:>5} {:>5} {:>9} | {:>7} {:<14} {:>8} | {:>7} {:<14} {:>8}\n", "KCAS", "flap",
+             "CT", "trim at", "nz", "tail stall", "q deg/s", "nz", "hinge break", "q deg/s");
   for (const VnPoint& p : points) {
     const bool ok = has_value(p.stall);
     fmt::print("{:6.1f} {:5.1f} {:5.3f} {:>9} | {} {:>8} | {} {:>8}\n",
@@ -109,12 +108,13 @@ report::Figure vn_figure(const std::vector<VnPoint>& points, const std::string& 
   // One stall line and one hinge-break point series per (flap, CT), in grid order.
   for (std::size_t i = 0; i < points.size();) {
     const VnPoint& first = points[i];
-    report::Series stall{.label = fmt::format("stall, flap {:g}, CT {:g}", deg(first.condition.flap),
-                                              first.condition.thrust_coefficient.value_or(0.0))};
-    report::Series brk{.label = fmt::format("hinge break, flap {:g}, CT {:g}",
-                                            deg(first.condition.flap),
-                                            first.condition.thrust_coefficient.value_or(0.0)),
-                       .style = report::SeriesStyle::points};
+    report::Series stall{.label =
+                             fmt::format("stall, flap {:g}, CT {:g}", deg(first.condition.flap),
+                                         first.condition.thrust_coefficient.value_or(0.0))};
+    report::Series brk{
+        .label = fmt::format("hinge break, flap {:g}, CT {:g}", deg(first.condition.flap),
+                             first.condition.thrust_coefficient.value_or(0.0)),
+        .style = report::SeriesStyle::points};
     for (; i < points.size() && points[i].condition.flap == first.condition.flap &&
            points[i].condition.thrust_coefficient == first.condition.thrust_coefficient;
          ++i) {
@@ -143,7 +143,7 @@ int run_vn(const VnCommandOptions& o) {
     throw InputError({.channel = "--kcas-min"},
                      "the airspeed range must be positive and increasing with at least one speed",
                      "e.g. --kcas-min 63 --kcas-max 150 --kcas-count 30");
-  const AeroDatabase db = load_database(o.db);
+  const AeroDatabase db = workflows::load_database(o.db);
   simulator::VnOptions options;
   options.altitude = o.alt_ft * units::kFoot;
   options.mass = simulator::twin_otter_mass(o.weight_lb);
@@ -180,12 +180,12 @@ int run_vn(const VnCommandOptions& o) {
 void add_vn_command(CLI::App& app, int& result) {
   auto o = std::make_shared<VnCommandOptions>();
   auto* cmd = app.add_subcommand(
-      "vn", "Tail-stall-limited V-n diagram: nz at the tail stall and hinge-moment break by "
-            "trims at steady pitch rate (docs/analyses.md)");
+      "vn",
+      "Tail-stall-limited V-n diagram: nz at the tail stall and hinge-moment break by "
+      "trims at steady pitch rate (docs/analyses.md)");
   cmd->add_option("--db", o->db, "Database: 'reference' or a database .h5 file")->required();
   cmd->add_option("--flap-deg", o->flap_deg, "Flap deflection(s), deg")->required();
-  cmd->add_option("--ct", o->ct, "Thrust coefficient(s) T/(qbar S): fixed, gamma free")
-      ->required();
+  cmd->add_option("--ct", o->ct, "Thrust coefficient(s) T/(qbar S): fixed, gamma free")->required();
   cmd->add_option("--ice", o->ice, "Tail ice state")
       ->check(CLI::IsMember({"clean", "iced"}))
       ->capture_default_str();
@@ -193,8 +193,10 @@ void add_vn_command(CLI::App& app, int& result) {
       ->capture_default_str();
   cmd->add_option("--weight-lb", o->weight_lb, "Weight, lbf (inertias from seed Table 3.1)")
       ->capture_default_str();
-  cmd->add_option("--kcas-min", o->kcas_min, "Lowest calibrated airspeed, kt")->capture_default_str();
-  cmd->add_option("--kcas-max", o->kcas_max, "Highest calibrated airspeed, kt")->capture_default_str();
+  cmd->add_option("--kcas-min", o->kcas_min, "Lowest calibrated airspeed, kt")
+      ->capture_default_str();
+  cmd->add_option("--kcas-max", o->kcas_max, "Highest calibrated airspeed, kt")
+      ->capture_default_str();
   cmd->add_option("--kcas-count", o->kcas_count, "Number of airspeeds (evenly spaced)")
       ->capture_default_str();
   cmd->add_option("--threads", o->threads, "Threads (0 = all cores)")->capture_default_str();

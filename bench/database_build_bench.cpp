@@ -9,16 +9,16 @@
 
 #include <filesystem>
 
-#include "app/build_command.h"
-#include "database_builder/sha256.h"
 #include "core/aero_database.h"
-#include "database_builder/reference_twin_otter.h"
+#include "database_builder/sha256.h"
+#include "synthetic/reference_twin_otter.h"
+#include "workflows/build_campaign.h"
 
 namespace {
 
 void BM_ReferenceBuild(benchmark::State& state) {
   for (auto _ : state) {
-    const tailsim::AeroDatabase db = tailsim::database_builder::reference_twin_otter();
+    const tailsim::AeroDatabase db = tailsim::synthetic::reference_twin_otter();
     benchmark::DoNotOptimize(db.wing_body().cx.values().data());
   }
 }
@@ -27,12 +27,13 @@ BENCHMARK(BM_ReferenceBuild)->Unit(benchmark::kMillisecond);
 void BM_CampaignBuild(benchmark::State& state) {
   const auto out = std::filesystem::temp_directory_path() / "tailsim_bench_candidate.h5";
   for (auto _ : state) {
-    const auto campaign = tailsim::cli::read_campaign(tailsim::cli::kDefaultCampaign);
+    const auto campaign = tailsim::workflows::read_campaign(tailsim::workflows::kDefaultCampaign);
     const auto built = tailsim::database_builder::build_database(campaign.inputs);
     tailsim::write_aero_database(
         out, built.database, tailsim::Publish::replace,
         {{"input_totals_sha256", tailsim::database_builder::sha256_file(campaign.totals_path)},
-         {"input_section_data_sha256", tailsim::database_builder::sha256_file(campaign.section_data_path)}});
+         {"input_section_data_sha256",
+          tailsim::database_builder::sha256_file(campaign.section_data_path)}});
   }
   std::filesystem::remove(out);
 }

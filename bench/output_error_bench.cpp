@@ -36,8 +36,8 @@ Data make_data(int maneuvers) {
   Data d;
   d.model = make_lateral_model({.hold_initial_state = false});
   d.truth.resize(13);
-  d.truth << -0.86, 0.93, 0.38, -0.12, -0.59, 0.19, -0.23, 0.042, 0.086, -0.064, -0.19,
-      -0.003, -0.135;
+  d.truth << -0.86, 0.93, 0.38, -0.12, -0.59, 0.19, -0.23, 0.042, 0.086, -0.064, -0.19, -0.003,
+      -0.135;
   std::mt19937 rng(11);
   std::normal_distribution<double> n01;
   std::uniform_real_distribution<double> u01;
@@ -51,8 +51,10 @@ Data make_data(int maneuvers) {
       t[k] = 0.02 * static_cast<double>(k);
       const double x = t[k] - ta, y = t[k] - tr;
       a[k] = (x >= 0 && x < 1) ? amp_a : (x >= 1 && x < 2) ? -amp_a : 0.0;
-      r[k] = (y >= 0 && y < 1.2) ? amp_r : (y >= 1.2 && y < 1.8) ? -amp_r
-             : (y >= 1.8 && y < 2.4) ? amp_r : 0.0;
+      r[k] = (y >= 0 && y < 1.2)     ? amp_r
+             : (y >= 1.2 && y < 1.8) ? -amp_r
+             : (y >= 1.8 && y < 2.4) ? amp_r
+                                     : 0.0;
     }
     const auto c = [](double v) { return std::vector<double>(n, v); };
     flight_data::Metadata md;
@@ -61,17 +63,16 @@ Data make_data(int maneuvers) {
     md.reference_geometry = flight_data::ReferenceGeometry{39.25, 19.81, 2.0};
     const flight_data::Maneuver m(
         md, {channel("t", "s", t), channel("beta", "rad", zero), channel("p", "rad/s", zero),
-             channel("r", "rad/s", zero), channel("phi", "rad", zero),
-             channel("ay", "m/s2", zero), channel("aileron", "rad", a),
-             channel("rudder", "rad", r), channel("V", "m/s", c(74.0)),
-             channel("qbar", "Pa", c(2700.0)), channel("alpha", "rad", c(0.02)),
-             channel("theta", "rad", c(0.03)), channel("mass", "kg", c(4900.0)),
-             channel("Ixx", "kg-m2", c(28000.0)), channel("Izz", "kg-m2", c(52000.0)),
-             channel("Ixz", "kg-m2", c(1500.0))});
+             channel("r", "rad/s", zero), channel("phi", "rad", zero), channel("ay", "m/s2", zero),
+             channel("aileron", "rad", a), channel("rudder", "rad", r),
+             channel("V", "m/s", c(74.0)), channel("qbar", "Pa", c(2700.0)),
+             channel("alpha", "rad", c(0.02)), channel("theta", "rad", c(0.03)),
+             channel("mass", "kg", c(4900.0)), channel("Ixx", "kg-m2", c(28000.0)),
+             channel("Izz", "kg-m2", c(52000.0)), channel("Ixz", "kg-m2", c(1500.0))});
     OeRecord rec = d.model->prepare(m);
     Eigen::VectorXd local(9);
-    local << 0.01 * n01(rng), 0.02 * n01(rng), 0.01 * n01(rng), 0.02 * n01(rng),
-        1e-3 * n01(rng), 5e-3 * n01(rng), 5e-3 * n01(rng), 3e-3 * n01(rng), 3e-4 * n01(rng);
+    local << 0.01 * n01(rng), 0.02 * n01(rng), 0.01 * n01(rng), 0.02 * n01(rng), 1e-3 * n01(rng),
+        5e-3 * n01(rng), 5e-3 * n01(rng), 3e-3 * n01(rng), 3e-4 * n01(rng);
     rec.z = d.model->simulate(rec, d.truth, local);
     for (Eigen::Index k = 1; k < rec.z.rows(); ++k)
       for (int j = 0; j < 5; ++j) rec.z(k, j) += noise[j] * n01(rng);
@@ -104,8 +105,16 @@ void BM_output_error(benchmark::State& state) {
 }
 
 BENCHMARK(BM_output_error)
-    ->Arg(1)->Arg(2)->Arg(5)->Arg(10)->Arg(20)->Arg(50)->Arg(100)
-    ->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(5)
+    ->Arg(10)
+    ->Arg(20)
+    ->Arg(50)
+    ->Arg(100)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "core/units.h"
-#include "database_builder/reference_twin_otter.h"
 #include "simulator/pushover_battery.h"
+#include "synthetic/reference_twin_otter.h"
 
 namespace {
 
@@ -25,7 +25,7 @@ std::vector<PushoverRequest> battery(PushoverCommandMode mode) {
 }
 
 void run(benchmark::State& state, PushoverCommandMode mode) {
-  static const AeroDatabase db = database_builder::reference_twin_otter();
+  static const AeroDatabase db = synthetic::reference_twin_otter();
   const std::vector<PushoverRequest> requests = battery(mode);
   for (auto _ : state) {
     const auto results =

@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "core/units.h"
-#include "database_builder/reference_twin_otter.h"
 #include "simulator/aircraft_model.h"
 #include "simulator/batch.h"
 #include "simulator/linear_database.h"
@@ -19,6 +18,7 @@
 #include "simulator/rk4.h"
 #include "simulator/simulation.h"
 #include "simulator/trim.h"
+#include "synthetic/reference_twin_otter.h"
 
 namespace {
 
@@ -29,8 +29,7 @@ struct Fixture {
   AeroDatabase db = make_linear_database(uiuc_twin_otter_linear());
   AircraftSetup setup = [] {
     AircraftSetup s;
-    s.mass = MassProperties<double>{10000.0 * units::kPoundMass, 26189.0, 33459.0, 47918.0,
-                                    1490.0};
+    s.mass = MassProperties<double>{10000.0 * units::kPoundMass, 26189.0, 33459.0, 47918.0, 1490.0};
     return s;
   }();
   StraightTrim trim = trim_straight(db, setup, 55.0, 7000.0 * units::kFoot);
@@ -80,10 +79,10 @@ void rk4_steps(benchmark::State& state, PitchInputMode mode) {
   const AircraftModel probe(f.db, f.setup, f.doublet(PitchInputMode::elevator, f.trim.elevator, 0));
   const AircraftState<double> x0 = probe.steady_state(f.trim.body, f.trim.elevator);
   const double hold = probe.evaluate(0.0, x0).stick_force;
-  const AircraftModel model(
-      f.db, f.setup,
-      mode == PitchInputMode::elevator ? f.doublet(mode, f.trim.elevator, 0.03)
-                                       : f.doublet(mode, hold, 30.0));
+  const AircraftModel model(f.db, f.setup,
+                            mode == PitchInputMode::elevator
+                                ? f.doublet(mode, f.trim.elevator, 0.03)
+                                : f.doublet(mode, hold, 30.0));
   rk4_steps(state, model, x0);
 }
 
@@ -96,7 +95,7 @@ void BM_Rk4StepStickForceCircuit(benchmark::State& state) {
 // The same doublet on the built-in reference database (database_builder/
 // reference_twin_otter.h: flaps 0..40, three CT, nonlinear tail tables) at flaps 10.
 void BM_Rk4StepReferenceDatabase(benchmark::State& state) {
-  static const AeroDatabase reference = database_builder::reference_twin_otter();
+  static const AeroDatabase reference = synthetic::reference_twin_otter();
   const Fixture& f = fixture();
   AircraftSetup setup = f.setup;
   setup.flap = 10.0 * units::kDegree;
@@ -113,11 +112,10 @@ BENCHMARK(BM_Rk4StepReferenceDatabase);
 // Making a model on the reference database (what every trim check, replay and pushover
 // segment pays once).
 void BM_ModelSetupReferenceDatabase(benchmark::State& state) {
-  static const AeroDatabase reference = database_builder::reference_twin_otter();
+  static const AeroDatabase reference = synthetic::reference_twin_otter();
   AircraftSetup setup = fixture().setup;
   setup.flap = 10.0 * units::kDegree;
-  const AircraftInputs inputs =
-      Fixture::doublet_inputs(PitchInputMode::elevator, 0.0, 0.03, 0.05);
+  const AircraftInputs inputs = Fixture::doublet_inputs(PitchInputMode::elevator, 0.0, 0.03, 0.05);
   for (auto _ : state) {
     const AircraftModel model(reference, setup, inputs);
     benchmark::DoNotOptimize(&model);
@@ -128,11 +126,13 @@ BENCHMARK(BM_ModelSetupReferenceDatabase)->Unit(benchmark::kMicrosecond);
 // 20 s at 50 Hz (1,001 samples), surfaces from a direct run; arg 1: CT measured, 0: trimmed.
 void BM_Replay20s(benchmark::State& state) {
   const Fixture& f = fixture();
-  const AircraftModel model(f.db, f.setup, f.doublet(PitchInputMode::elevator, f.trim.elevator, 0.03));
+  const AircraftModel model(f.db, f.setup,
+                            f.doublet(PitchInputMode::elevator, f.trim.elevator, 0.03));
   ReplayRecord r;
   r.time = regular_time_base(0.0, 0.02, 1000);
   for (double t : r.time) {
-    r.elevator.push_back(model.evaluate(t, model.steady_state(f.trim.body, f.trim.elevator)).elevator);
+    r.elevator.push_back(
+        model.evaluate(t, model.steady_state(f.trim.body, f.trim.elevator)).elevator);
     r.aileron.push_back(t > 3.0 && t < 4.0 ? 0.02 * (1.0 - std::abs(t - 3.5) / 0.5) : 0.0);
     r.rudder.push_back(0.0);
   }
@@ -148,7 +148,8 @@ BENCHMARK(BM_Replay20s)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 // 1,000 runs of 20 s at 50 Hz (1,000 steps each); arg: threads.
 void BM_Batch1000(benchmark::State& state) {
   const Fixture& f = fixture();
-  const AircraftModel model(f.db, f.setup, f.doublet(PitchInputMode::elevator, f.trim.elevator, 0.03));
+  const AircraftModel model(f.db, f.setup,
+                            f.doublet(PitchInputMode::elevator, f.trim.elevator, 0.03));
   const AircraftState<double> x0 = model.steady_state(f.trim.body, f.trim.elevator);
   std::vector<BatchRun> runs(1000);
   for (std::size_t i = 0; i < runs.size(); ++i) {

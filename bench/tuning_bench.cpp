@@ -13,10 +13,10 @@
 // (app/database_tuning.h tuning_options: looser inner tolerances, below);
 // TAILSIM_BENCH_PROGRESS=1 prints every iteration on stderr. Counters: status (1 = ok),
 // iterations, relaxations, the worst |estimate - truth| / CRB over the shared block, the
-// largest |correlation| between two shared parameters, and the wall split (Jacobians, residual-only evaluations, linear
-// solves, R updates, covariance). The per-parameter table of the largest run goes to stderr.
-// BM_evaluate/J: one 20-s maneuver's cost function, J = 0 residuals only (double), 1 with
-// both Jacobians (one Jet<26> pass, ceres::DynamicAutoDiffCostFunction as the model builds);
+// largest |correlation| between two shared parameters, and the wall split (Jacobians, residual-only
+// evaluations, linear solves, R updates, covariance). The per-parameter table of the largest run
+// goes to stderr. BM_evaluate/J: one 20-s maneuver's cost function, J = 0 residuals only (double),
+// 1 with both Jacobians (one Jet<26> pass, ceres::DynamicAutoDiffCostFunction as the model builds);
 // BM_evaluate_fixed_jet: the Jacobians with the Jet dimension fixed at compile time.
 #include <benchmark/benchmark.h>
 
@@ -31,11 +31,11 @@
 #include <memory>
 #include <random>
 
-#include "app/database_tuning.h"
-#include "app/tuning_model.h"
-#include "database_builder/reference_twin_otter.h"
 #include "estimation/output_error.h"
+#include "synthetic/reference_twin_otter.h"
 #include "tests/synthetic_doublets.h"
+#include "workflows/database_tuning.h"
+#include "workflows/tuning_model.h"
 
 namespace {
 
@@ -50,7 +50,7 @@ constexpr const char* kParams =
 constexpr double kDuration = 20.0;  // s, at 50 Hz (1001 samples)
 
 const AeroDatabase& reference() {
-  static const AeroDatabase db = database_builder::reference_twin_otter();
+  static const AeroDatabase db = synthetic::reference_twin_otter();
   return db;
 }
 
@@ -74,20 +74,22 @@ std::vector<test::DoubletSpec> campaign(int count) {
 }
 
 struct Problem {
-  std::vector<cli::TuningParameter> params;
+  std::vector<workflows::TuningParameter> params;
   std::vector<double> truth;
-  std::unique_ptr<cli::TuningModel> model;
+  std::unique_ptr<workflows::TuningModel> model;
   std::vector<estimation::OeRecord> records;
 };
 
 Problem make_problem(int maneuvers) {
   Problem p;
-  p.params = cli::parse_tuning_parameters(reference(), kParams, IceState::clean);
+  p.params = workflows::parse_tuning_parameters(reference(), kParams, IceState::clean);
   std::mt19937_64 truth_rng(3);
   std::normal_distribution<double> n;
-  for (const auto& q : p.params) p.truth.push_back(q.start == 1.0 ? 1.0 + 0.05 * n(truth_rng) : 0.01 * n(truth_rng));
-  const AeroDatabase truth_db = cli::tuned_database(reference(), p.params, p.truth, IceState::clean);
-  p.model = std::make_unique<cli::TuningModel>(reference(), p.params);
+  for (const auto& q : p.params)
+    p.truth.push_back(q.start == 1.0 ? 1.0 + 0.05 * n(truth_rng) : 0.01 * n(truth_rng));
+  const AeroDatabase truth_db =
+      workflows::tuned_database(reference(), p.params, p.truth, IceState::clean);
+  p.model = std::make_unique<workflows::TuningModel>(reference(), p.params);
   std::mt19937_64 noise_rng(11);
   for (const auto& d : campaign(maneuvers))
     p.records.push_back(p.model->prepare(test::synthetic_doublet(truth_db, d, {}, noise_rng)));
@@ -104,8 +106,8 @@ void BM_tuning(benchmark::State& state) {
   const Problem p = make_problem(maneuvers);
   estimation::OeOptions o;
   o.threads = 2;
-  if (loose) o = cli::tuning_options(2);  // what tailsim tune runs with
-  if (std::getenv("TAILSIM_BENCH_PROGRESS"))  // per iteration / R update on stderr
+  if (loose) o = workflows::tuning_options(2);  // what tailsim tune runs with
+  if (std::getenv("TAILSIM_BENCH_PROGRESS"))    // per iteration / R update on stderr
     o.progress = [maneuvers](const estimation::OeProgress& q) {
       std::fprintf(stderr, "  [%d] step %d %s %d: cost %.6g (-%.3g) |dp| %.3g rel. decrease %.3g\n",
                    maneuvers, q.relaxation, q.r_update ? "R update" : "iteration", q.iteration,
@@ -131,7 +133,8 @@ void BM_tuning(benchmark::State& state) {
   for (std::size_t i = 0; i < ns; ++i) {
     worst = std::max(worst, std::abs(r.parameters[i].value - p.truth[i]) / r.parameters[i].crb);
     for (std::size_t j = 0; j < i; ++j)
-      max_corr = std::max(max_corr, std::abs(r.correlation(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j))));
+      max_corr = std::max(max_corr, std::abs(r.correlation(static_cast<Eigen::Index>(i),
+                                                           static_cast<Eigen::Index>(j))));
   }
   state.counters["max_err_over_crb"] = worst;
   state.counters["max_shared_corr"] = max_corr;
@@ -141,12 +144,13 @@ void BM_tuning(benchmark::State& state) {
   state.counters["s_linear"] = t.linear_solver;
   state.counters["s_r_update"] = t.r_updates;
   state.counters["s_covariance"] = t.covariance;
-  std::fprintf(stderr, "tuning %d maneuvers%s: %s, %d iterations, %d relaxations, %.1f s wall "
+  std::fprintf(stderr,
+               "tuning %d maneuvers%s: %s, %d iterations, %d relaxations, %.1f s wall "
                "(Jacobians %.1f, residuals %.1f, linear solves %.2f [%s], minimiser %.1f, "
                "R updates %.1f, covariance %.1f)\n",
                maneuvers, loose ? " (loose inner tolerances)" : "",
-               std::string(estimation::to_string(r.status)).c_str(), r.iterations,
-               r.relaxations, r.solve_seconds, t.jacobian, t.residual, t.linear_solver,
+               std::string(estimation::to_string(r.status)).c_str(), r.iterations, r.relaxations,
+               r.solve_seconds, t.jacobian, t.residual, t.linear_solver,
                t.linear_solver_type.c_str(), t.minimizer, t.r_updates, t.covariance);
   if (maneuvers < 30) return;
   std::fprintf(stderr, "  %-10s %10s %10s %10s %8s %8s\n", "parameter", "truth", "estimate", "crb",
@@ -180,7 +184,7 @@ void BM_evaluate(benchmark::State& state) {
 // The same residuals with the Jet dimension fixed at compile time (ceres::AutoDiffCostFunction
 // <.., DYNAMIC, 20, 6>; app/tuning_model.cpp instantiates run for Jet<double, 26>).
 struct FixedResidual {
-  const cli::TuningModel* model;
+  const workflows::TuningModel* model;
   const estimation::OeRecord* record;
   template <class T>
   bool operator()(const T* shared, const T* local, T* residuals) const {
@@ -209,11 +213,27 @@ void BM_evaluate_fixed_jet(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_evaluate_fixed_jet)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK(BM_evaluate)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_evaluate_fixed_jet)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK(BM_evaluate)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 BENCHMARK(BM_tuning)
-    ->Args({1, 0})->Args({10, 0})->Args({30, 0})->Args({100, 0})
-    ->Args({10, 1})->Args({30, 1})->Args({100, 1})
-    ->Iterations(1)->Unit(benchmark::kSecond)->MeasureProcessCPUTime()->UseRealTime();
+    ->Args({1, 0})
+    ->Args({10, 0})
+    ->Args({30, 0})
+    ->Args({100, 0})
+    ->Args({10, 1})
+    ->Args({30, 1})
+    ->Args({100, 1})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 BENCHMARK_MAIN();

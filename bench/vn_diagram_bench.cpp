@@ -5,9 +5,9 @@
 #include <benchmark/benchmark.h>
 
 #include "core/units.h"
-#include "database_builder/reference_twin_otter.h"
 #include "simulator/twin_otter_mass.h"
 #include "simulator/vn_diagram.h"
+#include "synthetic/reference_twin_otter.h"
 
 namespace {
 
@@ -15,7 +15,7 @@ using namespace tailsim;
 using namespace tailsim::simulator;
 
 const AeroDatabase& database() {
-  static const AeroDatabase db = database_builder::reference_twin_otter();
+  static const AeroDatabase db = synthetic::reference_twin_otter();
   return db;
 }
 
@@ -40,8 +40,7 @@ void BM_VnDiagram(benchmark::State& state) {
   const VnOptions o = options();
   std::size_t trims = 0;
   for (auto _ : state) {
-    const std::vector<VnPoint> points =
-        vn_diagram(db, g, o, static_cast<unsigned>(state.range(0)));
+    const std::vector<VnPoint> points = vn_diagram(db, g, o, static_cast<unsigned>(state.range(0)));
     trims = 0;
     for (const VnPoint& p : points) trims += static_cast<std::size_t>(p.trims);
     benchmark::DoNotOptimize(points.data());
@@ -53,7 +52,8 @@ BENCHMARK(BM_VnDiagram)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealT
 void BM_VnPoint(benchmark::State& state) {
   const AeroDatabase& db = database();
   const VnOptions o = options();
-  const VnCondition c{.flap = 20.0 * units::kDegree, .thrust_coefficient = 0.07,
+  const VnCondition c{.flap = 20.0 * units::kDegree,
+                      .thrust_coefficient = 0.07,
                       .calibrated_airspeed = 100.0 * units::kKnot};
   for (auto _ : state) benchmark::DoNotOptimize(vn_point(db, c, o));
 }

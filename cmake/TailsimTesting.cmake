@@ -2,6 +2,7 @@
 # One Catch2 executable; each TEST_CASE becomes a CTest test.
 add_library(tailsim_catch_main OBJECT ${PROJECT_SOURCE_DIR}/tests/catch_main.cpp)
 target_link_libraries(tailsim_catch_main PUBLIC Catch2::Catch2 tailsim_options)
+target_link_libraries(tailsim_catch_main PUBLIC tailsim_test_helpers)
 
 function(tailsim_add_test)
   cmake_parse_arguments(ARG "" "NAME" "SOURCES;LIBS" ${ARGN})
@@ -19,6 +20,7 @@ endfunction()
 # exits 77 with a message when the folder is absent, and CTest reports the test skipped.
 add_library(tailsim_nasa_main OBJECT ${PROJECT_SOURCE_DIR}/tests/nasa_main.cpp)
 target_link_libraries(tailsim_nasa_main PUBLIC Catch2::Catch2 tailsim_options)
+target_link_libraries(tailsim_nasa_main PUBLIC tailsim_test_helpers)
 target_compile_definitions(tailsim_nasa_main PRIVATE
   TAILSIM_NASA_DATA_DIR="${TAILSIM_NASA_DATA_DIR}")
 

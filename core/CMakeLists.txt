@@ -1,6 +1,8 @@
 # tailsim_core: units, atmosphere, gridded tables and their HDF5 I/O. Uses no other module.
 add_library(tailsim_core STATIC
   input_error.cpp
+  numerical_error.cpp
+  ice_state.cpp
   units.cpp
   atmosphere.cpp
   airspeed.cpp
@@ -11,6 +13,6 @@ add_library(tailsim_core STATIC
   atomic_file.cpp
   aero_database.cpp
 )
-target_include_directories(tailsim_core PUBLIC ${PROJECT_SOURCE_DIR})
+tailsim_module(tailsim_core core)
 target_link_libraries(tailsim_core
-  PUBLIC Eigen3::Eigen hdf5::hdf5 tailsim_options)
+  PUBLIC Eigen3::Eigen hdf5::hdf5)

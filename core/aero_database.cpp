@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <array>
-#include <initializer_list>
 #include <charconv>
 #include <cmath>
+#include <initializer_list>
 #include <span>
 #include <utility>
 #include <vector>
@@ -137,7 +137,8 @@ void check_geometry(const WingGeometry& w, const TailGeometry& t) {
                                      : "finite and > 0"}),
                         "give the geometry in SI units (m, m^2, rad)");
   }
-  if (const auto& r = w.moment_reference; r && !(std::isfinite(r->station) && std::isfinite(r->waterline)))
+  if (const auto& r = w.moment_reference;
+      r && !(std::isfinite(r->station) && std::isfinite(r->waterline)))
     throw table_error("/@moment_reference_station", "the moment reference point is not finite",
                       "give its fuselage station and waterline in m");
 }
@@ -164,12 +165,9 @@ bool axes_within(const TableGrid& sub, const TableGrid& grid) {
 
 std::string_view to_string(DatabaseKind kind) {
   switch (kind) {
-    case DatabaseKind::reference:
-      return "reference";
-    case DatabaseKind::candidate:
-      return "candidate";
-    case DatabaseKind::published:
-      return "published";
+    case DatabaseKind::reference: return "reference";
+    case DatabaseKind::candidate: return "candidate";
+    case DatabaseKind::published: return "published";
   }
   return "candidate";
 }
@@ -206,7 +204,8 @@ AeroDatabase::AeroDatabase(DatabaseIdentity identity, WingGeometry wing, TailGeo
     check(*table, "/lateral", name, "1/rad", kAlphaFlap);
 
   const auto same = [](const GriddedTable& first, std::initializer_list<const GriddedTable*> rest) {
-    return std::ranges::all_of(rest, [&](const GriddedTable* t) { return t->grid() == first.grid(); });
+    return std::ranges::all_of(rest,
+                               [&](const GriddedTable* t) { return t->grid() == first.grid(); });
   };
   const auto tail_shared = [&](const TailTables& t) {
     return same(t.lift, {&t.drag, &t.pitching_moment, &t.hinge_moment});
@@ -306,8 +305,9 @@ AeroDatabase read_aero_database(const std::filesystem::path& path) {
   for (const auto& [key, value] : geometry_entries(wing, tail))
     *value = root.read_double_attribute(key);
   if (root.has_attribute("moment_reference_station"))
-    wing.moment_reference = MomentReference{root.read_double_attribute("moment_reference_station"),
-                                            root.read_double_attribute("moment_reference_waterline")};
+    wing.moment_reference =
+        MomentReference{root.read_double_attribute("moment_reference_station"),
+                        root.read_double_attribute("moment_reference_waterline")};
 
   const auto tables = [&root](std::string_view group) {
     hdf5::Group g = root.open_group(group);

@@ -20,13 +20,12 @@
 
 #include "core/atomic_file.h"
 #include "core/gridded_table.h"
+#include "core/ice_state.h"
 
 namespace tailsim {
 
 inline constexpr std::string_view kAeroDatabaseSchema = "tailsim-aero-database";
 inline constexpr std::string_view kAeroDatabaseVersion = "1.0";
-
-enum class IceState { clean, iced };
 
 /// reference: a model made from public numbers, not flight-test truth; candidate: built
 /// by the workbench, not yet validated; published: validated and released.
@@ -109,21 +108,19 @@ struct LateralTables {
 /// for all of them (GridPoint, core/gridded_table.h) and still give each table's own value
 /// bit for bit. Found by the AeroDatabase constructor.
 struct SharedGrids {
-  bool wing_body = false;           ///< CX_wb, CZ_wb, Cm_wb
-  bool wing_body_rates = false;     ///< CZq_wb, Cmq_wb
-  bool lateral = false;             ///< the 15 lateral tables
-  bool rates_and_lateral = false;   ///< all of the 17 above together (CZq_wb's grid)
-  bool tail_clean = false;          ///< CL_t, CD_t, Cm_t, Ch_t of the clean tail
-  bool tail_iced = false;           ///< the same of the iced tail
-  bool downwash = false;            ///< epsilon, depsilon_dalpha
+  bool wing_body = false;          ///< CX_wb, CZ_wb, Cm_wb
+  bool wing_body_rates = false;    ///< CZq_wb, Cmq_wb
+  bool lateral = false;            ///< the 15 lateral tables
+  bool rates_and_lateral = false;  ///< all of the 17 above together (CZq_wb's grid)
+  bool tail_clean = false;         ///< CL_t, CD_t, Cm_t, Ch_t of the clean tail
+  bool tail_iced = false;          ///< the same of the iced tail
+  bool downwash = false;           ///< epsilon, depsilon_dalpha
   /// eta_t of the tail has one value and its axes are the wing-body grid's, queried with
   /// the same coordinates just before: its value is that one value, its checks already made.
   bool eta_held_clean = false;
   bool eta_held_iced = false;
 
-  bool tail(IceState ice) const noexcept {
-    return ice == IceState::clean ? tail_clean : tail_iced;
-  }
+  bool tail(IceState ice) const noexcept { return ice == IceState::clean ? tail_clean : tail_iced; }
   bool eta_held(IceState ice) const noexcept {
     return ice == IceState::clean ? eta_held_clean : eta_held_iced;
   }

@@ -1,5 +1,7 @@
 #include "core/airspeed.h"
 
+#include "core/numerical_error.h"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -12,9 +14,7 @@ namespace {
 constexpr double kHalfGammaMinusOne = 0.2;
 constexpr double kGammaOverGammaMinusOne = 3.5;
 
-AtmosphereState sea_level() {
-  return air_state(isa::kSeaLevelPressure, isa::kSeaLevelTemperature);
-}
+AtmosphereState sea_level() { return air_state(isa::kSeaLevelPressure, isa::kSeaLevelTemperature); }
 
 std::string number(double x) {
   std::ostringstream out;
@@ -24,22 +24,24 @@ std::string number(double x) {
 
 void check_nonnegative(double value, const char* what) {
   if (!(value >= 0.0 && std::isfinite(value))) {
-    throw std::out_of_range(std::string(what) + " " + number(value) +
-                            " must be finite and non-negative");
+    throw NumericalError(
+        NumericalFailure::left_atmosphere_range, "airspeed",
+        std::string(what) + " " + number(value) + " must be finite and non-negative");
   }
 }
 
 void check_positive(double value, const char* what) {
   if (!(value > 0.0 && std::isfinite(value))) {
-    throw std::out_of_range(std::string(what) + " " + number(value) +
-                            " must be finite and positive");
+    throw NumericalError(NumericalFailure::left_atmosphere_range, "airspeed",
+                         std::string(what) + " " + number(value) + " must be finite and positive");
   }
 }
 
 void check_subsonic(double mach, const char* from) {
   if (!(mach < 1.0)) {
-    throw std::out_of_range(std::string(from) + " gives Mach " + number(mach) +
-                            "; the subsonic pitot relation needs Mach < 1");
+    throw NumericalError(NumericalFailure::left_atmosphere_range, "airspeed",
+                         std::string(from) + " gives Mach " + number(mach) +
+                             "; the subsonic pitot relation needs Mach < 1");
   }
 }
 

@@ -9,7 +9,7 @@
 /// The air is an AtmosphereState: a standard one, or air_state(p, T) from measured static
 /// pressure and temperature. Reference: Gracey, NASA RP-1046 (1980), ch. 2.
 /// M >= 1, or CAS >= a0 (a shock ahead of the probe: Rayleigh's formula) is refused with
-/// std::out_of_range, as are negative or non-finite speeds and pressures.
+/// NumericalError (left_atmosphere_range), as are negative or non-finite speeds and pressures.
 
 #include "core/atmosphere.h"
 

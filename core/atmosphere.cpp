@@ -1,5 +1,7 @@
 #include "core/atmosphere.h"
 
+#include "core/numerical_error.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -23,10 +25,10 @@ std::string number(double x) {
 
 void check_range(double altitude_m, const char* kind) {
   if (!(altitude_m >= isa::kMinAltitude && altitude_m <= isa::kMaxAltitude)) {
-    throw std::out_of_range(std::string(kind) + " altitude " + number(altitude_m) +
-                            " m is outside the standard atmosphere's range [" +
-                            number(isa::kMinAltitude) + ", " +
-                            number(isa::kMaxAltitude) + "] m");
+    throw NumericalError(NumericalFailure::left_atmosphere_range, "standard atmosphere",
+                         std::string(kind) + " altitude " + number(altitude_m) +
+                             " m is outside the standard atmosphere's range [" +
+                             number(isa::kMinAltitude) + ", " + number(isa::kMaxAltitude) + "] m");
   }
 }
 
@@ -82,12 +84,11 @@ double troposphere_pressure(double h) {
 // Unchecked: the geometric form may reach a geopotential altitude just below -5000 m.
 StaticAir static_air_at(double h) {
   if (h <= isa::kTropopauseAltitude) {
-    return {troposphere_pressure(h),
-            isa::kSeaLevelTemperature + isa::kTroposphereLapseRate * h};
+    return {troposphere_pressure(h), isa::kSeaLevelTemperature + isa::kTroposphereLapseRate * h};
   }
-  const double p = troposphere_pressure(isa::kTropopauseAltitude) *
-                   std::exp(-kHydrostatic * (h - isa::kTropopauseAltitude) /
-                            kTropopauseTemperature);
+  const double p =
+      troposphere_pressure(isa::kTropopauseAltitude) *
+      std::exp(-kHydrostatic * (h - isa::kTropopauseAltitude) / kTropopauseTemperature);
   return {p, kTropopauseTemperature};
 }
 
@@ -125,9 +126,9 @@ AtmosphereState standard_atmosphere_geopotential(double geopotential_altitude_m)
 AtmosphereState air_state(double pressure_Pa, double temperature_K) {
   if (!(pressure_Pa > 0.0 && temperature_K > 0.0 && std::isfinite(pressure_Pa) &&
         std::isfinite(temperature_K))) {
-    throw std::out_of_range("air state needs a positive pressure and temperature, got " +
-                            number(pressure_Pa) + " Pa and " +
-                            number(temperature_K) + " K");
+    throw NumericalError(NumericalFailure::left_atmosphere_range, "standard atmosphere",
+                         "air state needs a positive pressure and temperature, got " +
+                             number(pressure_Pa) + " Pa and " + number(temperature_K) + " K");
   }
   const StaticAir a{pressure_Pa, temperature_K};
   const double rho = a.density_kg_m3();

@@ -26,8 +26,8 @@ struct AtmosphereState {
 
 namespace isa {
 // Defining constants of the 1976 standard (and ICAO Doc 7488).
-inline constexpr double kSeaLevelTemperature = 288.15;   // K
-inline constexpr double kSeaLevelPressure = 101325.0;    // Pa
+inline constexpr double kSeaLevelTemperature = 288.15;    // K
+inline constexpr double kSeaLevelPressure = 101325.0;     // Pa
 inline constexpr double kTroposphereLapseRate = -0.0065;  // K/m, in geopotential altitude
 inline constexpr double kTropopauseAltitude = 11000.0;    // m, geopotential
 inline constexpr double kGasConstant = 8.31432;           // R*, J/(mol K)
@@ -48,7 +48,7 @@ double geopotential_altitude(double geometric_altitude_m);
 double geometric_altitude(double geopotential_altitude_m);
 
 /// Standard atmosphere at geometric altitude Z in [-5000, 20000] m (the 1976 tables' axis).
-/// Throws std::out_of_range naming the altitude and the valid range.
+/// Throws NumericalError (left_atmosphere_range) naming the altitude and the valid range.
 AtmosphereState standard_atmosphere(double geometric_altitude_m);
 
 /// The static pressure and temperature of the standard atmosphere at one altitude, from
@@ -63,8 +63,7 @@ struct StaticAir {
     return pressure_Pa * isa::kMolarMass / (isa::kGasConstant * temperature_K);
   }
   double speed_of_sound_m_s() const noexcept {
-    return std::sqrt(isa::kHeatCapacityRatio * isa::kGasConstant * temperature_K /
-                     isa::kMolarMass);
+    return std::sqrt(isa::kHeatCapacityRatio * isa::kGasConstant * temperature_K / isa::kMolarMass);
   }
 };
 
@@ -72,12 +71,12 @@ struct StaticAir {
 StaticAir standard_static_air(double geometric_altitude_m);
 
 /// Standard atmosphere at geopotential (= pressure) altitude H in [-5000, 20000] m.
-/// Throws std::out_of_range naming the altitude and the valid range.
+/// Throws NumericalError (left_atmosphere_range) naming the altitude and the valid range.
 AtmosphereState standard_atmosphere_geopotential(double geopotential_altitude_m);
 
 /// Air of the standard composition at a measured pressure and temperature (a non-standard
 /// day): density from the gas law, speed of sound and viscosity from temperature.
-/// Throws std::out_of_range unless both are positive and finite.
+/// Throws NumericalError (left_atmosphere_range) unless both are positive and finite.
 AtmosphereState air_state(double pressure_Pa, double temperature_K);
 
 }  // namespace tailsim

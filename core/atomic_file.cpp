@@ -48,8 +48,8 @@ fs::path create_temporary(const fs::path& target) {
     last_error = errno;
     if (last_error != EEXIST) break;
   }
-  fail(target, "cannot create a temporary file in " + directory_of(target).string(),
-       last_error, "check that the output folder exists and is writable");
+  fail(target, "cannot create a temporary file in " + directory_of(target).string(), last_error,
+       "check that the output folder exists and is writable");
 }
 
 void fsync_path(const fs::path& path, int flags, const fs::path& target) {
@@ -70,8 +70,7 @@ void refuse_existing(const fs::path& target) {
 }
 
 void publish_no_clobber(const fs::path& temp, const fs::path& target) {
-  if (::renameat2(AT_FDCWD, temp.c_str(), AT_FDCWD, target.c_str(), RENAME_NOREPLACE) == 0)
-    return;
+  if (::renameat2(AT_FDCWD, temp.c_str(), AT_FDCWD, target.c_str(), RENAME_NOREPLACE) == 0) return;
   int err = errno;
   if (err == EEXIST) refuse_existing(target);
   if (err != EINVAL && err != ENOSYS)

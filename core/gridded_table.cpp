@@ -1,5 +1,7 @@
 #include "core/gridded_table.h"
 
+#include "core/numerical_error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -47,8 +49,10 @@ std::optional<OutOfRange> parse_out_of_range(std::string_view text) {
 TableGrid::TableGrid(std::vector<Axis> axes) : axes_(std::move(axes)) {
   const std::string fix = "correct the table's axes";
   if (axes_.empty() || axes_.size() > max_rank)
-    throw table_error("", "a table needs 1 to " + std::to_string(max_rank) + " axes, got " +
-                              std::to_string(axes_.size()), fix);
+    throw table_error("",
+                      "a table needs 1 to " + std::to_string(max_rank) + " axes, got " +
+                          std::to_string(axes_.size()),
+                      fix);
   std::set<std::string_view> names;
   for (std::size_t i = 0; i < axes_.size(); ++i) {
     const Axis& axis = axes_[i];
@@ -59,12 +63,17 @@ TableGrid::TableGrid(std::vector<Axis> axes) : axes_(std::move(axes)) {
     if (b.empty()) throw table_error("", axis_label(axis, i) + " has no breakpoints", fix);
     for (std::size_t k = 0; k < b.size(); ++k) {
       if (!std::isfinite(b[k]))
-        throw table_error("", axis_label(axis, i) + ": breakpoint " + std::to_string(k) +
-                                  " is " + number(b[k]), fix);
+        throw table_error(
+            "", axis_label(axis, i) + ": breakpoint " + std::to_string(k) + " is " + number(b[k]),
+            fix);
       if (k > 0 && !(b[k - 1] < b[k]))
-        throw table_error("", axis_label(axis, i) + ": breakpoints must increase strictly, "
-                              "but breakpoint " + std::to_string(k) + " = " + number(b[k]) +
-                              " follows " + number(b[k - 1]), fix);
+        throw table_error("",
+                          axis_label(axis, i) +
+                              ": breakpoints must increase strictly, "
+                              "but breakpoint " +
+                              std::to_string(k) + " = " + number(b[k]) + " follows " +
+                              number(b[k - 1]),
+                          fix);
     }
   }
   for (std::size_t i = 0; i < axes_.size(); ++i) {
@@ -84,7 +93,8 @@ TableGrid::TableGrid(std::vector<Axis> axes) : axes_(std::move(axes)) {
     g.buckets = buckets;
     std::size_t cell = 0;
     for (std::size_t k = 0; k < buckets; ++k) {
-      const double edge = b.front() + span * (static_cast<double>(k) / static_cast<double>(buckets));
+      const double edge =
+          b.front() + span * (static_cast<double>(k) / static_cast<double>(buckets));
       while (cell + 1 < cells && b[cell + 1] <= edge) ++cell;
       guide_cells_.push_back(static_cast<std::uint32_t>(cell));
     }
@@ -106,16 +116,19 @@ std::vector<std::size_t> TableGrid::shape() const {
 void detail::throw_bad_query(const TableGrid& grid, std::size_t axis, double x,
                              std::string_view table) {
   const Axis& a = grid.axis(axis);
-  const std::string range = "[" + number(a.breakpoints.front()) + ", " +
-                            number(a.breakpoints.back()) + "] " + a.unit;
+  const std::string range =
+      "[" + number(a.breakpoints.front()) + ", " + number(a.breakpoints.back()) + "] " + a.unit;
+  const std::string subject = "table '" + std::string(table) + "'";
   if (!std::isfinite(x))
-    throw table_error(table, axis_label(a, axis) + " queried at " + number(x) +
-                                 " (table range " + range + ")",
-                      "check the input that feeds this table for missing or invalid data");
-  throw table_error(table, axis_label(a, axis) + " = " + number(x) + " " + a.unit +
-                               " is outside the table range " + range,
-                    "extend the table, or set this axis's out_of_range to clamp or "
-                    "extrapolate if that is physically justified");
+    throw NumericalError(
+        NumericalFailure::non_finite, subject,
+        axis_label(a, axis) + " queried at " + number(x) + " (table range " + range + ")",
+        "check the input that feeds this table for missing or invalid data");
+  throw NumericalError(NumericalFailure::left_table_range, subject,
+                       axis_label(a, axis) + " = " + number(x) + " " + a.unit +
+                           " is outside the table range " + range,
+                       "extend the table, or set this axis's out_of_range to clamp or "
+                       "extrapolate if that is physically justified");
 }
 
 GriddedTable::GriddedTable(std::string name, std::string unit, std::string description,
@@ -132,13 +145,15 @@ GriddedTable::GriddedTable(std::string name, std::string unit, std::string descr
       }()),
       values_(std::move(values)) {
   if (values_.size() != grid_.size())
-    throw table_error(name_, "the grid holds " + std::to_string(grid_.size()) +
-                                 " values but " + std::to_string(values_.size()) +
-                                 " were given", "give one value per grid point, row-major");
+    throw table_error(name_,
+                      "the grid holds " + std::to_string(grid_.size()) + " values but " +
+                          std::to_string(values_.size()) + " were given",
+                      "give one value per grid point, row-major");
   for (std::size_t k = 0; k < values_.size(); ++k)
     if (!std::isfinite(values_[k]))
-      throw table_error(name_, "value " + std::to_string(k) + " (row-major) is " +
-                                   number(values_[k]), "give finite values only");
+      throw table_error(name_,
+                        "value " + std::to_string(k) + " (row-major) is " + number(values_[k]),
+                        "give finite values only");
 }
 
 }  // namespace tailsim

@@ -18,9 +18,10 @@
 /// Out of range, per axis (Axis::out_of_range):
 ///   clamp       - the end value is held; derivative w.r.t. x is zero outside.
 ///   extrapolate - the end cell's line is continued.
-///   error       - InputError naming table, axis, value and range (ends are inside).
+///   error       - NumericalError naming table, axis, value and range (ends are inside).
 /// An axis of one breakpoint makes the table constant along it (error still refuses a
-/// query that differs from the breakpoint). A non-finite query is always an InputError.
+/// query that differs from the breakpoint). A non-finite query is always a NumericalError
+/// (core/numerical_error.h: a computation left the table, not bad input).
 
 #include <array>
 #include <cmath>
@@ -45,9 +46,9 @@ std::string_view to_string(OutOfRange policy);
 std::optional<OutOfRange> parse_out_of_range(std::string_view text);
 
 struct Axis {
-  std::string name;                  ///< e.g. "alpha"; unique within a table
-  std::string unit;                  ///< unit of the breakpoints, SI ("rad", "m/s", "1")
-  std::vector<double> breakpoints;   ///< finite, strictly increasing, at least one
+  std::string name;                 ///< e.g. "alpha"; unique within a table
+  std::string unit;                 ///< unit of the breakpoints, SI ("rad", "m/s", "1")
+  std::vector<double> breakpoints;  ///< finite, strictly increasing, at least one
   OutOfRange out_of_range = OutOfRange::error;
 
   bool operator==(const Axis&) const = default;
@@ -84,7 +85,7 @@ class TableGrid {
   std::size_t rank() const noexcept { return axes_.size(); }
   const std::vector<Axis>& axes() const noexcept { return axes_; }
   const Axis& axis(std::size_t i) const { return axes_.at(i); }
-  std::vector<std::size_t> shape() const;           ///< breakpoints per axis
+  std::vector<std::size_t> shape() const;              ///< breakpoints per axis
   std::size_t size() const noexcept { return size_; }  ///< number of grid values
   std::size_t stride(std::size_t i) const noexcept { return strides_[i]; }
 
@@ -139,7 +140,7 @@ class TableGrid {
 };
 
 namespace detail {
-/// Throws the InputError for a query outside an axis with the error policy or non-finite.
+/// Throws the NumericalError for a query outside an axis with the error policy or non-finite.
 [[noreturn]] void throw_bad_query(const TableGrid& grid, std::size_t axis, double x,
                                   std::string_view table);
 }  // namespace detail
@@ -156,7 +157,7 @@ struct GridPoint {
   static_assert(N >= 1 && N <= TableGrid::max_rank);
   std::size_t grid_size = 0;  ///< values on the grid it was located on (a misuse check)
   std::size_t offset = 0;
-  std::size_t active = 0;     ///< axes with more than one breakpoint
+  std::size_t active = 0;  ///< axes with more than one breakpoint
   // Not value-initialised here: locate_point() writes every entry (zeros past `active`)
   // with plain stores; zeroing them first compiled to a `rep stos` costing more than the
   // location itself.
@@ -167,7 +168,7 @@ struct GridPoint {
 
 /// Locates `query` (one coordinate per axis) on `grid`. `table` names the table in error
 /// messages. std::invalid_argument if the query does not match the grid's rank;
-/// InputError for a bad query (see the top of this file).
+/// NumericalError for a query outside the grid (see the top of this file).
 template <std::size_t N = TableGrid::max_rank, class T>
 GridPoint<T, N> locate_point(const TableGrid& grid, std::span<const T> query,
                              std::string_view table = {}) {
@@ -238,7 +239,7 @@ auto interpolate(const TableGrid& grid, std::span<const V> values, const GridPoi
 
 /// Multilinear interpolation of `values` (row-major on `grid`) at `query` (one coordinate
 /// per axis). `table` names the table in error messages. std::invalid_argument if the
-/// spans do not match the grid (a caller bug); InputError for a bad query (see above).
+/// spans do not match the grid (a caller bug); NumericalError for a query outside (above).
 template <class V, class T>
 auto interpolate(const TableGrid& grid, std::span<const V> values, std::span<const T> query,
                  std::string_view table = {}) {
@@ -263,8 +264,8 @@ class GriddedTable {
  public:
   /// Throws InputError (channel = table name) for an invalid grid, a value count that
   /// differs from the grid size, or a non-finite value.
-  GriddedTable(std::string name, std::string unit, std::string description,
-               std::vector<Axis> axes, std::vector<double> values);
+  GriddedTable(std::string name, std::string unit, std::string description, std::vector<Axis> axes,
+               std::vector<double> values);
 
   const std::string& name() const noexcept { return name_; }
   const std::string& unit() const noexcept { return unit_; }  ///< unit of the values
@@ -292,9 +293,9 @@ class GriddedTable {
 
   /// table(alpha), table(alpha, beta), ...: one coordinate per axis, all of one type.
   template <class T, class... Rest>
-    requires(!std::ranges::range<T> && sizeof...(Rest) < TableGrid::max_rank &&
-             (std::is_same_v<T, Rest> && ...))
-  T operator()(const T& x, const Rest&... rest) const {
+  requires(!std::ranges::range<T> && sizeof...(Rest) < TableGrid::max_rank &&
+           (std::is_same_v<T, Rest> && ...)) T
+  operator()(const T& x, const Rest&... rest) const {
     constexpr std::size_t n = 1 + sizeof...(Rest);
     const std::array<T, n> query{x, rest...};
     return at(locate<n>(std::span<const T>(query)));

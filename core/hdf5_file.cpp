@@ -71,8 +71,7 @@ Handle checked(hid_t id, Handle::Closer close, const Object& at, const std::stri
   return Handle(id, close);
 }
 
-void check(herr_t status, const Object& at, const std::string& what,
-           const char* fix = kCheckFile) {
+void check(herr_t status, const Object& at, const std::string& what, const char* fix = kCheckFile) {
   if (status < 0) throw at.error(what + hdf5_reason(), fix);
 }
 
@@ -88,9 +87,9 @@ Handle utf8_string_type() {
 }
 
 Handle simple_space(const Object& at, std::span<const hsize_t> dims) {
-  const hid_t space = dims.empty() ? H5Screate(H5S_SCALAR)
-                                   : H5Screate_simple(static_cast<int>(dims.size()),
-                                                      dims.data(), nullptr);
+  const hid_t space = dims.empty()
+                          ? H5Screate(H5S_SCALAR)
+                          : H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
   return checked(space, H5Sclose, at, "cannot create a dataspace");
 }
 
@@ -98,9 +97,9 @@ void write_attribute(const Object& at, std::string_view name, hid_t file_type, h
                      std::span<const hsize_t> dims, const void* data) {
   const std::string key(name);
   const Handle space = simple_space(at, dims);
-  const Handle attr = checked(
-      H5Acreate2(at.id(), key.c_str(), file_type, space.id(), H5P_DEFAULT, H5P_DEFAULT),
-      H5Aclose, at, "cannot create attribute '" + key + "'", kCheckWrite);
+  const Handle attr =
+      checked(H5Acreate2(at.id(), key.c_str(), file_type, space.id(), H5P_DEFAULT, H5P_DEFAULT),
+              H5Aclose, at, "cannot create attribute '" + key + "'", kCheckWrite);
   const bool empty = !dims.empty() && dims.front() == 0;
   if (!empty)
     check(H5Awrite(attr.id(), mem_type, data), at, "cannot write attribute '" + key + "'",
@@ -124,8 +123,8 @@ OpenAttribute open_attribute(const Object& at, std::string_view name, H5T_class_
   a.attr = checked(H5Aopen(at.id(), key.c_str(), H5P_DEFAULT), H5Aclose, at,
                    "cannot open attribute '" + key + "'");
   a.type = checked(H5Aget_type(a.attr.id()), H5Tclose, at, "cannot read the type of '" + key + "'");
-  a.space = checked(H5Aget_space(a.attr.id()), H5Sclose, at,
-                    "cannot read the shape of '" + key + "'");
+  a.space =
+      checked(H5Aget_space(a.attr.id()), H5Sclose, at, "cannot read the shape of '" + key + "'");
   if (H5Tget_class(a.type.id()) != want)
     throw at.error("attribute '" + key + "' is not " + want_text, kCheckFile);
   const int rank = H5Sget_simple_extent_ndims(a.space.id());
@@ -226,8 +225,7 @@ void Object::remove_attribute(std::string_view name) const {
   const QuietErrors quiet;
   const std::string key(name);
   if (H5Aexists(id(), key.c_str()) <= 0) throw error("missing attribute '" + key + "'", kCheckFile);
-  check(H5Adelete(id(), key.c_str()), *this, "cannot delete attribute '" + key + "'",
-        kCheckWrite);
+  check(H5Adelete(id(), key.c_str()), *this, "cannot delete attribute '" + key + "'", kCheckWrite);
 }
 
 void Object::write_string_attribute(std::string_view name, std::string_view value) const {
@@ -254,8 +252,7 @@ void Object::write_double_attribute(std::string_view name, double value) const {
   write_attribute(*this, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {}, &value);
 }
 
-void Object::write_doubles_attribute(std::string_view name,
-                                     std::span<const double> values) const {
+void Object::write_doubles_attribute(std::string_view name, std::span<const double> values) const {
   const QuietErrors quiet;
   const hsize_t dims[] = {values.size()};
   write_attribute(*this, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, dims, values.data());
@@ -270,8 +267,8 @@ std::string Object::read_string_attribute(std::string_view name) const {
   const QuietErrors quiet;
   std::vector<std::string> values = read_string_values(*this, name);
   if (values.size() != 1)
-    throw error("attribute '" + std::string(name) + "' holds " +
-                    std::to_string(values.size()) + " strings, expected one",
+    throw error("attribute '" + std::string(name) + "' holds " + std::to_string(values.size()) +
+                    " strings, expected one",
                 kCheckFile);
   return std::move(values.front());
 }
@@ -283,21 +280,18 @@ std::vector<std::string> Object::read_strings_attribute(std::string_view name) c
 
 double Object::read_double_attribute(std::string_view name) const {
   const QuietErrors quiet;
-  return read_numbers<double>(*this, name, H5T_FLOAT, "floating point", H5T_NATIVE_DOUBLE,
-                              true)
+  return read_numbers<double>(*this, name, H5T_FLOAT, "floating point", H5T_NATIVE_DOUBLE, true)
       .front();
 }
 
 std::vector<double> Object::read_doubles_attribute(std::string_view name) const {
   const QuietErrors quiet;
-  return read_numbers<double>(*this, name, H5T_FLOAT, "floating point", H5T_NATIVE_DOUBLE,
-                              false);
+  return read_numbers<double>(*this, name, H5T_FLOAT, "floating point", H5T_NATIVE_DOUBLE, false);
 }
 
 std::int64_t Object::read_int_attribute(std::string_view name) const {
   const QuietErrors quiet;
-  return read_numbers<std::int64_t>(*this, name, H5T_INTEGER, "an integer", H5T_NATIVE_INT64,
-                                    true)
+  return read_numbers<std::int64_t>(*this, name, H5T_INTEGER, "an integer", H5T_NATIVE_INT64, true)
       .front();
 }
 
@@ -321,8 +315,8 @@ std::vector<double> Dataset::read() const {
   if (count < 0) throw error("cannot read the size" + hdf5_reason(), kCheckFile);
   std::vector<double> values(static_cast<std::size_t>(count));
   if (!values.empty())
-    check(H5Dread(id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
-          *this, "cannot read the values");
+    check(H5Dread(id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), *this,
+          "cannot read the values");
   return values;
 }
 
@@ -333,10 +327,10 @@ Group Group::create_group(std::string_view path) const {
     throw error("cannot create group '" + full + "': it already exists", kCheckWrite);
   const Handle lcpl = checked(H5Pcreate(H5P_LINK_CREATE), H5Pclose, *this, "H5Pcreate");
   H5Pset_create_intermediate_group(lcpl.id(), 1);
-  return Group(checked(H5Gcreate2(id(), std::string(path).c_str(), lcpl.id(), H5P_DEFAULT,
-                                  H5P_DEFAULT),
-                       H5Gclose, *this, "cannot create group '" + full + "'", kCheckWrite),
-               file(), full);
+  return Group(
+      checked(H5Gcreate2(id(), std::string(path).c_str(), lcpl.id(), H5P_DEFAULT, H5P_DEFAULT),
+              H5Gclose, *this, "cannot create group '" + full + "'", kCheckWrite),
+      file(), full);
 }
 
 Group Group::open_group(std::string_view path) const {
@@ -345,8 +339,8 @@ Group Group::open_group(std::string_view path) const {
   if (!is_group(path))
     throw error("no group '" + full + "'" + (exists(path) ? " (it is not a group)" : ""),
                 kCheckFile);
-  return Group(checked(H5Gopen2(id(), std::string(path).c_str(), H5P_DEFAULT), H5Gclose,
-                       *this, "cannot open group '" + full + "'"),
+  return Group(checked(H5Gopen2(id(), std::string(path).c_str(), H5P_DEFAULT), H5Gclose, *this,
+                       "cannot open group '" + full + "'"),
                file(), full);
 }
 
@@ -354,8 +348,8 @@ Dataset Group::open_dataset(std::string_view path) const {
   const QuietErrors quiet;
   const std::string full = join(this->path(), path);
   if (!exists(path)) throw error("no dataset '" + full + "'", kCheckFile);
-  return Dataset(checked(H5Dopen2(id(), std::string(path).c_str(), H5P_DEFAULT), H5Dclose,
-                         *this, "cannot open dataset '" + full + "'"),
+  return Dataset(checked(H5Dopen2(id(), std::string(path).c_str(), H5P_DEFAULT), H5Dclose, *this,
+                         "cannot open dataset '" + full + "'"),
                  file(), full);
 }
 
@@ -365,8 +359,7 @@ bool Group::exists(std::string_view path) const {
   // H5Lexists fails rather than answers when an intermediate group is missing, so each
   // prefix "a", "a/b", ... is checked in turn.
   for (std::size_t slash = path.find('/');; slash = path.find('/', slash + 1)) {
-    if (H5Lexists(id(), std::string(path.substr(0, slash)).c_str(), H5P_DEFAULT) <= 0)
-      return false;
+    if (H5Lexists(id(), std::string(path.substr(0, slash)).c_str(), H5P_DEFAULT) <= 0) return false;
     if (slash == std::string_view::npos) break;
   }
   // A soft link can exist while its target does not.
@@ -405,18 +398,16 @@ Dataset Group::write_dataset(std::string_view name, std::span<const std::size_t>
   const std::size_t count =
       std::accumulate(dims.begin(), dims.end(), std::size_t{1}, std::multiplies<>());
   if (count != values.size())
-    throw std::invalid_argument("write_dataset " + full + ": shape holds " +
-                                std::to_string(count) + " values, got " +
-                                std::to_string(values.size()));
+    throw std::invalid_argument("write_dataset " + full + ": shape holds " + std::to_string(count) +
+                                " values, got " + std::to_string(values.size()));
   const std::vector<hsize_t> shape(dims.begin(), dims.end());
   const Handle space = simple_space(*this, shape);
-  Dataset dataset(checked(H5Dcreate2(id(), std::string(name).c_str(), H5T_IEEE_F64LE,
-                                     space.id(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  Dataset dataset(checked(H5Dcreate2(id(), std::string(name).c_str(), H5T_IEEE_F64LE, space.id(),
+                                     H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                           H5Dclose, *this, "cannot create dataset '" + full + "'", kCheckWrite),
                   file(), full);
   if (!values.empty())
-    check(H5Dwrite(dataset.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
-                   values.data()),
+    check(H5Dwrite(dataset.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
           dataset, "cannot write the values", kCheckWrite);
   return dataset;
 }
@@ -429,9 +420,8 @@ Dataset Group::write_array(std::string_view name, std::span<const double> values
 std::vector<double> Group::read_array(std::string_view name) const {
   const Dataset dataset = open_dataset(name);
   if (dataset.dims().size() != 1)
-    throw dataset.error("expected a 1-D dataset, found rank " +
-                            std::to_string(dataset.dims().size()),
-                        kCheckFile);
+    throw dataset.error(
+        "expected a 1-D dataset, found rank " + std::to_string(dataset.dims().size()), kCheckFile);
   return dataset.read();
 }
 

@@ -12,8 +12,7 @@ constexpr const char* kFix = "rewrite the table file with tailsim";
 
 std::string breakpoints_key(std::size_t axis) { return "breakpoints_" + std::to_string(axis); }
 
-std::vector<std::string> read_per_axis(const hdf5::Dataset& ds, const char* key,
-                                       std::size_t rank) {
+std::vector<std::string> read_per_axis(const hdf5::Dataset& ds, const char* key, std::size_t rank) {
   std::vector<std::string> v = ds.read_strings_attribute(key);
   if (v.size() != rank)
     throw ds.error("attribute '" + std::string(key) + "' has " + std::to_string(v.size()) +
@@ -58,8 +57,7 @@ GriddedTable read_table(const hdf5::Group& group, std::string_view name) {
   const std::int64_t schema = ds.read_int_attribute(kSchema);
   if (schema != kTableSchemaVersion)
     throw ds.error("table schema version " + std::to_string(schema) + " is not supported (" +
-                       "this tailsim reads version " + std::to_string(kTableSchemaVersion) +
-                       ")",
+                       "this tailsim reads version " + std::to_string(kTableSchemaVersion) + ")",
                    "use the tailsim version that wrote the file");
   const std::vector<std::size_t> shape = ds.dims();
   const std::size_t rank = shape.size();
@@ -88,8 +86,8 @@ GriddedTable read_table(const hdf5::Group& group, std::string_view name) {
   std::string description = ds.read_string_attribute("description");
   std::vector<double> values = ds.read();
   try {
-    return GriddedTable(std::string(name), std::move(unit), std::move(description),
-                        std::move(axes), std::move(values));
+    return GriddedTable(std::string(name), std::move(unit), std::move(description), std::move(axes),
+                        std::move(values));
   } catch (const InputError& e) {
     throw ds.error(e.problem(), e.fix());
   }

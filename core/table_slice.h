@@ -21,7 +21,7 @@ namespace tailsim {
 
 /// The table held at `axis` = `value` when that is exact (above); nullopt when it is not,
 /// or when there is nothing to hold (no such axis, or one breakpoint already: the table
-/// then answers there as it is). InputError as a lookup of `value` along the axis would
+/// then answers there as it is). NumericalError as a lookup of `value` along the axis would
 /// throw (outside an error axis, not finite).
 std::optional<GriddedTable> exact_slice(const GriddedTable& table, std::string_view axis,
                                         double value);

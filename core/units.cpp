@@ -126,8 +126,7 @@ Factor parse_product(std::string_view text, std::string_view whole) {
     if (name == "lb") throw fail("ambiguous: write lbf (force) or lbm (mass)");
     const Symbol* symbol = find_symbol(name);
     if (symbol == nullptr) {
-      throw fail("unknown symbol '" + std::string(name) + "'; known symbols: " +
-                 known_symbols());
+      throw fail("unknown symbol '" + std::string(name) + "'; known symbols: " + known_symbols());
     }
     if (symbol->offset != 0.0) {
       throw fail("'" + std::string(name) +
@@ -137,8 +136,10 @@ Factor parse_product(std::string_view text, std::string_view whole) {
     if (i < text.size() && (is_digit(text[i]) || text[i] == '^')) {
       if (text[i] == '^') ++i;
       const std::optional<int> n = read_power(text, i);
-      if (!n) throw fail("power after '" + std::string(name) + "' must be one digit 1..9, "
-                         "optionally negative after '^'");
+      if (!n)
+        throw fail("power after '" + std::string(name) +
+                   "' must be one digit 1..9, "
+                   "optionally negative after '^'");
       if (!symbol->takes_power) {
         throw fail("'" + std::string(name) + "' abbreviates a quotient and takes no power");
       }
@@ -174,8 +175,8 @@ Dimension Dimension::pow(int n) const {
 }
 
 std::string Dimension::to_string() const {
-  const std::array<std::pair<std::string_view, int>, 5> parts{{
-      {"m", length}, {"kg", mass}, {"s", time}, {"rad", angle}, {"K", temperature}}};
+  const std::array<std::pair<std::string_view, int>, 5> parts{
+      {{"m", length}, {"kg", mass}, {"s", time}, {"rad", angle}, {"K", temperature}}};
   std::string out;
   for (const auto& [symbol, power] : parts) {
     if (power == 0) continue;
@@ -207,8 +208,9 @@ Unit parse(std::string_view text) {
 
   const std::string_view denominator = text.substr(slash + 1);
   if (denominator.find('/') != std::string_view::npos) {
-    throw UnknownUnit(whole, "more than one '/'; put every divisor after a single '/', "
-                             "e.g. m/s2 or kg/m-s");
+    throw UnknownUnit(whole,
+                      "more than one '/'; put every divisor after a single '/', "
+                      "e.g. m/s2 or kg/m-s");
   }
   const Factor bottom = parse_product(denominator, text);
   return Unit{whole, top.scale / bottom.scale, 0.0, top.dimension / bottom.dimension};
@@ -217,8 +219,8 @@ Unit parse(std::string_view text) {
 std::string si_text(const Dimension& d) {
   if (d == dim::kForce) return "N";
   if (d == dim::kPressure) return "Pa";
-  const std::array<std::pair<std::string_view, int>, 5> parts{{
-      {"kg", d.mass}, {"m", d.length}, {"K", d.temperature}, {"rad", d.angle}, {"s", d.time}}};
+  const std::array<std::pair<std::string_view, int>, 5> parts{
+      {{"kg", d.mass}, {"m", d.length}, {"K", d.temperature}, {"rad", d.angle}, {"s", d.time}}};
   std::string top, bottom;
   for (const auto& [symbol, power] : parts) {
     if (power > 0) append_power(top, symbol, power);

@@ -15,15 +15,15 @@
 namespace tailsim::units {
 
 // Exact definitions (NIST SP 811, ISO 80000).
-inline constexpr double kFoot = 0.3048;                    // m
-inline constexpr double kInch = 0.0254;                    // m
-inline constexpr double kNauticalMile = 1852.0;            // m
-inline constexpr double kKnot = kNauticalMile / 3600.0;    // m/s
-inline constexpr double kStandardGravity = 9.80665;        // m/s^2
-inline constexpr double kPoundMass = 0.45359237;           // kg
+inline constexpr double kFoot = 0.3048;                               // m
+inline constexpr double kInch = 0.0254;                               // m
+inline constexpr double kNauticalMile = 1852.0;                       // m
+inline constexpr double kKnot = kNauticalMile / 3600.0;               // m/s
+inline constexpr double kStandardGravity = 9.80665;                   // m/s^2
+inline constexpr double kPoundMass = 0.45359237;                      // kg
 inline constexpr double kPoundForce = kPoundMass * kStandardGravity;  // N
-inline constexpr double kSlug = kPoundForce / kFoot;       // kg
-inline constexpr double kDegree = std::numbers::pi / 180.0;  // rad
+inline constexpr double kSlug = kPoundForce / kFoot;                  // kg
+inline constexpr double kDegree = std::numbers::pi / 180.0;           // rad
 
 inline constexpr double deg_to_rad(double deg) { return deg * kDegree; }
 inline constexpr double rad_to_deg(double rad) { return rad / kDegree; }

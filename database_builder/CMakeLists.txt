@@ -3,7 +3,6 @@
 add_library(tailsim_database_builder STATIC
   tail_3d_correction.cpp
   downwash.cpp
-  reference_twin_otter.cpp
   estimated_totals.cpp
   tail_tables_from_sections.cpp
   tail_share.cpp
@@ -21,10 +20,8 @@ add_library(tailsim_database_builder STATIC
   jsbsim_export.cpp
 )
 find_package(OpenSSL REQUIRED)
+tailsim_module(tailsim_database_builder database_builder)
 target_link_libraries(tailsim_database_builder
-  PUBLIC tailsim_windtunnel_data tailsim_core tailsim_options nlohmann_json::nlohmann_json
+  PUBLIC tailsim_windtunnel_data tailsim_core nlohmann_json::nlohmann_json
   PRIVATE OpenSSL::Crypto fmt::fmt)
 
-# Regenerates data/campaigns/reference_totals.csv (docs/database-build.md).
-add_executable(tailsim_write_reference_totals tools/write_reference_totals.cpp)
-target_link_libraries(tailsim_write_reference_totals PRIVATE tailsim_database_builder)

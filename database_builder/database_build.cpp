@@ -6,7 +6,9 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "core/input_error.h"
 #include "database_builder/lift_extension.h"
@@ -28,9 +30,7 @@ struct ConfigTotals {
   std::vector<double> attached_lift, lift_values;  // at the grid
 };
 
-bool inside(const TotalsConfiguration& c, double a) {
-  return a >= c.alpha_min && a <= c.alpha_max;
-}
+bool inside(const TotalsConfiguration& c, double a) { return a >= c.alpha_min && a <= c.alpha_max; }
 
 std::vector<double> alpha_grid(const EstimatedTotals& totals, const BuildOptions& o) {
   double lo = totals.configurations.front().alpha_min, hi = totals.configurations.front().alpha_max;
@@ -79,8 +79,8 @@ ConfigTotals tested_totals(const TotalsConfiguration& c, const std::vector<doubl
   t.lift.emplace(a_in, cl_in, cl_max);
   const auto& lift = *t.lift;
   const auto edge_offset = [&](std::size_t k) {
-    return cd_in[k] - (polar(lift.attached(a_in[k])) +
-                       thrust_drag_increment(c.thrust_coefficient, cl_in[k]));
+    return cd_in[k] -
+           (polar(lift.attached(a_in[k])) + thrust_drag_increment(c.thrust_coefficient, cl_in[k]));
   };
   const double offset_lo = edge_offset(0), offset_hi = edge_offset(a_in.size() - 1);
   const std::size_t last = in.size() - 1;
@@ -97,7 +97,8 @@ ConfigTotals tested_totals(const TotalsConfiguration& c, const std::vector<doubl
   const double cm_slope_hi = constant_elevator_slope(last - 1, last, last);
   for (const double a : grid) {
     t.attached_lift.push_back(lift.attached(a));
-    const auto bp = std::find_if(in.begin(), in.end(), [a](const auto* p) { return p->alpha == a; });
+    const auto bp =
+        std::find_if(in.begin(), in.end(), [a](const auto* p) { return p->alpha == a; });
     if (bp != in.end()) {
       const TotalsAtAlpha& p = **bp;
       t.cx.push_back(p.cx.value - thrust);
@@ -154,7 +155,8 @@ ConfigTotals extra_totals(const ConfigTotals& top, const ConfigTotals* below, do
     t.cx[i] = cl * std::sin(a) - cd * std::cos(a);
     t.cz[i] = -cl * std::cos(a) - cd * std::sin(a);
     if (below)
-      t.cm[i] = top.cm[i] + (flap - top_flap) / (top_flap - below_flap) * (top.cm[i] - below->cm[i]);
+      t.cm[i] =
+          top.cm[i] + (flap - top_flap) / (top_flap - below_flap) * (top.cm[i] - below->cm[i]);
     t.fitted[i] = false;
     t.attached_lift.push_back(att);
     t.lift_values.push_back(cl);
@@ -166,34 +168,53 @@ Axis clamp_axis(const char* name, const char* unit, std::vector<double> b) {
   return Axis{name, unit, std::move(b), OutOfRange::clamp};
 }
 
-}  // namespace
+// The database's breakpoints and every configuration's totals on them: what each step of
+// the build shares.
+struct BuildGrid {
+  std::vector<double> alpha;         // the database alpha grid
+  std::vector<double> tested_flaps;  // flaps with flight data, ascending
+  std::vector<double> flaps;         // those and the options' extra ones above them
+  std::vector<double> cts;           // thrust coefficients, ascending
+  std::size_t top_index = 0;         // flaps[] index of the highest tested flap
 
-BuildResult build_database(const BuildInputs& in) {
-  const EstimatedTotals& totals = in.totals;
-  validate(totals);
-  const BuildOptions& o = in.options;
-  const std::vector<double> tested_flaps = flap_settings(totals);
-  const std::vector<double> cts = thrust_coefficients(totals);
-  std::vector<double> flaps = tested_flaps;
+  bool tested(double flap) const {
+    return std::find(tested_flaps.begin(), tested_flaps.end(), flap) != tested_flaps.end();
+  }
+};
+
+using TotalsByConfiguration = std::vector<std::vector<ConfigTotals>>;  // [flap][ct]
+
+// The database's flaps (the tested ones and any extra ones of the options, which must lie
+// above them) and alpha grid.
+BuildGrid build_grid(const EstimatedTotals& totals, const BuildOptions& o) {
+  BuildGrid g;
+  g.tested_flaps = flap_settings(totals);
+  g.cts = thrust_coefficients(totals);
+  g.flaps = g.tested_flaps;
   for (const auto& f : o.flaps) {
-    if (std::none_of(flaps.begin(), flaps.end(), [&](double x) { return std::abs(x - f.flap) < 1e-9; })) {
-      if (f.flap < tested_flaps.front())
-        throw InputError({.channel = "flaps"},
-                         fmt::format("flap {:g} deg is below the lowest tested flap", f.flap / kDegree),
-                         "extra flap settings must lie above the tested ones");
-      flaps.push_back(f.flap);
+    if (std::none_of(g.flaps.begin(), g.flaps.end(),
+                     [&](double x) { return std::abs(x - f.flap) < 1e-9; })) {
+      if (f.flap < g.tested_flaps.front())
+        throw InputError(
+            {.channel = "flaps"},
+            fmt::format("flap {:g} deg is below the lowest tested flap", f.flap / kDegree),
+            "extra flap settings must lie above the tested ones");
+      g.flaps.push_back(f.flap);
     }
   }
-  std::sort(flaps.begin(), flaps.end());
-  const std::vector<double> grid = alpha_grid(totals, o);
-  const std::size_t na = grid.size(), nf = flaps.size(), nc = cts.size();
+  std::sort(g.flaps.begin(), g.flaps.end());
+  g.alpha = alpha_grid(totals, o);
+  g.top_index = static_cast<std::size_t>(
+      std::find(g.flaps.begin(), g.flaps.end(), g.tested_flaps.back()) - g.flaps.begin());
+  return g;
+}
 
-  // Drag polar per tested flap, from its lowest-CT configuration.
-  BuildReport report;
-  report.alpha = grid;
+// Drag polar per tested flap, from its lowest-CT configuration.
+std::map<double, DragPolar> drag_polars(const EstimatedTotals& totals, const BuildGrid& g,
+                                        const BuildOptions& o) {
   std::map<double, DragPolar> polars;
-  for (const double f : tested_flaps) {
-    const TotalsConfiguration& c = *find_configuration(totals, f, cts.front());
+  for (const double f : g.tested_flaps) {
+    const TotalsConfiguration& c = *find_configuration(totals, f, g.cts.front());
     const double thrust = totals.cx_includes_thrust ? c.thrust_coefficient : 0.0;
     std::vector<double> cl, cd;
     for (const auto& p : c.points)
@@ -202,47 +223,64 @@ BuildResult build_database(const BuildInputs& in) {
         cd.push_back(drag_of(p.cx.value - thrust, p.cz.value, p.alpha));
       }
     polars.emplace(f, fit_drag_polar(cl, cd, o.drag_cl_min));
-    report.polars.push_back(polars.at(f));
   }
+  return polars;
+}
 
-  // Totals of every configuration on the grid, [flap][ct].
-  std::vector<std::vector<ConfigTotals>> t(nf);
-  const double top_flap = tested_flaps.back();
-  const std::size_t top_index = static_cast<std::size_t>(
-      std::find(flaps.begin(), flaps.end(), top_flap) - flaps.begin());
-  for (std::size_t j = 0; j < nf; ++j) {
-    const bool tested = std::find(tested_flaps.begin(), tested_flaps.end(), flaps[j]) != tested_flaps.end();
-    const FlapOption& option = flap_option(o, flaps[j]);
-    for (std::size_t k = 0; k < nc; ++k) {
+// Step 2: the totals of every configuration on the grid; a flap without flight data from
+// the highest tested flap (and the one below it).
+TotalsByConfiguration configuration_totals(const EstimatedTotals& totals, const BuildGrid& g,
+                                           const BuildOptions& o,
+                                           const std::map<double, DragPolar>& polars) {
+  TotalsByConfiguration t(g.flaps.size());
+  const double top_flap = g.tested_flaps.back();
+  const std::size_t top = g.top_index;
+  for (std::size_t j = 0; j < g.flaps.size(); ++j) {
+    const bool tested = g.tested(g.flaps[j]);
+    const FlapOption& option = flap_option(o, g.flaps[j]);
+    for (std::size_t k = 0; k < g.cts.size(); ++k) {
       if (tested) {
-        t[j].push_back(tested_totals(*find_configuration(totals, flaps[j], cts[k]), grid,
-                                     option.cl_max, polars.at(flaps[j]), totals.cx_includes_thrust));
+        t[j].push_back(tested_totals(*find_configuration(totals, g.flaps[j], g.cts[k]), g.alpha,
+                                     option.cl_max, polars.at(g.flaps[j]),
+                                     totals.cx_includes_thrust));
       } else {
-        const ConfigTotals* below = top_index > 0 ? &t[top_index - 1][k] : nullptr;
-        t[j].push_back(extra_totals(t[top_index][k], below, flaps[j], top_flap,
-                                    top_index > 0 ? flaps[top_index - 1] : top_flap, option,
-                                    polars.at(top_flap), cts[k], grid));
+        const ConfigTotals* below = top > 0 ? &t[top - 1][k] : nullptr;
+        t[j].push_back(extra_totals(t[top][k], below, g.flaps[j], top_flap,
+                                    top > 0 ? g.flaps[top - 1] : top_flap, option,
+                                    polars.at(top_flap), g.cts[k], g.alpha));
       }
     }
   }
+  return t;
+}
 
-  // Tail tables (eta filled in below).
-  const TailTables clean3d = correct_to_3d(in.section_clean, in.tail_clean);
-  const TailTables iced3d = correct_to_3d(in.section_iced, in.tail_iced);
-  const Axis flap_axis = clamp_axis("flap", "rad", flaps);
-  const Axis ct_axis = clamp_axis("thrust_coefficient", "1", cts);
-  const GriddedTable placeholder_eta("eta_t_clean", "1", "", {flap_axis, ct_axis},
-                                     std::vector<double>(nf * nc, 1.0));
-  const ::tailsim::TailTables clean_unit = schema_tail_tables(clean3d, placeholder_eta);
+// Step 3: DATCOM downwash from the wing's lift (lowest CT), inside +-16 deg, with the power
+// term at the propeller thrust coefficient of each CT at the options' speed.
+struct Downwash {
+  std::vector<double> alpha;  // inside +-16 deg
+  DownwashGrid grid;
+  DownwashTables tables;
+  double speed = 0.0;
 
-  // Downwash from the wing's lift (lowest CT), inside +-16 deg.
+  double epsilon(double a, double f, std::size_t k) const {
+    return tables.epsilon(a, f, grid.thrust[k], speed);
+  }
+  double gradient(double a, double f, std::size_t k) const {
+    return tables.gradient(a, f, grid.thrust[k], speed);
+  }
+};
+
+Downwash wing_downwash(const BuildInputs& in, const BuildGrid& g, const TotalsByConfiguration& t,
+                       const Axis& flap_axis) {
+  const BuildOptions& o = in.options;
   std::vector<double> dw_alpha;
-  for (const double a : grid)
+  for (const double a : g.alpha)
     if (std::abs(a) <= 16.0 * kDegree + 1e-12) dw_alpha.push_back(a);
   std::vector<double> wing_cl;
   for (const double a : dw_alpha) {
-    const std::size_t i = static_cast<std::size_t>(std::find(grid.begin(), grid.end(), a) - grid.begin());
-    for (std::size_t j = 0; j < nf; ++j)
+    const std::size_t i =
+        static_cast<std::size_t>(std::find(g.alpha.begin(), g.alpha.end(), a) - g.alpha.begin());
+    for (std::size_t j = 0; j < g.flaps.size(); ++j)
       wing_cl.push_back(t[j][0].lift_values[i] - o.body_normal_force_slope * a);
   }
   const GriddedTable wing_lift("wing_CL", "1", "aircraft CL minus fuselage and propeller CN",
@@ -250,28 +288,36 @@ BuildResult build_database(const BuildInputs& in) {
   const double v = o.downwash_speed;
   const double n = in.power.prop_speed, d = in.power.prop_diameter;
   DownwashGrid dw_grid{dw_alpha, {}, {v}};
-  for (const double ct : cts) dw_grid.thrust.push_back(ct * in.wing.area * v * v / (4 * n * n * std::pow(d, 4)));
-  const DownwashTables dw = build_downwash(wing_lift, in.downwash, in.power, dw_grid);
-  const auto epsilon = [&](double a, double f, std::size_t k) {
-    return dw.epsilon(a, f, dw_grid.thrust[k], v);
-  };
+  for (const double ct : g.cts)
+    dw_grid.thrust.push_back(ct * in.wing.area * v * v / (4 * n * n * std::pow(d, 4)));
+  DownwashTables tables = build_downwash(wing_lift, in.downwash, in.power, dw_grid);
+  return Downwash{std::move(dw_alpha), std::move(dw_grid), std::move(tables), v};
+}
 
-  // eta_t from Cmde matching, per configuration.
+// Step 4: eta_t per configuration ([flap][ct]) from Cmde matching: the weighted mean of
+// Cmde over the tail's Cmde at eta = 1 (a flap without flight data: the highest tested
+// flap's). Adds each configuration's line to the report.
+std::vector<double> match_eta(const BuildInputs& in, const BuildGrid& g,
+                              const TotalsByConfiguration& t,
+                              const ::tailsim::TailTables& clean_unit, const Downwash& dw,
+                              BuildReport& report) {
+  const std::size_t nf = g.flaps.size(), nc = g.cts.size();
   std::vector<double> eta(nf * nc);
   for (std::size_t j = 0; j < nf; ++j)
     for (std::size_t k = 0; k < nc; ++k) {
-      const std::size_t jt = std::find(tested_flaps.begin(), tested_flaps.end(), flaps[j]) != tested_flaps.end() ? j : top_index;
-      const TotalsConfiguration& c = *find_configuration(totals, flaps[jt], cts[k]);
+      const std::size_t jt = g.tested(g.flaps[j]) ? j : g.top_index;
+      const TotalsConfiguration& c = *find_configuration(in.totals, g.flaps[jt], g.cts[k]);
       double sum = 0.0, weights = 0.0;
       bool all_sigma = true;
       for (const auto& p : c.points)
         if (inside(c, p.alpha) && !(p.cm_elevator.std_error > 0.0)) all_sigma = false;
       for (const auto& p : c.points) {
         if (!inside(c, p.alpha)) continue;
-        const double flow = p.alpha - epsilon(p.alpha, flaps[jt], k);
+        const double flow = p.alpha - dw.epsilon(p.alpha, g.flaps[jt], k);
         const double per_unit =
             tail_share_elevator_slope(clean_unit, in.wing, in.tail, 1.0, flow, p.elevator).cm;
-        const double w = all_sigma ? 1.0 / (p.cm_elevator.std_error * p.cm_elevator.std_error) : 1.0;
+        const double w =
+            all_sigma ? 1.0 / (p.cm_elevator.std_error * p.cm_elevator.std_error) : 1.0;
         sum += w * p.cm_elevator.value / per_unit;
         weights += w;
       }
@@ -279,21 +325,38 @@ BuildResult build_database(const BuildInputs& in) {
       if (!(eta[j * nc + k] > 0.0) || !std::isfinite(eta[j * nc + k]))
         throw InputError({.channel = "eta_t"},
                          fmt::format("Cmde matching gives eta_t = {:g} at flap {:g} deg, CT {:g}",
-                                     eta[j * nc + k], flaps[j] / kDegree, cts[k]),
+                                     eta[j * nc + k], g.flaps[j] / kDegree, g.cts[k]),
                          "check the sign and size of the Cmde estimates and the tail tables");
       const ConfigTotals& ct = t[j][k];
-      report.configurations.push_back({flaps[j], cts[k], jt == j, eta[j * nc + k],
+      report.configurations.push_back({g.flaps[j], g.cts[k], jt == j, eta[j * nc + k],
                                        ct.lift->stall_alpha(), ct.lift->cl_max(),
                                        ct.lift->zero_lift_alpha()});
     }
-  std::vector<double> eta_iced = eta;
-  for (double& e : eta_iced) e *= o.iced_eta_factor;
-  const std::string eta_note = "eta_t from Cmde matching (database_builder/database_build.h)";
-  GriddedTable eta_clean_table("eta_t_clean", "1", eta_note, {flap_axis, ct_axis}, eta);
-  GriddedTable eta_iced_table("eta_t_iced", "1", eta_note + fmt::format(", iced = {:g} x clean", o.iced_eta_factor),
-                              {flap_axis, ct_axis}, eta_iced);
+  return eta;
+}
 
-  // Wing-body = totals - clean tail share.
+// The database's table axes, and the tables of the wing-body and lateral groups on them.
+struct DatabaseAxes {
+  Axis alpha, flap, ct;
+  std::string note;  // every wing-body and lateral table's description
+
+  GriddedTable config_table(const char* name, std::vector<double> values) const {
+    return GriddedTable(name, "1", note, {alpha, flap, ct}, std::move(values));
+  }
+  GriddedTable rate_table(const char* name, std::vector<double> values) const {
+    return GriddedTable(name, "1/rad", note, {alpha, flap}, std::move(values));
+  }
+};
+
+// Step 5: wing-body = totals - clean tail share; the rate derivatives less the tail's (with
+// the lagged downwash) at the lowest CT; Cm0_trim_bias. Outside the fitted range, and for a
+// flap without flight data, bias and rate derivatives as the edge's or the tested flap's.
+WingBodyTables separate_wing_body(const BuildInputs& in, const BuildGrid& g,
+                                  const TotalsByConfiguration& t, const std::vector<double>& eta,
+                                  const ::tailsim::TailTables& clean_unit, const Downwash& dw,
+                                  const DatabaseAxes& axes) {
+  const std::size_t na = g.alpha.size(), nf = g.flaps.size(), nc = g.cts.size();
+  const std::size_t top_index = g.top_index;
   std::vector<double> cx(na * nf * nc), cz(cx.size()), cm(cx.size()), bias(cx.size());
   std::vector<double> czq(na * nf), cmq(na * nf);
   const double arm_ratio = 2.0 * in.tail.arm / in.wing.chord;
@@ -308,8 +371,8 @@ BuildResult build_database(const BuildInputs& in) {
           last = i;
         }
       for (std::size_t i = 0; i < na; ++i) {
-        const double a = grid[i];
-        const double flow = a - epsilon(a, flaps[j], k);
+        const double a = g.alpha[i];
+        const double flow = a - dw.epsilon(a, g.flaps[j], k);
         const TailShare s = tail_share(clean_unit, in.wing, in.tail, e, flow, c.elevator[i]);
         const std::size_t idx = (i * nf + j) * nc + k;
         cx[idx] = c.cx[i] - s.cx;
@@ -317,13 +380,13 @@ BuildResult build_database(const BuildInputs& in) {
         cm[idx] = c.cm[i] - s.cm;
         bias[idx] = c.fitted[i] ? -c.cm[i] : 0.0;
         if (k == 0) {
-          const TailShare slope = tail_share_alpha_slope(clean_unit, in.wing, in.tail, e, flow, c.elevator[i]);
+          const TailShare slope =
+              tail_share_alpha_slope(clean_unit, in.wing, in.tail, e, flow, c.elevator[i]);
           // Per qhat, the tail's flow angle moves by 2 l_t/cbar through q and, with
           // alpha-dot = q, by 2 l_lag/cbar deps/dalpha through the lagged downwash: an
           // equation-error q derivative holds both (docs/database-build.md, step 6).
-          const double per_qhat =
-              arm_ratio + 2.0 * in.tail.downwash_lag_length / in.wing.chord *
-                              dw.gradient(a, flaps[j], dw_grid.thrust[0], v);
+          const double per_qhat = arm_ratio + 2.0 * in.tail.downwash_lag_length / in.wing.chord *
+                                                  dw.gradient(a, g.flaps[j], 0);
           czq[i * nf + j] = c.cz_q[i] - per_qhat * slope.cz;
           cmq[i * nf + j] = c.cm_q[i] - per_qhat * slope.cm;
         }
@@ -349,50 +412,91 @@ BuildResult build_database(const BuildInputs& in) {
         }
       }
     }
+  return WingBodyTables{axes.config_table("CX_wb", cx), axes.config_table("CZ_wb", cz),
+                        axes.config_table("Cm_wb", cm), axes.rate_table("CZq_wb", czq),
+                        axes.rate_table("Cmq_wb", cmq), axes.config_table("Cm0_trim_bias", bias)};
+}
 
-  const Axis alpha_axis = clamp_axis("alpha", "rad", grid);
-  const std::string note = fmt::format("built from {} (database_builder/database_build.h)", totals.source);
-  const auto config_table = [&](const char* name, std::vector<double> values) {
-    return GriddedTable(name, "1", note, {alpha_axis, flap_axis, ct_axis}, std::move(values));
-  };
-  const auto rate_table = [&](const char* name, std::vector<double> values) {
-    return GriddedTable(name, "1/rad", note, {alpha_axis, flap_axis}, std::move(values));
-  };
-  WingBodyTables wb{config_table("CX_wb", cx), config_table("CZ_wb", cz), config_table("Cm_wb", cm),
-                    rate_table("CZq_wb", czq), rate_table("Cmq_wb", cmq),
-                    config_table("Cm0_trim_bias", bias)};
-
-  // Downwash on the database's axes (speed-independent, see step 3).
+// The downwash on the database's axes (speed-independent, see step 3).
+::tailsim::DownwashTables database_downwash(const BuildGrid& g, const Downwash& dw,
+                                            const DatabaseAxes& axes) {
   std::vector<double> eps, grad;
-  for (const double a : dw_alpha)
-    for (std::size_t j = 0; j < nf; ++j)
-      for (std::size_t k = 0; k < nc; ++k) {
-        eps.push_back(epsilon(a, flaps[j], k));
-        grad.push_back(dw.gradient(a, flaps[j], dw_grid.thrust[k], v));
+  for (const double a : dw.alpha)
+    for (std::size_t j = 0; j < g.flaps.size(); ++j)
+      for (std::size_t k = 0; k < g.cts.size(); ++k) {
+        eps.push_back(dw.epsilon(a, g.flaps[j], k));
+        grad.push_back(dw.gradient(a, g.flaps[j], k));
       }
-  const std::vector<Axis> dw_axes{clamp_axis("alpha", "rad", dw_alpha), flap_axis, ct_axis,
-                                  clamp_axis("airspeed", "m/s", {v})};
-  ::tailsim::DownwashTables downwash{
-      GriddedTable("epsilon", "rad", dw.epsilon.description(), dw_axes, eps),
-      GriddedTable("depsilon_dalpha", "1", dw.gradient.description(), dw_axes, grad)};
+  const std::vector<Axis> dw_axes{clamp_axis("alpha", "rad", dw.alpha), axes.flap, axes.ct,
+                                  clamp_axis("airspeed", "m/s", {dw.speed})};
+  return ::tailsim::DownwashTables{
+      GriddedTable("epsilon", "rad", dw.tables.epsilon.description(), dw_axes, eps),
+      GriddedTable("depsilon_dalpha", "1", dw.tables.gradient.description(), dw_axes, grad)};
+}
 
-  // Lateral: the totals of the lowest CT, held outside the fitted range.
+// Lateral: the totals of the lowest CT, held outside the fitted range.
+LateralTables lateral_tables(const BuildGrid& g, const TotalsByConfiguration& t,
+                             const DatabaseAxes& axes) {
   const auto lateral = [&](const char* name, Estimate LateralEstimates::*member) {
     std::vector<double> values;
-    for (std::size_t i = 0; i < na; ++i)
-      for (std::size_t j = 0; j < nf; ++j) values.push_back((t[j][0].lateral[i].*member).value);
-    return rate_table(name, std::move(values));
+    for (std::size_t i = 0; i < g.alpha.size(); ++i)
+      for (std::size_t j = 0; j < g.flaps.size(); ++j)
+        values.push_back((t[j][0].lateral[i].*member).value);
+    return axes.rate_table(name, std::move(values));
   };
   using L = LateralEstimates;
-  LateralTables lat{lateral("CY_beta", &L::cy_beta), lateral("CY_p", &L::cy_p),
-                    lateral("CY_r", &L::cy_r),       lateral("CY_da", &L::cy_aileron),
-                    lateral("CY_dr", &L::cy_rudder), lateral("Cl_beta", &L::cl_beta),
-                    lateral("Cl_p", &L::cl_p),       lateral("Cl_r", &L::cl_r),
-                    lateral("Cl_da", &L::cl_aileron), lateral("Cl_dr", &L::cl_rudder),
-                    lateral("Cn_beta", &L::cn_beta), lateral("Cn_p", &L::cn_p),
-                    lateral("Cn_r", &L::cn_r),       lateral("Cn_da", &L::cn_aileron),
-                    lateral("Cn_dr", &L::cn_rudder)};
+  return LateralTables{lateral("CY_beta", &L::cy_beta),  lateral("CY_p", &L::cy_p),
+                       lateral("CY_r", &L::cy_r),        lateral("CY_da", &L::cy_aileron),
+                       lateral("CY_dr", &L::cy_rudder),  lateral("Cl_beta", &L::cl_beta),
+                       lateral("Cl_p", &L::cl_p),        lateral("Cl_r", &L::cl_r),
+                       lateral("Cl_da", &L::cl_aileron), lateral("Cl_dr", &L::cl_rudder),
+                       lateral("Cn_beta", &L::cn_beta),  lateral("Cn_p", &L::cn_p),
+                       lateral("Cn_r", &L::cn_r),        lateral("Cn_da", &L::cn_aileron),
+                       lateral("Cn_dr", &L::cn_rudder)};
+}
 
+}  // namespace
+
+BuildResult build_database(const BuildInputs& in) {
+  const EstimatedTotals& totals = in.totals;
+  validate(totals);
+  const BuildOptions& o = in.options;
+  const BuildGrid g = build_grid(totals, o);
+  const std::size_t nf = g.flaps.size(), nc = g.cts.size();
+
+  // Step 2 (the steps of database_build.h): every configuration's totals on the grid.
+  BuildReport report;
+  report.alpha = g.alpha;
+  const std::map<double, DragPolar> polars = drag_polars(totals, g, o);
+  for (const double f : g.tested_flaps) report.polars.push_back(polars.at(f));
+  const TotalsByConfiguration t = configuration_totals(totals, g, o, polars);
+
+  // Step 1: the 3-D tail tables; the clean ones at eta_t = 1 for the tail's share.
+  const TailTables clean3d = correct_to_3d(in.section_clean, in.tail_clean);
+  const TailTables iced3d = correct_to_3d(in.section_iced, in.tail_iced);
+  const DatabaseAxes axes{
+      clamp_axis("alpha", "rad", g.alpha), clamp_axis("flap", "rad", g.flaps),
+      clamp_axis("thrust_coefficient", "1", g.cts),
+      fmt::format("built from {} (database_builder/database_build.h)", totals.source)};
+  const GriddedTable placeholder_eta("eta_t_clean", "1", "", {axes.flap, axes.ct},
+                                     std::vector<double>(nf * nc, 1.0));
+  const ::tailsim::TailTables clean_unit = schema_tail_tables(clean3d, placeholder_eta);
+
+  // Steps 3 and 4: downwash, then eta_t (clean; iced = iced_eta_factor x clean).
+  const Downwash dw = wing_downwash(in, g, t, axes.flap);
+  const std::vector<double> eta = match_eta(in, g, t, clean_unit, dw, report);
+  std::vector<double> eta_iced = eta;
+  for (double& e : eta_iced) e *= o.iced_eta_factor;
+  const std::string eta_note = "eta_t from Cmde matching (database_builder/database_build.h)";
+  GriddedTable eta_clean_table("eta_t_clean", "1", eta_note, {axes.flap, axes.ct}, eta);
+  GriddedTable eta_iced_table("eta_t_iced", "1",
+                              eta_note + fmt::format(", iced = {:g} x clean", o.iced_eta_factor),
+                              {axes.flap, axes.ct}, eta_iced);
+
+  // Step 5 and the database's groups.
+  WingBodyTables wb = separate_wing_body(in, g, t, eta, clean_unit, dw, axes);
+  ::tailsim::DownwashTables downwash = database_downwash(g, dw, axes);
+  LateralTables lat = lateral_tables(g, t, axes);
   AeroDatabase db(in.identity, in.wing, in.tail, std::move(wb),
                   schema_tail_tables(clean3d, std::move(eta_clean_table)),
                   schema_tail_tables(iced3d, std::move(eta_iced_table)), std::move(downwash),

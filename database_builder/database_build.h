@@ -23,8 +23,9 @@
 ///   5. wing-body = totals - clean tail share at (alpha, eps, reference elevator, eta_t);
 ///      CZq_wb, Cmq_wb = totals - (2/cbar)(l_t + l_lag deps/dalpha) d(tail share)/d(alpha_t)
 ///      (+- 0.5 deg) at the lowest CT: the totals' q derivatives are taken to hold the
-///      downwash-lag (alpha-dot) effect, as equation error with alpha-dot = q gives them, held at the fitted range's edge values outside it; Cm0_trim_bias =
-///      -Cm_total at the reference elevator (zero for trimmed totals), held outside.
+///      downwash-lag (alpha-dot) effect, as equation error with alpha-dot = q gives them, held at
+///      the fitted range's edge values outside it; Cm0_trim_bias = -Cm_total at the reference
+///      elevator (zero for trimmed totals), held outside.
 /// Every axis clamps outside its breakpoints.
 
 #include <vector>
@@ -46,7 +47,7 @@ struct FlapOption {
 };
 
 struct BuildOptions {
-  std::vector<FlapOption> flaps;  ///< every tested flap and any extra (higher) ones
+  std::vector<FlapOption> flaps;                ///< every tested flap and any extra (higher) ones
   double alpha_extent = 20.0 * units::kDegree;  ///< the database covers +- this
   double alpha_step = 1.0 * units::kDegree;     ///< breakpoint spacing outside the fitted range
   double drag_cl_min = 0.2;                     ///< CLmin of the standard drag polar

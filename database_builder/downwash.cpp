@@ -62,14 +62,16 @@ void check_inputs(const GriddedTable& wing, const DownwashGrid& grid) {
     return f.front() >= 0.0 && std::find(f.begin(), f.end(), 0.0) != f.end();
   };
   if (axes.size() != 2 || axes[0].unit != "rad" || axes[1].unit != "rad" || !has_clean_flap())
-    throw downwash_error(wing.name(), "wing lift needs axes (alpha, flap) in rad, flaps >= 0 "
-                                      "with a breakpoint at 0",
+    throw downwash_error(wing.name(),
+                         "wing lift needs axes (alpha, flap) in rad, flaps >= 0 "
+                         "with a breakpoint at 0",
                          "give the wing CL over alpha and flap deflection in rad");
   for (const double a : grid.alpha)
     if (!(std::abs(a) <= kAlphaLimit))
-      throw downwash_error("alpha", fmt::format("alpha {} deg is outside +-16 deg, where the "
-                                                "DATCOM vortex method holds",
-                                                units::rad_to_deg(a)),
+      throw downwash_error("alpha",
+                           fmt::format("alpha {} deg is outside +-16 deg, where the "
+                                       "DATCOM vortex method holds",
+                                       units::rad_to_deg(a)),
                            "keep the downwash alpha breakpoints within +-16 deg");
   for (const double v : grid.speed)
     if (!(v > 0.0))
@@ -84,9 +86,9 @@ double vortex_downwash(const DownwashGeometry& g, const GriddedTable& wing, doub
     return downwash_gradient_at_tail(g, a, lift(wing, a, 0.0));
   };
   const double span = alpha - alpha0;
-  const std::size_t n = 2 * std::max<std::size_t>(
-                                1, static_cast<std::size_t>(std::ceil(std::abs(span) /
-                                                                      (2 * kQuadratureStep))));
+  const std::size_t n =
+      2 * std::max<std::size_t>(
+              1, static_cast<std::size_t>(std::ceil(std::abs(span) / (2 * kQuadratureStep))));
   const double h = span / static_cast<double>(n);
   double sum = integrand(alpha0) + integrand(alpha);
   for (std::size_t k = 1; k < n; ++k)
@@ -103,15 +105,14 @@ Axis axis(std::string name, std::string unit, std::vector<double> b, OutOfRange 
 GriddedTable sedpwr_table() {
   // DATCOM Fig. 4.6.3-15A: rows e_off = 1, 2, 3, 4, 5, 6, 8, 10 deg; columns x = 0 .. 1.4.
   const std::vector<double> e_off_deg = {1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0};
-  const std::vector<double> chart = {
-      0.0, 0.28, 0.43, 0.52, 0.6,  0.61, 0.62, 0.62,  // 1 deg
-      0.0, 0.5,  0.78, 0.92, 1.05, 1.13, 1.2,  1.25,  // 2
-      0.0, 0.7,  1.05, 1.28, 1.48, 1.6,  1.7,  1.78,  // 3
-      0.0, 0.9,  1.32, 1.6,  1.82, 2.0,  2.13, 2.25,  // 4
-      0.0, 1.08, 1.6,  1.95, 2.2,  2.4,  2.54, 2.66,  // 5
-      0.0, 1.17, 1.8,  2.2,  2.47, 2.68, 2.87, 3.01,  // 6
-      0.0, 1.4,  2.1,  2.57, 2.87, 3.12, 3.31, 3.48,  // 8
-      0.0, 1.5,  2.25, 2.77, 3.1,  3.37, 3.6,  3.8};  // 10
+  const std::vector<double> chart = {0.0, 0.28, 0.43, 0.52, 0.6,  0.61, 0.62, 0.62,  // 1 deg
+                                     0.0, 0.5,  0.78, 0.92, 1.05, 1.13, 1.2,  1.25,  // 2
+                                     0.0, 0.7,  1.05, 1.28, 1.48, 1.6,  1.7,  1.78,  // 3
+                                     0.0, 0.9,  1.32, 1.6,  1.82, 2.0,  2.13, 2.25,  // 4
+                                     0.0, 1.08, 1.6,  1.95, 2.2,  2.4,  2.54, 2.66,  // 5
+                                     0.0, 1.17, 1.8,  2.2,  2.47, 2.68, 2.87, 3.01,  // 6
+                                     0.0, 1.4,  2.1,  2.57, 2.87, 3.12, 3.31, 3.48,  // 8
+                                     0.0, 1.5,  2.25, 2.77, 3.1,  3.37, 3.6,  3.8};  // 10
   std::vector<double> e_off;
   for (const double e : e_off_deg) e_off.push_back(e * kDegree);
   std::vector<double> s;
@@ -132,18 +133,17 @@ double downwash_gradient_far(const DownwashGeometry& g) {
 double downwash_gradient_vortex_plane(const DownwashGeometry& g) {
   const double A = g.aspect_ratio;
   const double far = downwash_gradient_far(g);
-  const double t = 2.0 * g.tail_distance / g.span +
-                   std::sqrt(0.5 * (std::sqrt(1.0 + 4.0 / (A * A)) - 1.0));
+  const double t =
+      2.0 * g.tail_distance / g.span + std::sqrt(0.5 * (std::sqrt(1.0 + 4.0 / (A * A)) - 1.0));
   return far + (1.0 - far) / (A * t * std::sqrt(1.0 + t * t));
 }
 
 VortexAtTail vortex_at_tail(const DownwashGeometry& g, double alpha, double wing_cl) {
   const double A = g.aspect_ratio, b = g.span, l = g.effective_tail_distance;
-  const double height = g.tail_height - l * (alpha - 0.41 * wing_cl / (kPi * A)) -
-                        0.5 * b * std::tan(g.dihedral);
+  const double height =
+      g.tail_height - l * (alpha - 0.41 * wing_cl / (kPi * A)) - 0.5 * b * std::tan(g.dihedral);
   const double rolled_up_span =
-      (0.78 + 0.10 * (g.taper_ratio - 0.4) + 0.003 * units::rad_to_deg(g.sweep_quarter_chord)) *
-      b;
+      (0.78 + 0.10 * (g.taper_ratio - 0.4) + 0.003 * units::rad_to_deg(g.sweep_quarter_chord)) * b;
   // x_ru = 0.56 A/|CL| semispans; past it the sheet is rolled up and b_v = b_vr.
   const double fraction = std::min(1.0, l * std::abs(wing_cl) / (0.5 * b * 0.56 * A));
   return {height, b - (b - rolled_up_span) * std::sqrt(fraction)};
@@ -160,11 +160,11 @@ DownwashTables build_downwash(const GriddedTable& wing_lift, const DownwashGeome
   check_inputs(wing_lift, grid);
   const std::vector<double>& flaps = wing_lift.grid().axis(1).breakpoints;
   const double alpha0 = zero_lift_alpha(wing_lift);
-  const double flap_factor = geometry.flap_chart_value * kDegree /
-                             (geometry.aspect_ratio * geometry.flap_half_span /
-                              (0.5 * geometry.span));
-  const double n2d2 = power.prop_speed * power.prop_speed * power.prop_diameter *
-                      power.prop_diameter;
+  const double flap_factor =
+      geometry.flap_chart_value * kDegree /
+      (geometry.aspect_ratio * geometry.flap_half_span / (0.5 * geometry.span));
+  const double n2d2 =
+      power.prop_speed * power.prop_speed * power.prop_diameter * power.prop_diameter;
 
   const std::size_t na = grid.alpha.size(), nf = flaps.size(), nt = grid.thrust.size(),
                     nv = grid.speed.size();
@@ -177,8 +177,8 @@ DownwashTables build_downwash(const GriddedTable& wing_lift, const DownwashGeome
     for (const double f : flaps) {
       const double dcl = lift(wing_lift, a, f) - lift(wing_lift, a, 0.0);
       const double off = ev + flap_factor * dcl;
-      const double off_gradient = gv + flap_factor * (lift_slope(wing_lift, a, f) -
-                                                       lift_slope(wing_lift, a, 0.0));
+      const double off_gradient =
+          gv + flap_factor * (lift_slope(wing_lift, a, f) - lift_slope(wing_lift, a, 0.0));
       const double down = std::min(1.0, f / power.flaps_down);
       // The power increment is gain x SEDPWR + (flaps down) offset, gain linear in flap.
       const double gain =

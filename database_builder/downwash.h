@@ -25,17 +25,17 @@ namespace tailsim::database_builder {
 
 /// Twin Otter wing and tail position (seed Appendix E).
 struct DownwashGeometry {
-  double aspect_ratio = 10.0;                          ///< A = A_eff
-  double span = 65.0 * units::kFoot;                   ///< b = b_eff
-  double tail_distance = 20.37 * units::kFoot;         ///< l_2: root-chord trailing edge to tail
+  double aspect_ratio = 10.0;                             ///< A = A_eff
+  double span = 65.0 * units::kFoot;                      ///< b = b_eff
+  double tail_distance = 20.37 * units::kFoot;            ///< l_2: root-chord trailing edge to tail
   double effective_tail_distance = 25.30 * units::kFoot;  ///< l_eff
-  double tail_height = 2.68 * units::kFoot;            ///< h_H above the root-chord plane
+  double tail_height = 2.68 * units::kFoot;               ///< h_H above the root-chord plane
   double taper_ratio = 1.0;
   double sweep_quarter_chord = 0.0;
   double dihedral = 3.0 * units::kDegree;
-  double lift_slope = 0.085 / units::kDegree;          ///< wing CLa, per rad
-  double flap_half_span = 14.0 * units::kFoot;         ///< b_f
-  double flap_chart_value = 22.3;                      ///< Fig. 4.4.1-72, deg
+  double lift_slope = 0.085 / units::kDegree;   ///< wing CLa, per rad
+  double flap_half_span = 14.0 * units::kFoot;  ///< b_f
+  double flap_chart_value = 22.3;               ///< Fig. 4.4.1-72, deg
 };
 
 /// DATCOM Fig. 4.6.3-15 (several engines), first chart, divided by 4 (the full scale of its
@@ -50,12 +50,12 @@ GriddedTable sedpwr_table();
 
 /// Propeller power effect (seed Appendix E, DATCOM §4.6.3).
 struct PowerEffect {
-  double prop_speed = 30.0;                            ///< n, rev/s
-  double prop_diameter = 8.5 * units::kFoot;           ///< D
+  double prop_speed = 30.0;                   ///< n, rev/s
+  double prop_diameter = 8.5 * units::kFoot;  ///< D
   double gain_flaps_up = 9.9 * units::kDegree;
   double gain_flaps_down = 8.78 * units::kDegree;
   double offset_flaps_down = -0.88 * units::kDegree;
-  double flaps_down = 10.0 * units::kDegree;           ///< where the flaps-down form applies
+  double flaps_down = 10.0 * units::kDegree;  ///< where the flaps-down form applies
   GriddedTable sedpwr = sedpwr_table();  ///< over "epsilon_power_off" (rad), "thrust_parameter" (1)
 };
 

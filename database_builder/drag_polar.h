@@ -22,8 +22,7 @@ struct DragPolar {
 
 /// Fits (CL, CD) pairs (>= 3, not all CL alike). Throws InputError for fewer points or a
 /// singular fit, or cl_min = 0 with K1 != 0 (then K'' is undefined).
-DragPolar fit_drag_polar(std::span<const double> lift, std::span<const double> drag,
-                         double cl_min);
+DragPolar fit_drag_polar(std::span<const double> lift, std::span<const double> drag, double cl_min);
 
 inline constexpr double kThrustDragFactor = -1.086;
 

@@ -19,15 +19,15 @@ std::vector<double> distinct(std::vector<double> v) {
 
 [[noreturn]] void fail(const TotalsConfiguration& c, const std::string& problem) {
   throw InputError({.channel = "estimated_totals"},
-                   fmt::format("configuration flap {:g} deg, CT {:g}: {}",
-                               c.flap / units::kDegree, c.thrust_coefficient, problem),
+                   fmt::format("configuration flap {:g} deg, CT {:g}: {}", c.flap / units::kDegree,
+                               c.thrust_coefficient, problem),
                    "fix the estimated totals");
 }
 
 void check(const TotalsConfiguration& c, const Estimate& e, const char* name, double alpha) {
   if (!std::isfinite(e.value) || !std::isfinite(e.std_error) || e.std_error < 0.0)
-    fail(c, fmt::format("{} at alpha {:g} deg is not finite or has a negative standard error",
-                        name, alpha / units::kDegree));
+    fail(c, fmt::format("{} at alpha {:g} deg is not finite or has a negative standard error", name,
+                        alpha / units::kDegree));
 }
 
 }  // namespace
@@ -72,15 +72,18 @@ void validate(const EstimatedTotals& totals) {
       if (!std::isfinite(p.alpha) || !std::isfinite(p.elevator))
         fail(c, "alpha or elevator not finite");
       if (i > 0 && !(p.alpha > c.points[i - 1].alpha)) fail(c, "alpha does not increase");
-      for (const auto& [e, name] :
-           {std::pair{&p.cx, "CX"}, {&p.cz, "CZ"}, {&p.cm, "Cm"}, {&p.cz_q, "CZq"},
-            {&p.cm_q, "Cmq"}, {&p.cz_elevator, "CZde"}, {&p.cm_elevator, "Cmde"}})
+      for (const auto& [e, name] : {std::pair{&p.cx, "CX"},
+                                    {&p.cz, "CZ"},
+                                    {&p.cm, "Cm"},
+                                    {&p.cz_q, "CZq"},
+                                    {&p.cm_q, "Cmq"},
+                                    {&p.cz_elevator, "CZde"},
+                                    {&p.cm_elevator, "Cmde"}})
         check(c, *e, name, p.alpha);
       const LateralEstimates& l = p.lateral;
       for (const Estimate* e :
-           {&l.cy_beta, &l.cy_p, &l.cy_r, &l.cy_aileron, &l.cy_rudder, &l.cl_beta, &l.cl_p,
-            &l.cl_r, &l.cl_aileron, &l.cl_rudder, &l.cn_beta, &l.cn_p, &l.cn_r, &l.cn_aileron,
-            &l.cn_rudder})
+           {&l.cy_beta, &l.cy_p, &l.cy_r, &l.cy_aileron, &l.cy_rudder, &l.cl_beta, &l.cl_p, &l.cl_r,
+            &l.cl_aileron, &l.cl_rudder, &l.cn_beta, &l.cn_p, &l.cn_r, &l.cn_aileron, &l.cn_rudder})
         check(c, *e, "a lateral derivative", p.alpha);
     }
     if (!(c.alpha_max > c.alpha_min)) fail(c, "empty fitted alpha range");

@@ -23,7 +23,7 @@ constexpr const char* kSchema = "tailsim-estimated-totals 1.0";
 
 struct Column {
   const char* name;
-  Estimate TotalsAtAlpha::*estimate;        // or null for the lateral ones
+  Estimate TotalsAtAlpha::*estimate;  // or null for the lateral ones
   Estimate LateralEstimates::*lateral;
   const char* unit;
 };
@@ -54,8 +54,8 @@ const std::array<Column, 22> kValues{{
     {"Cnda", nullptr, &L::cn_aileron, "per_rad"},
     {"Cndr", nullptr, &L::cn_rudder, "per_rad"},
 }};
-const std::array<const char*, 6> kKeys{"flap_deg", "CT_1", "alpha_deg", "alpha_min_deg",
-                                       "alpha_max_deg", "elevator_deg"};
+const std::array<const char*, 6> kKeys{"flap_deg",      "CT_1",          "alpha_deg",
+                                       "alpha_min_deg", "alpha_max_deg", "elevator_deg"};
 
 std::vector<std::string> column_names() {
   std::vector<std::string> names(kKeys.begin(), kKeys.end());
@@ -149,7 +149,8 @@ EstimatedTotals read_estimated_totals_csv(const std::filesystem::path& path) {
       continue;
     }
     if (cells.size() != header.size())
-      fail(std::nullopt, fmt::format("{} cells where the header has {}", cells.size(), header.size()),
+      fail(std::nullopt,
+           fmt::format("{} cells where the header has {}", cells.size(), header.size()),
            "give every row one value per column");
     std::vector<double> v(names.size());
     for (std::size_t k = 0; k < names.size(); ++k) {

@@ -26,9 +26,7 @@ std::string cat(std::initializer_list<std::string_view> parts) {
 
 std::string num(double x) { return fmt::format("{:.17g}", x); }
 
-std::string prop(std::string_view name) {
-  return fmt::format("<property>{}</property>", name);
-}
+std::string prop(std::string_view name) { return fmt::format("<property>{}</property>", name); }
 std::string tailsim_prop(std::string_view name) { return prop(std::string(kPrefix).append(name)); }
 std::string value(double x) { return fmt::format("<value>{}</value>", num(x)); }
 std::string op(std::string_view tag, std::initializer_list<std::string> args) {
@@ -37,18 +35,18 @@ std::string op(std::string_view tag, std::initializer_list<std::string> args) {
   return s.append(fmt::format("</{}>", tag));
 }
 
-std::string function(std::string_view name, std::string_view description,
-                     const std::string& body) {
-  return fmt::format("  <function name=\"{}{}\">\n    <description>{}</description>\n    {}\n"
-                     "  </function>\n",
-                     kPrefix, name, description, body);
+std::string function(std::string_view name, std::string_view description, const std::string& body) {
+  return fmt::format(
+      "  <function name=\"{}{}\">\n    <description>{}</description>\n    {}\n"
+      "  </function>\n",
+      kPrefix, name, description, body);
 }
 
 // A table's values restricted to the axes in `keep` (the others have one breakpoint, so
 // index 0 along them), as a JSBSim expression.
 struct Slice {
-  std::vector<const Axis*> axes;          // varying axes, in table order
-  std::vector<double> values;             // row-major over `axes`
+  std::vector<const Axis*> axes;  // varying axes, in table order
+  std::vector<double> values;     // row-major over `axes`
 };
 
 std::string table_xml(const Slice& s) {
@@ -64,8 +62,9 @@ std::string table_xml(const Slice& s) {
       Slice sub;
       sub.axes.assign(s.axes.begin(), s.axes.end() - 1);
       for (std::size_t k = j; k < s.values.size(); k += n) sub.values.push_back(s.values[k]);
-      std::string hat = cat({"<table><independentVar lookup=\"row\">",
-                             jsbsim_property_for_axis(last.name), "</independentVar><tableData>\n"});
+      std::string hat =
+          cat({"<table><independentVar lookup=\"row\">", jsbsim_property_for_axis(last.name),
+               "</independentVar><tableData>\n"});
       for (std::size_t k = 0; k < n; ++k)
         hat += fmt::format("      {} {}\n", num(last.breakpoints[k]), k == j ? 1 : 0);
       hat += "    </tableData></table>";
@@ -137,8 +136,8 @@ std::string table_function(std::string_view group, const GriddedTable& table) {
 
 // (1 - ice) clean + ice iced, ice = aero/tailsim/ice (0 clean, 1 iced).
 std::string ice_blend(std::string_view clean, std::string_view iced) {
-  return op("sum", {op("product", {op("difference", {value(1.0), tailsim_prop("ice")}),
-                                   tailsim_prop(clean)}),
+  return op("sum", {op("product",
+                       {op("difference", {value(1.0), tailsim_prop("ice")}), tailsim_prop(clean)}),
                     op("product", {tailsim_prop("ice"), tailsim_prop(iced)})});
 }
 
@@ -191,10 +190,11 @@ std::string jsbsim_aerodynamics_xml(const AeroDatabase& db, const JsbsimExportLa
       op("max", {tailsim_prop("airspeed-mps"), value(0.1)});  // no division by zero at rest
   x += function("airspeed-mps", "true airspeed, m/s",
                 op("product", {prop("velocities/vt-fps"), value(kFt)}));
-  x += function("thrust-coefficient", "CT = T / (qbar S), T the propulsive body x force",
-                op("quotient", {prop("forces/fbx-prop-lbs"),
-                                op("max", {op("product", {prop("aero/qbar-psf"), value(s_ft2)}),
-                                           value(1e-6)})}));
+  x += function(
+      "thrust-coefficient", "CT = T / (qbar S), T the propulsive body x force",
+      op("quotient",
+         {prop("forces/fbx-prop-lbs"),
+          op("max", {op("product", {prop("aero/qbar-psf"), value(s_ft2)}), value(1e-6)})}));
   const auto hat = [&](std::string_view rate, double length_m) {
     return op("quotient", {op("product", {prop(rate), value(0.5 * length_m)}), v_guard});
   };
@@ -217,12 +217,12 @@ std::string jsbsim_aerodynamics_xml(const AeroDatabase& db, const JsbsimExportLa
   x += "\n";
 
   // The tail at its local flow angle (quasi-steady downwash).
-  x += function("flow-rad", "a_l = alpha - epsilon + q l_t / V, local flow angle at the tail",
-                op("sum", {prop("aero/alpha-rad"),
-                           op("product", {value(-1.0), tailsim_prop("downwash/epsilon")}),
-                           op("quotient", {op("product", {prop("velocities/q-aero-rad_sec"),
-                                                          value(g.arm)}),
-                                           v_guard})}));
+  x += function(
+      "flow-rad", "a_l = alpha - epsilon + q l_t / V, local flow angle at the tail",
+      op("sum",
+         {prop("aero/alpha-rad"), op("product", {value(-1.0), tailsim_prop("downwash/epsilon")}),
+          op("quotient",
+             {op("product", {prop("velocities/q-aero-rad_sec"), value(g.arm)}), v_guard})}));
   x += function("alpha-tail-rad", "alpha_t = a_l + i_t",
                 op("sum", {tailsim_prop("flow-rad"), value(g.incidence)}));
   // Tail tables after alpha_t: every function is defined before it is referenced.
@@ -240,10 +240,11 @@ std::string jsbsim_aerodynamics_xml(const AeroDatabase& db, const JsbsimExportLa
                   ice_blend(fmt::format("tail/clean/{}", c), fmt::format("tail/iced/{}", c)));
   const std::string sin_f = op("sin", {tailsim_prop("flow-rad")});
   const std::string cos_f = op("cos", {tailsim_prop("flow-rad")});
-  x += function("tail/CX", "X_t / (qbar S) = eta k (CL_t sin a_l - CD_t cos a_l), k = S_t/S",
-                op("product", {value(k), tailsim_prop("tail/eta_t"),
-                               op("difference", {op("product", {tailsim_prop("tail/CL_t"), sin_f}),
-                                                 op("product", {tailsim_prop("tail/CD_t"), cos_f})})}));
+  x += function(
+      "tail/CX", "X_t / (qbar S) = eta k (CL_t sin a_l - CD_t cos a_l), k = S_t/S",
+      op("product", {value(k), tailsim_prop("tail/eta_t"),
+                     op("difference", {op("product", {tailsim_prop("tail/CL_t"), sin_f}),
+                                       op("product", {tailsim_prop("tail/CD_t"), cos_f})})}));
   x += function("tail/CZ", "Z_t / (qbar S) = -eta k (CL_t cos a_l + CD_t sin a_l)",
                 op("product", {value(-k), tailsim_prop("tail/eta_t"),
                                op("sum", {op("product", {tailsim_prop("tail/CL_t"), cos_f}),
@@ -264,8 +265,7 @@ std::string jsbsim_aerodynamics_xml(const AeroDatabase& db, const JsbsimExportLa
       return op("product", {tailsim_prop(fmt::format("lateral/{}_{}", c, d)), var});
     };
     return op("sum", {term("beta", prop("aero/beta-rad")), term("p", tailsim_prop("phat")),
-                      term("r", tailsim_prop("rhat")),
-                      term("da", prop("fcs/left-aileron-pos-rad")),
+                      term("r", tailsim_prop("rhat")), term("da", prop("fcs/left-aileron-pos-rad")),
                       term("dr", prop("fcs/rudder-pos-rad"))});
   };
   x += axis("X", "body x force without thrust, lbf: qbar S (CX_wb + CX_t)",
@@ -287,8 +287,8 @@ std::string jsbsim_aerodynamics_xml(const AeroDatabase& db, const JsbsimExportLa
                 op("sum", {tailsim_prop("wing_body/Cm_wb"),
                            op("product", {tailsim_prop("wing_body/Cmq_wb"), tailsim_prop("qhat")}),
                            tailsim_prop("tail/Cm")})}));
-  x += axis("YAW", "yawing moment, ft lbf",
-            op("product", {qbar, area, value(b_ft), lateral("Cn")}));
+  x +=
+      axis("YAW", "yawing moment, ft lbf", op("product", {qbar, area, value(b_ft), lateral("Cn")}));
   x += "\n</aerodynamics>\n";
   return x;
 }

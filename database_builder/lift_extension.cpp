@@ -19,13 +19,15 @@ ExtendedLift::ExtendedLift(std::vector<double> alpha, std::vector<double> lift, 
   slope_begin_ = (lift_[1] - lift_[0]) / (alpha_[1] - alpha_[0]);
   slope_end_ = (lift_[n - 1] - lift_[n - 2]) / (alpha_[n - 1] - alpha_[n - 2]);
   if (!(slope_begin_ > 0.0) || !(slope_end_ > 0.0))
-    throw InputError({.channel = "lift"}, "the lift-curve slope at an end of the fitted range is not positive",
+    throw InputError({.channel = "lift"},
+                     "the lift-curve slope at an end of the fitted range is not positive",
                      "check the CZ estimates near the ends of the fitted range");
   if (!(cl_max_ > lift_.back()))
-    throw InputError({.channel = "cl_max"},
-                     fmt::format("CLmax {:g} is not above the lift {:g} at the last fitted alpha {:g} deg",
-                                 cl_max_, lift_.back(), alpha_.back() / units::kDegree),
-                     "give a CLmax above the flight-test lift");
+    throw InputError(
+        {.channel = "cl_max"},
+        fmt::format("CLmax {:g} is not above the lift {:g} at the last fitted alpha {:g} deg",
+                    cl_max_, lift_.back(), alpha_.back() / units::kDegree),
+        "give a CLmax above the flight-test lift");
   stall_alpha_ = alpha_.back() + 2.0 * (cl_max_ - lift_.back()) / slope_end_;
   zero_lift_alpha_ = alpha_.front() - lift_.front() / slope_begin_;
 }
@@ -34,7 +36,8 @@ double ExtendedLift::positive(double a) const {
   if (a <= alpha_.front()) return lift_.front() + slope_begin_ * (a - alpha_.front());
   if (a <= alpha_.back()) {
     const auto it = std::upper_bound(alpha_.begin(), alpha_.end(), a);
-    const std::size_t i = std::min(static_cast<std::size_t>(it - alpha_.begin()), alpha_.size() - 1) - 1;
+    const std::size_t i =
+        std::min(static_cast<std::size_t>(it - alpha_.begin()), alpha_.size() - 1) - 1;
     const double t = (a - alpha_[i]) / (alpha_[i + 1] - alpha_[i]);
     return (1.0 - t) * lift_[i] + t * lift_[i + 1];
   }

@@ -53,8 +53,8 @@ PublishedFile write_published_database(const std::filesystem::path& candidate,
 
 /// The release metadata of a published file (InputError if it is not one).
 struct ReleaseInfo {
-  std::string version, created_utc, tailsim_version, tailsim_git_hash, notes,
-      candidate_file, candidate_sha256;
+  std::string version, created_utc, tailsim_version, tailsim_git_hash, notes, candidate_file,
+      candidate_sha256;
 };
 ReleaseInfo read_release_info(const std::filesystem::path& published);
 

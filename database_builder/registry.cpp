@@ -81,9 +81,8 @@ void write_index(const fs::path& path, const std::vector<IndexEntry>& entries) {
   for (const IndexEntry& e : entries)
     versions.push_back(
         {{"version", e.version}, {"file", e.file}, {"sha256", e.sha256}, {"created", e.created}});
-  const json doc = {{"schema", kIndexSchema},
-                    {"schema_version", kIndexSchemaVersion},
-                    {"versions", versions}};
+  const json doc = {
+      {"schema", kIndexSchema}, {"schema_version", kIndexSchemaVersion}, {"versions", versions}};
   const std::string text = doc.dump(2) + "\n";
   write_file_atomically(path, Publish::replace, [&text](const fs::path& temp) {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
@@ -105,8 +104,7 @@ std::optional<IndexEntry> adoptable(const fs::path& file, const SemanticVersion&
     const ReleaseInfo info = read_release_info(file);
     if (info.version != v.to_string()) return std::nullopt;
     (void)read_aero_database(file);
-    return IndexEntry{info.version, file.filename().string(), sha256_file(file),
-                      info.created_utc};
+    return IndexEntry{info.version, file.filename().string(), sha256_file(file), info.created_utc};
   } catch (const InputError&) {
     return std::nullopt;
   }
@@ -129,8 +127,9 @@ IndexEntry Registry::publish(const fs::path& candidate, const ReleaseRequest& re
   const std::string version = request.version.to_string();
   const fs::path target = file_for(request.version);
   const auto refuse = [&] {
-    return file_error(target, "version " + version + " is already published in " +
-                                  folder_.string() + " (the existing file is left as it is)",
+    return file_error(target,
+                      "version " + version + " is already published in " + folder_.string() +
+                          " (the existing file is left as it is)",
                       "publish under a new version number");
   };
   std::error_code ec;

@@ -36,10 +36,10 @@ struct VersionCheck {
 };
 
 struct VerifyReport {
-  std::vector<VersionCheck> versions;      ///< one per index entry, in index order
-  std::vector<std::string> unindexed;      ///< version files the index does not list
+  std::vector<VersionCheck> versions;          ///< one per index entry, in index order
+  std::vector<std::string> unindexed;          ///< version files the index does not list
   std::vector<std::string> stale_temporaries;  ///< left by killed publishers, removable
-  bool ok() const;                         ///< every listed version is whole and matches
+  bool ok() const;                             ///< every listed version is whole and matches
 };
 
 class Registry {

@@ -22,8 +22,11 @@ std::optional<std::uint32_t> number(std::string_view text, std::size_t& pos) {
 }  // namespace
 
 std::string SemanticVersion::to_string() const {
-  return std::to_string(major).append(".").append(std::to_string(minor)).append(".").append(
-      std::to_string(patch));
+  return std::to_string(major)
+      .append(".")
+      .append(std::to_string(minor))
+      .append(".")
+      .append(std::to_string(patch));
 }
 
 std::optional<SemanticVersion> parse_semantic_version(std::string_view text) {

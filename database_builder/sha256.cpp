@@ -56,7 +56,8 @@ struct FileCloser {
 [[noreturn]] void unreadable(const std::filesystem::path& path, int err) {
   InputLocation where;
   where.file = path.string();
-  throw InputError(std::move(where), std::string("cannot read the file: ").append(std::strerror(err)),
+  throw InputError(std::move(where),
+                   std::string("cannot read the file: ").append(std::strerror(err)),
                    "check that the file exists and is readable");
 }
 

@@ -22,8 +22,8 @@ std::map<std::string, GriddedTable> tables_of(const fs::path& file) {
     const std::size_t slash = path.rfind('/');
     const std::string parent = path.substr(1, slash == 0 ? 0 : slash - 1);
     const std::string name = path.substr(slash + 1);
-    out.emplace(path, parent.empty() ? read_table(root, name)
-                                     : read_table(root.open_group(parent), name));
+    out.emplace(
+        path, parent.empty() ? read_table(root, name) : read_table(root.open_group(parent), name));
   }
   return out;
 }
@@ -39,14 +39,10 @@ GriddedTable clamped(const GriddedTable& t) {
 
 std::string_view to_string(DiffStatus status) {
   switch (status) {
-    case DiffStatus::compared:
-      return "compared";
-    case DiffStatus::only_in_a:
-      return "only in A";
-    case DiffStatus::only_in_b:
-      return "only in B";
-    case DiffStatus::incomparable:
-      return "incomparable";
+    case DiffStatus::compared: return "compared";
+    case DiffStatus::only_in_a: return "only in A";
+    case DiffStatus::only_in_b: return "only in B";
+    case DiffStatus::incomparable: return "incomparable";
   }
   return "compared";
 }

@@ -37,7 +37,7 @@ struct TableDifference {
   std::size_t points = 0;  ///< grid points compared (A's grid)
   double max_abs = 0.0;
   double rms = 0.0;
-  std::vector<AxisCoordinate> where;  ///< grid point of max_abs (A's breakpoints)
+  std::vector<AxisCoordinate> where;    ///< grid point of max_abs (A's breakpoints)
   double value_a = 0.0, value_b = 0.0;  ///< at `where`
   std::string detail;                   ///< why incomparable
 };

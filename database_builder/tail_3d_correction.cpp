@@ -39,9 +39,9 @@ class Column {
   double at(double a) const {
     if (alpha_.size() == 1 || a <= alpha_.front()) return v_.front();
     if (a >= alpha_.back()) return v_.back();
-    const std::size_t k =
-        static_cast<std::size_t>(std::upper_bound(alpha_.begin(), alpha_.end(), a) -
-                                 alpha_.begin()) - 1;
+    const std::size_t k = static_cast<std::size_t>(
+                              std::upper_bound(alpha_.begin(), alpha_.end(), a) - alpha_.begin()) -
+                          1;
     const double t = (a - alpha_[k]) / (alpha_[k + 1] - alpha_[k]);
     return (1.0 - t) * v_[k] + t * v_[k + 1];  // exact at both ends of the cell
   }
@@ -76,8 +76,7 @@ const DeflectionConstants& constants_for(const Tail3dOptions& options, double el
                                          const std::string& table) {
   for (const DeflectionConstants& c : options.deflections)
     if (std::abs(c.elevator - elevator) <= kSameAngle) return c;
-  throw tail_error(table, fmt::format("no Appendix D constants for elevator {} deg",
-                                      deg(elevator)),
+  throw tail_error(table, fmt::format("no Appendix D constants for elevator {} deg", deg(elevator)),
                    "add DeflectionConstants for every tested deflection to the options");
 }
 
@@ -85,14 +84,16 @@ struct LineFit {
   double slope, alpha_zero;
 };
 
-LineFit fit_linear_range(const std::vector<double>& alpha, const Column& cl, double lo,
-                         double hi, const std::string& where) {
+LineFit fit_linear_range(const std::vector<double>& alpha, const Column& cl, double lo, double hi,
+                         const std::string& where) {
   std::vector<std::size_t> inside;
   for (std::size_t i = 0; i < alpha.size(); ++i)
     if (alpha[i] >= lo - kSameAngle && alpha[i] <= hi + kSameAngle) inside.push_back(i);
   if (inside.size() < 2)
-    throw tail_error(where, fmt::format("fewer than two points in the linear alpha range "
-                                        "{}..{} deg", deg(lo), deg(hi)),
+    throw tail_error(where,
+                     fmt::format("fewer than two points in the linear alpha range "
+                                 "{}..{} deg",
+                                 deg(lo), deg(hi)),
                      "widen the deflection's linear alpha range");
   double ma = 0, mc = 0;
   for (const std::size_t i : inside) {
@@ -119,8 +120,7 @@ double deflection_slope(const std::vector<double>& delta, const std::vector<doub
   const std::size_t lo = j > 0 ? j - 1 : j;
   const std::size_t hi = j + 1 < delta.size() ? j + 1 : j;
   if (lo + 1 == hi) return (y[hi] - y[lo]) / (delta[hi] - delta[lo]);  // an end
-  return 0.5 * ((y[j] - y[lo]) / (delta[j] - delta[lo]) +
-                (y[hi] - y[j]) / (delta[hi] - delta[j]));
+  return 0.5 * ((y[j] - y[lo]) / (delta[j] - delta[lo]) + (y[hi] - y[j]) / (delta[hi] - delta[j]));
 }
 
 double floored(double ratio, double floor) {
@@ -146,12 +146,12 @@ namespace {
 DeflectionConstants row(double elevator_deg, double lin_lo, double lin_hi, double fair_lo,
                         double fair_hi, double cla_factor, double clmax_factor) {
   return {elevator_deg * kDegree, lin_lo * kDegree, lin_hi * kDegree, fair_lo * kDegree,
-          fair_hi * kDegree, cla_factor, clmax_factor};
+          fair_hi * kDegree,      cla_factor,       clmax_factor};
 }
 }  // namespace
 
 std::vector<DeflectionConstants> appendix_d_baseline() {
-  return {row(-26.6, -12, 4, 4, 8, 1.10, 1.00), row(-20.0, -12, 8, -4, 8, 1.10, 1.00),
+  return {row(-26.6, -12, 4, 4, 8, 1.10, 1.00),  row(-20.0, -12, 8, -4, 8, 1.10, 1.00),
           row(-10.0, -15, 4, -8, 4, 1.10, 1.00), row(0.0, -15, 4, -8, 0, 1.04, 1.03),
           row(10.0, -12, 4, -8, 0, 0.99, 1.00),  row(14.2, -12, 4, -8, 0, 0.99, 1.00)};
 }
@@ -166,16 +166,19 @@ TailTables correct_to_3d(const SectionTables& section, const Tail3dOptions& opti
   check_grids(section);
   const double A = options.geometry.aspect_ratio;
   if (!(A > 0.0) || std::isinf(A) || std::isnan(A))
-    throw tail_error("aspect_ratio", fmt::format("tail aspect ratio {} is not positive and "
-                                                 "finite", A),
+    throw tail_error("aspect_ratio",
+                     fmt::format("tail aspect ratio {} is not positive and "
+                                 "finite",
+                                 A),
                      "give the tail aspect ratio (4.35 for the Twin Otter)");
   const std::vector<double>& alpha = section.cl.grid().axis(0).breakpoints;
   const std::vector<double>& delta = section.cl.grid().axis(1).breakpoints;
   const std::size_t na = alpha.size(), nd = delta.size();
-  if (options.hinge_moment && (nd < 2 || alpha.front() > kSlopeAlphaA ||
-                               alpha.back() < kSlopeAlphaB))
-    throw tail_error(section.ch.name(), "the hinge-moment correction needs two or more "
-                                        "deflections and data from alpha 0 to 4 deg",
+  if (options.hinge_moment &&
+      (nd < 2 || alpha.front() > kSlopeAlphaA || alpha.back() < kSlopeAlphaB))
+    throw tail_error(section.ch.name(),
+                     "the hinge-moment correction needs two or more "
+                     "deflections and data from alpha 0 to 4 deg",
                      "switch hinge_moment off or add runs");
 
   std::vector<double> cl3(na * nd), cd3(na * nd), cm3(na * nd), ch3(na * nd);
@@ -183,12 +186,11 @@ TailTables correct_to_3d(const SectionTables& section, const Tail3dOptions& opti
   std::vector<double> cl_a(nd), cl_b(nd), ch_a(nd), ch_b(nd);
 
   for (std::size_t j = 0; j < nd; ++j) {
-    const std::string where = fmt::format("{} at elevator {} deg", section.cl.name(),
-                                          deg(delta[j]));
+    const std::string where =
+        fmt::format("{} at elevator {} deg", section.cl.name(), deg(delta[j]));
     const DeflectionConstants& c = constants_for(options, delta[j], section.cl.name());
     const Column cl = column(section.cl, j);
-    const LineFit fit = fit_linear_range(alpha, cl, c.alpha_linear_min, c.alpha_linear_max,
-                                         where);
+    const LineFit fit = fit_linear_range(alpha, cl, c.alpha_linear_min, c.alpha_linear_max, where);
     double slope3 = options.lift_slope ? helmbold_lift_slope(A, fit.slope) : fit.slope;
     if (options.small_chord) slope3 *= c.cl_alpha_factor;
     const double ratio = slope3 / fit.slope;
@@ -208,25 +210,24 @@ TailTables correct_to_3d(const SectionTables& section, const Tail3dOptions& opti
       StallPoint p;
       p.alpha_2d = alpha[k];
       p.cl_max_2d = cl[k];
-      p.cl_max_3d = options.cl_max_ratio * (options.small_chord ? c.cl_max_factor : 1.0) *
-                    cl[k];
+      p.cl_max_3d = options.cl_max_ratio * (options.small_chord ? c.cl_max_factor : 1.0) * cl[k];
       p.alpha_3d = p.cl_max_3d / slope3 + fit.alpha_zero +
                    (negative ? options.delta_alpha_cl_max : -options.delta_alpha_cl_max);
       const double fair = negative ? c.alpha_fairing_min : c.alpha_fairing_max;
       if (negative ? !(p.alpha_3d < fair) : !(p.alpha_3d > fair))
-        throw tail_error(where, fmt::format("the 3-D stall alpha {:.2f} deg does not lie "
-                                            "beyond the fairing alpha {} deg",
-                                            deg(p.alpha_3d), deg(fair)),
+        throw tail_error(where,
+                         fmt::format("the 3-D stall alpha {:.2f} deg does not lie "
+                                     "beyond the fairing alpha {} deg",
+                                     deg(p.alpha_3d), deg(fair)),
                          "check the deflection's fairing alpha range and linear range");
       const double cl_fair = ratio * cl.at(fair);
       const double shift = p.alpha_3d - p.alpha_2d;
       for (std::size_t i = 0; i < na; ++i) {
         if (negative ? !(alpha[i] < fair) : !(alpha[i] > fair)) continue;
         const bool before_stall = negative ? alpha[i] >= p.alpha_3d : alpha[i] <= p.alpha_3d;
-        cl3[i * nd + j] =
-            before_stall ? cl_fair + (alpha[i] - fair) / (p.alpha_3d - fair) *
-                                         (p.cl_max_3d - cl_fair)
-                         : p.cl_max_3d / p.cl_max_2d * cl.at(alpha[i] - shift);
+        cl3[i * nd + j] = before_stall ? cl_fair + (alpha[i] - fair) / (p.alpha_3d - fair) *
+                                                       (p.cl_max_3d - cl_fair)
+                                       : p.cl_max_3d / p.cl_max_2d * cl.at(alpha[i] - shift);
       }
       (negative ? s.negative_stall : s.positive_stall) = p;
     }
@@ -245,10 +246,8 @@ TailTables correct_to_3d(const SectionTables& section, const Tail3dOptions& opti
     DeflectionSummary& s = summary[j];
     double ka = 1.0, kd = 1.0;
     if (options.hinge_moment) {
-      s.ch_delta_2d =
-          0.5 * (deflection_slope(delta, ch_a, j) + deflection_slope(delta, ch_b, j));
-      s.cl_delta_2d =
-          0.5 * (deflection_slope(delta, cl_a, j) + deflection_slope(delta, cl_b, j));
+      s.ch_delta_2d = 0.5 * (deflection_slope(delta, ch_a, j) + deflection_slope(delta, ch_b, j));
+      s.cl_delta_2d = 0.5 * (deflection_slope(delta, cl_a, j) + deflection_slope(delta, cl_b, j));
       const double alpha_delta = -s.cl_delta_2d / s.cl_alpha_2d;  // (d alpha/d delta) at Cl
       const double cha3 = A / (A + 2.0) * s.ch_alpha_2d + options.delta_ch_alpha;
       const double chd3 =
@@ -289,13 +288,13 @@ TailTables correct_to_3d(const SectionTables& section, const Tail3dOptions& opti
   const auto describe = [](const char* what) {
     return fmt::format("{}, 3-D tail from section data (Hiltner 1998 §3.3, Appendix D)", what);
   };
-  return {output_table(section.cl, "tail_CL", describe("lift coefficient"), std::move(cl3)),
-          output_table(section.cd, "tail_CD", describe("drag coefficient"), std::move(cd3)),
-          output_table(section.cm, "tail_Cm", describe("pitching-moment coefficient"),
-                       std::move(cm3)),
-          output_table(section.ch, "tail_Ch", describe("elevator hinge-moment coefficient"),
-                       std::move(ch3)),
-          std::move(summary)};
+  return {
+      output_table(section.cl, "tail_CL", describe("lift coefficient"), std::move(cl3)),
+      output_table(section.cd, "tail_CD", describe("drag coefficient"), std::move(cd3)),
+      output_table(section.cm, "tail_Cm", describe("pitching-moment coefficient"), std::move(cm3)),
+      output_table(section.ch, "tail_Ch", describe("elevator hinge-moment coefficient"),
+                   std::move(ch3)),
+      std::move(summary)};
 }
 
 }  // namespace tailsim::database_builder

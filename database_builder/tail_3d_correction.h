@@ -43,7 +43,7 @@ struct TailGeometry {
 /// Lift constants of one tested deflection (seed Appendix D). Angles in rad.
 struct DeflectionConstants {
   double elevator = 0.0;
-  double alpha_linear_min = 0.0;   ///< least-squares range for cla
+  double alpha_linear_min = 0.0;  ///< least-squares range for cla
   double alpha_linear_max = 0.0;
   double alpha_fairing_min = 0.0;  ///< below it, CL is faired to the negative stall
   double alpha_fairing_max = 0.0;  ///< above it, CL is faired to a positive stall
@@ -58,15 +58,15 @@ std::vector<DeflectionConstants> appendix_d_lewice();
 struct Tail3dOptions {
   TailGeometry geometry{};
   std::vector<DeflectionConstants> deflections{};  ///< one per elevator breakpoint
-  bool lift_slope = true;       ///< Helmbold slope ratio
-  bool small_chord = true;      ///< *cla and *CLmax
-  bool stall = true;            ///< CLmax, alpha at CLmax and fairing
-  bool hinge_moment = true;     ///< DATCOM 6.1.6 scale factors with their floors
-  bool horn = true;             ///< 0.89 and 0.93 area factors
+  bool lift_slope = true;                          ///< Helmbold slope ratio
+  bool small_chord = true;                         ///< *cla and *CLmax
+  bool stall = true;                               ///< CLmax, alpha at CLmax and fairing
+  bool hinge_moment = true;                        ///< DATCOM 6.1.6 scale factors with their floors
+  bool horn = true;                                ///< 0.89 and 0.93 area factors
   bool induced_drag = true;
   bool pitching_moment = true;
-  double cl_max_ratio = 0.9;                               ///< DATCOM Fig. 4.1.3.4-21A
-  double delta_alpha_cl_max = -0.6 * units::kDegree;       ///< for the negative stall
+  double cl_max_ratio = 0.9;                          ///< DATCOM Fig. 4.1.3.4-21A
+  double delta_alpha_cl_max = -0.6 * units::kDegree;  ///< for the negative stall
   double oswald_efficiency = 0.9;
   double delta_ch_alpha = 0.01 * 1.16;    ///< per rad: Appendix D 0.01 x B2 (1.16) x K (1.0)
   double delta_ch_delta = 0.0145 * 1.16;  ///< per rad: Appendix D 0.0145 x B2 x K

@@ -37,10 +37,10 @@ SectionTables section_tables(const windtunnel_data::SectionDataSet& data, std::s
   for (const auto& r : data.runs)
     if (r.ice == ice && std::abs(r.speed - speed) < 0.5) runs.push_back(&r);
   if (runs.empty())
-    throw InputError({.channel = std::string(ice)},
-                     fmt::format("no section run with ice '{}' at {:g} kt", ice,
-                                 speed / units::kKnot),
-                     "name an ice shape and speed that the section data hold");
+    throw InputError(
+        {.channel = std::string(ice)},
+        fmt::format("no section run with ice '{}' at {:g} kt", ice, speed / units::kKnot),
+        "name an ice shape and speed that the section data hold");
   std::sort(runs.begin(), runs.end(),
             [](const auto* a, const auto* b) { return a->elevator < b->elevator; });
   std::vector<double> elevators, alphas;
@@ -61,12 +61,12 @@ SectionTables section_tables(const windtunnel_data::SectionDataSet& data, std::s
     v.reserve(grid.size() * runs.size());
     for (double a : grid)
       for (const auto* r : runs) v.push_back(at(r->alpha, (*r).*member, a));
-    return GriddedTable(name, "1",
-                        fmt::format("section {} of the '{}' runs at {:g} kt", name, ice,
-                                    speed / units::kKnot),
-                        {Axis{"alpha", "rad", grid, OutOfRange::clamp},
-                         Axis{"elevator", "rad", elevators, OutOfRange::clamp}},
-                        std::move(v));
+    return GriddedTable(
+        name, "1",
+        fmt::format("section {} of the '{}' runs at {:g} kt", name, ice, speed / units::kKnot),
+        {Axis{"alpha", "rad", grid, OutOfRange::clamp},
+         Axis{"elevator", "rad", elevators, OutOfRange::clamp}},
+        std::move(v));
   };
   using R = windtunnel_data::SectionRun;
   return {table("Cl", &R::cl), table("Cd", &R::cd), table("Cm", &R::cm), table("Ch", &R::ch)};

@@ -14,7 +14,7 @@ add_library(tailsim_estimation STATIC
   oe_lateral_model.cpp
   oe_longitudinal_model.cpp
 )
-target_include_directories(tailsim_estimation PUBLIC ${PROJECT_SOURCE_DIR})
+tailsim_module(tailsim_estimation estimation)
 target_link_libraries(tailsim_estimation
   PUBLIC tailsim_flight_data Eigen3::Eigen
-  PRIVATE tailsim_options fmt::fmt Ceres::ceres)
+  PRIVATE fmt::fmt Ceres::ceres)

@@ -68,8 +68,7 @@ std::vector<AlphaBin> estimate_alpha_bins(const RegressorMatrix& regressors,
     bin.upper = edges[b + 1];
     const auto [rows, segments] = bin_rows(alpha, records, bin.lower, bin.upper);
     bin.samples = static_cast<Eigen::Index>(rows.size());
-    bin.alpha_centre =
-        rows.empty() ? 0.5 * (bin.lower + bin.upper) : alpha(rows).mean();
+    bin.alpha_centre = rows.empty() ? 0.5 * (bin.lower + bin.upper) : alpha(rows).mean();
     bin.alpha_low = rows.empty() ? bin.lower : alpha(rows).minCoeff();
     bin.alpha_high = rows.empty() ? bin.upper : alpha(rows).maxCoeff();
     if (bin.samples < options.min_samples) {

@@ -47,8 +47,8 @@ struct AlphaBin {
   double alpha_high = 0.0;    ///< largest α of the bin's samples; upper when empty
   Eigen::Index samples = 0;
   FitStatus status = FitStatus::ok;
-  std::string message;        ///< why the bin has no estimates, when not ok
-  LeastSquaresFit fit;        ///< estimates, σ, corrected σ; the stepwise final model
+  std::string message;            ///< why the bin has no estimates, when not ok
+  LeastSquaresFit fit;            ///< estimates, σ, corrected σ; the stepwise final model
   std::vector<StepRecord> steps;  ///< stepwise log; empty for least squares
 
   bool ok() const { return status == FitStatus::ok; }

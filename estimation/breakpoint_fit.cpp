@@ -66,9 +66,9 @@ BreakpointFit fit_breakpoints(const std::vector<BinEstimate>& bins, int order,
   const auto p = static_cast<Eigen::Index>(order + 1);
   const auto n = static_cast<Eigen::Index>(bins.size());
   if (n < p) {
-    return failed(std::move(fit), CurveFitStatus::too_few_bins,
-                  fmt::format("{} bins for a polynomial of order {}: need at least {}", n,
-                              order, p));
+    return failed(
+        std::move(fit), CurveFitStatus::too_few_bins,
+        fmt::format("{} bins for a polynomial of order {}: need at least {}", n, order, p));
   }
   for (const auto& b : bins) {
     if (!std::isfinite(b.alpha) || !std::isfinite(b.value)) {
@@ -78,7 +78,8 @@ BreakpointFit fit_breakpoints(const std::vector<BinEstimate>& bins, int order,
     if (!(b.sigma > 0.0) || !std::isfinite(b.sigma)) {
       return failed(std::move(fit), CurveFitStatus::bad_sigma,
                     fmt::format("bin at alpha {:.4g} deg has standard error {}: it must be "
-                                "positive and finite", b.alpha / units::kDegree, b.sigma));
+                                "positive and finite",
+                                b.alpha / units::kDegree, b.sigma));
     }
   }
   Eigen::MatrixXd a(n, p);
@@ -96,7 +97,8 @@ BreakpointFit fit_breakpoints(const std::vector<BinEstimate>& bins, int order,
   if (!(s[p - 1] > kMinReciprocalCondition * s[0])) {
     return failed(std::move(fit), CurveFitStatus::singular,
                   fmt::format("the {} bins do not determine a polynomial of order {} "
-                              "(coincident alpha)", n, order));
+                              "(coincident alpha)",
+                              n, order));
   }
   const Eigen::MatrixXd vs = scale.asDiagonal() * svd.matrixV() * s.cwiseInverse().asDiagonal();
   fit.coefficients = vs * (svd.matrixU().transpose() * y);

@@ -60,9 +60,9 @@ struct BreakpointFit {
 /// Fits `bins` with a polynomial of `order` (0..5) and tabulates it on `breakpoints`
 /// (rad, strictly increasing). Throws std::invalid_argument for an order outside 0..5 or
 /// breakpoints that are not strictly increasing.
-BreakpointFit fit_breakpoints(const std::vector<BinEstimate>& bins, int order,
-                              const std::vector<double>& breakpoints =
-                                  standard_alpha_breakpoints());
+BreakpointFit fit_breakpoints(
+    const std::vector<BinEstimate>& bins, int order,
+    const std::vector<double>& breakpoints = standard_alpha_breakpoints());
 
 /// The fit as a 1-D GriddedTable on axis "alpha" (rad, out of range: error); its
 /// description gives the order, the fitted α range and the breakpoints outside it.

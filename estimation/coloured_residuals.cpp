@@ -137,11 +137,14 @@ std::vector<Eigen::MatrixXd> residual_cross_correlation(
       for (Eigen::Index b = 0; b < ny; ++b) {
         // Σ_i v_a(i) v_b(i+k) = IFFT(conj(X_a) X_b)[k] (no wrap-around: L ≥ 2n − 1).
         Spectrum prod(static_cast<std::size_t>(length));
-        for (std::size_t f = 0; f < prod.size(); ++f) prod[f] = std::conj(x[static_cast<std::size_t>(a)][f]) * x[static_cast<std::size_t>(b)][f];
+        for (std::size_t f = 0; f < prod.size(); ++f)
+          prod[f] =
+              std::conj(x[static_cast<std::size_t>(a)][f]) * x[static_cast<std::size_t>(b)][f];
         std::vector<double> lagged;
         fft.inv(lagged, prod);
         for (Eigen::Index k = 0; k < n; ++k)
-          r[static_cast<std::size_t>(k)](a, b) += lagged[static_cast<std::size_t>(k)] / static_cast<double>(total);
+          r[static_cast<std::size_t>(k)](a, b) +=
+              lagged[static_cast<std::size_t>(k)] / static_cast<double>(total);
       }
     }
   }
@@ -177,7 +180,9 @@ Eigen::MatrixXd coloured_information(const std::vector<Eigen::MatrixXd>& sensiti
       std::vector<double> c(static_cast<std::size_t>(length), 0.0);
       for (Eigen::Index m = 0; m < n; ++m) {
         c[static_cast<std::size_t>(m)] = cross_correlation[static_cast<std::size_t>(m)](b, a);
-        if (m > 0) c[static_cast<std::size_t>(length - m)] = cross_correlation[static_cast<std::size_t>(m)](a, b);
+        if (m > 0)
+          c[static_cast<std::size_t>(length - m)] =
+              cross_correlation[static_cast<std::size_t>(m)](a, b);
       }
       const Spectrum cf = spectrum(fft, c.data(), length, length);
       const Eigen::Map<const Eigen::VectorXcd> w(cf.data(), length);

@@ -61,8 +61,7 @@ struct Reconstruction {
   const Record* record;
 
   template <class T>
-  bool operator()(const T* x0, const T* bias, const T* scale, const T* offset,
-                  T* residual) const {
+  bool operator()(const T* x0, const T* bias, const T* scale, const T* offset, T* residual) const {
     using std::asin;
     using std::atan2;
     using std::sqrt;
@@ -131,10 +130,11 @@ Record make_record(const Maneuver& m, bool use_psi) {
     const auto v = m.values(kOutputs[c]);
     rec.output[c].assign(v.begin(), v.end());
   }
-  const auto bad = std::find_if(rec.output[0].begin(), rec.output[0].end(),
-                                [](double v) { return !(v > 0.0); });
+  const auto bad =
+      std::find_if(rec.output[0].begin(), rec.output[0].end(), [](double v) { return !(v > 0.0); });
   if (bad != rec.output[0].end()) {
-    throw InputError({.file = m.metadata().source_file, .channel = "V",
+    throw InputError({.file = m.metadata().source_file,
+                      .channel = "V",
                       .sample = static_cast<std::size_t>(bad - rec.output[0].begin())},
                      "airspeed is not positive", "check the V channel of the maneuver");
   }
@@ -196,8 +196,12 @@ CompatibilityResult reconstruct_flight_path(const Maneuver& m,
   std::array<double, kStates> x0{};
   {
     const double v = rec.output[0][0], a = rec.output[1][0], b = rec.output[2][0];
-    x0 = {v * std::cos(a) * std::cos(b), v * std::sin(b), v * std::sin(a) * std::cos(b),
-          rec.output[3][0], rec.output[4][0], rec.has_psi ? rec.output[5][0] : 0.0};
+    x0 = {v * std::cos(a) * std::cos(b),
+          v * std::sin(b),
+          v * std::sin(a) * std::cos(b),
+          rec.output[3][0],
+          rec.output[4][0],
+          rec.has_psi ? rec.output[5][0] : 0.0};
   }
   std::array<double, kBiases> bias{};
   std::array<double, kScales> scale{};
@@ -205,8 +209,8 @@ CompatibilityResult reconstruct_flight_path(const Maneuver& m,
 
   const auto add_reconstruction = [&](ceres::Problem& problem) {
     problem.AddResidualBlock(
-        new ceres::AutoDiffCostFunction<Reconstruction, ceres::DYNAMIC, kStates, kBiases,
-                                        kScales, kOffsets>(new Reconstruction{&rec}, n_residuals),
+        new ceres::AutoDiffCostFunction<Reconstruction, ceres::DYNAMIC, kStates, kBiases, kScales,
+                                        kOffsets>(new Reconstruction{&rec}, n_residuals),
         nullptr, x0.data(), bias.data(), scale.data(), offset.data());
   };
   ceres::Problem problem;
@@ -263,8 +267,8 @@ CompatibilityResult reconstruct_flight_path(const Maneuver& m,
   // manifolds or constant blocks gives the Jacobian in all 18 parameters, then the held
   // columns are dropped.
   const std::vector<std::string> names = {
-      "u0",          "v0",         "w0",        "phi0",        "theta0",      "psi0",
-      "ax_bias",     "ay_bias",    "az_bias",   "p_bias",      "q_bias",      "r_bias",
+      "u0",          "v0",         "w0",        "phi0",        "theta0",       "psi0",
+      "ax_bias",     "ay_bias",    "az_bias",   "p_bias",      "q_bias",       "r_bias",
       "alpha_scale", "beta_scale", "phi_scale", "theta_scale", "alpha_offset", "beta_offset"};
   std::vector<double> values(x0.begin(), x0.end());
   values.insert(values.end(), bias.begin(), bias.end());
@@ -294,8 +298,9 @@ CompatibilityResult reconstruct_flight_path(const Maneuver& m,
   // Relative eigenvalue floor: below 1e-12 the inverse would carry no digits.
   if (!(eig.eigenvalues().minCoeff() > 1e-12 * eig.eigenvalues().maxCoeff())) {
     result.status = CompatibilityStatus::unidentifiable;
-    result.reason = "the information matrix is singular: some biases, scale factors or "
-                    "initial states cannot be told apart on this maneuver";
+    result.reason =
+        "the information matrix is singular: some biases, scale factors or "
+        "initial states cannot be told apart on this maneuver";
   } else {
     const Eigen::MatrixXd cov = info.inverse() * s2;
     for (std::size_t a = 0; a < keep.size(); ++a) {

@@ -40,7 +40,7 @@ struct CompatibilityOptions {
   bool alpha_scale = true, beta_scale = true, phi_scale = true, theta_scale = true;
   bool vane_offsets = false;  ///< b_alpha, b_beta (weakly separable from w0, v0)
   bool use_psi = true;        ///< fit psi when the maneuver has it
-  int max_reweightings = 20;           ///< solves with updated channel weights
+  int max_reweightings = 20;  ///< solves with updated channel weights
 };
 
 enum class CompatibilityStatus {
@@ -58,8 +58,8 @@ struct CompatibilityEstimate {
 };
 
 struct ChannelFit {
-  std::string channel;   ///< V, alpha, beta, phi, theta, psi
-  double rms = 0.0;      ///< measured minus reconstructed, SI
+  std::string channel;  ///< V, alpha, beta, phi, theta, psi
+  double rms = 0.0;     ///< measured minus reconstructed, SI
 };
 
 struct CompatibilityResult {

@@ -24,8 +24,11 @@ class Series {
       constant_ = *fallback;
     } else {
       throw InputError({.file = m.metadata().source_file, .channel = std::string(name)},
-                       std::string("maneuver '").append(m.metadata().maneuver_id)
-                           .append("' has no channel '").append(name).append("'"),
+                       std::string("maneuver '")
+                           .append(m.metadata().maneuver_id)
+                           .append("' has no channel '")
+                           .append(name)
+                           .append("'"),
                        std::string(fix));
     }
   }
@@ -67,10 +70,8 @@ ForceMomentCoefficients force_moment_coefficients(const Maneuver& m,
   const Series iyy(m, "Iyy", from_mass(&flight_data::MassProperties::iyy_kg_m2), kMassFix);
   const Series izz(m, "Izz", from_mass(&flight_data::MassProperties::izz_kg_m2), kMassFix);
   const Series ixz(m, "Ixz", from_mass(&flight_data::MassProperties::ixz_kg_m2), kMassFix);
-  const Series area(m, "S", from_geometry(&flight_data::ReferenceGeometry::area_m2),
-                    kGeometryFix);
-  const Series span(m, "b", from_geometry(&flight_data::ReferenceGeometry::span_m),
-                    kGeometryFix);
+  const Series area(m, "S", from_geometry(&flight_data::ReferenceGeometry::area_m2), kGeometryFix);
+  const Series span(m, "b", from_geometry(&flight_data::ReferenceGeometry::span_m), kGeometryFix);
   const Series chord(m, "cbar", from_geometry(&flight_data::ReferenceGeometry::chord_m),
                      kGeometryFix);
   std::vector<double> qbar;
@@ -81,7 +82,8 @@ ForceMomentCoefficients force_moment_coefficients(const Maneuver& m,
     const auto rho = m.values("rho");
     const auto airspeed = m.values("V");
     qbar.resize(m.samples());
-    for (std::size_t i = 0; i < qbar.size(); ++i) qbar[i] = 0.5 * rho[i] * airspeed[i] * airspeed[i];
+    for (std::size_t i = 0; i < qbar.size(); ++i)
+      qbar[i] = 0.5 * rho[i] * airspeed[i] * airspeed[i];
   }
   const auto ax = m.values("ax"), ay = m.values("ay"), az = m.values("az");
   const auto p = m.values("p"), q = m.values("q"), r = m.values("r");
@@ -106,15 +108,15 @@ ForceMomentCoefficients force_moment_coefficients(const Maneuver& m,
     c.CX[i] = mass[i] * ax[i] / qs;
     c.CY[i] = mass[i] * ay[i] / qs;
     c.CZ[i] = mass[i] * az[i] / qs;
-    c.Cl[i] = (ixx[i] * pdot[i] - ixz[i] * (rdot[i] + p[i] * q[i]) +
-               (izz[i] - iyy[i]) * q[i] * r[i]) /
-              (qs * span[i]);
+    c.Cl[i] =
+        (ixx[i] * pdot[i] - ixz[i] * (rdot[i] + p[i] * q[i]) + (izz[i] - iyy[i]) * q[i] * r[i]) /
+        (qs * span[i]);
     c.Cm[i] = (iyy[i] * qdot[i] + (ixx[i] - izz[i]) * p[i] * r[i] +
                ixz[i] * (p[i] * p[i] - r[i] * r[i])) /
               (qs * chord[i]);
-    c.Cn[i] = (izz[i] * rdot[i] - ixz[i] * (pdot[i] - q[i] * r[i]) +
-               (iyy[i] - ixx[i]) * p[i] * q[i]) /
-              (qs * span[i]);
+    c.Cn[i] =
+        (izz[i] * rdot[i] - ixz[i] * (pdot[i] - q[i] * r[i]) + (iyy[i] - ixx[i]) * p[i] * q[i]) /
+        (qs * span[i]);
   }
   return c;
 }

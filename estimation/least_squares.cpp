@@ -34,8 +34,8 @@ void check_call(const RegressorMatrix& regressors, const Eigen::VectorXd& respon
                                 " names for " + std::to_string(p) + " columns");
   }
   if (response.size() != regressors.columns.rows()) {
-    throw std::invalid_argument("least squares: response has " +
-                                std::to_string(response.size()) + " samples, regressors " +
+    throw std::invalid_argument("least squares: response has " + std::to_string(response.size()) +
+                                " samples, regressors " +
                                 std::to_string(regressors.columns.rows()));
   }
   const std::set<std::string> unique(regressors.names.begin(), regressors.names.end());
@@ -43,8 +43,8 @@ void check_call(const RegressorMatrix& regressors, const Eigen::VectorXd& respon
     throw std::invalid_argument("least squares: duplicate regressor names");
   }
   if (!regressors.segments.empty() &&
-      std::accumulate(regressors.segments.begin(), regressors.segments.end(),
-                      Eigen::Index{0}) != response.size()) {
+      std::accumulate(regressors.segments.begin(), regressors.segments.end(), Eigen::Index{0}) !=
+          response.size()) {
     throw std::invalid_argument("least squares: segment lengths do not sum to the samples");
   }
 }
@@ -62,23 +62,20 @@ std::pair<FitStatus, std::string> screen(const RegressorMatrix& regressors,
   const auto n = x.rows();
   const auto p = x.cols();
   if (n < p + 1) {
-    return {FitStatus::too_few_samples,
-            std::to_string(n) + " samples for " + std::to_string(p) +
-                " terms: need at least " + std::to_string(p + 1)};
+    return {FitStatus::too_few_samples, std::to_string(n) + " samples for " + std::to_string(p) +
+                                            " terms: need at least " + std::to_string(p + 1)};
   }
   for (Eigen::Index c = 0; c < p; ++c) {
     for (Eigen::Index i = 0; i < n; ++i) {
       if (!std::isfinite(x(i, c))) {
         return {FitStatus::non_finite_data, "regressor '" + regressors.names[c] +
-                                                "' is not finite at sample " +
-                                                std::to_string(i)};
+                                                "' is not finite at sample " + std::to_string(i)};
       }
     }
   }
   for (Eigen::Index i = 0; i < n; ++i) {
     if (!std::isfinite(response[i])) {
-      return {FitStatus::non_finite_data,
-              "response is not finite at sample " + std::to_string(i)};
+      return {FitStatus::non_finite_data, "response is not finite at sample " + std::to_string(i)};
     }
   }
   std::vector<std::string> constant;
@@ -114,8 +111,7 @@ const char* to_string(FitStatus status) {
   return "unknown";
 }
 
-LeastSquaresFit least_squares(const RegressorMatrix& regressors,
-                              const Eigen::VectorXd& response,
+LeastSquaresFit least_squares(const RegressorMatrix& regressors, const Eigen::VectorXd& response,
                               const LeastSquaresOptions& options) {
   check_call(regressors, response);
   LeastSquaresFit fit;
@@ -157,11 +153,9 @@ LeastSquaresFit least_squares(const RegressorMatrix& regressors,
 
   const Eigen::MatrixXd v_over_s = svd.matrixV() * sv.cwiseInverse().asDiagonal();
   const Eigen::VectorXd theta =
-      (v_over_s * (svd.matrixU().transpose() * (q.transpose() * response)))
-          .cwiseQuotient(scale);
+      (v_over_s * (svd.matrixU().transpose() * (q.transpose() * response))).cwiseQuotient(scale);
   const Eigen::MatrixXd xtx_inverse = scale.cwiseInverse().asDiagonal() * v_over_s *
-                                      v_over_s.transpose() *
-                                      scale.cwiseInverse().asDiagonal();
+                                      v_over_s.transpose() * scale.cwiseInverse().asDiagonal();
   fit.residuals = response - x * theta;
   fit.sse = fit.residuals.squaredNorm();
   fit.s2 = fit.sse / static_cast<double>(n - p);
@@ -182,8 +176,7 @@ LeastSquaresFit least_squares(const RegressorMatrix& regressors,
   if (options.corrected_covariance) {
     fit.residual_autocorrelation = residual_autocorrelation(fit.residuals, regressors.segments);
     fit.covariance_corrected =
-        xtx_inverse *
-        coloured_information(x, fit.residual_autocorrelation, regressors.segments) *
+        xtx_inverse * coloured_information(x, fit.residual_autocorrelation, regressors.segments) *
         xtx_inverse;
   }
   for (Eigen::Index c = 0; c < p; ++c) {
@@ -195,8 +188,8 @@ LeastSquaresFit least_squares(const RegressorMatrix& regressors,
     if (options.corrected_covariance) {
       term.std_error_corrected = std::sqrt(std::max(fit.covariance_corrected(c, c), 0.0));
     }
-    term.partial_f = variance > 0.0 ? theta[c] * theta[c] / variance
-                                    : (theta[c] == 0.0 ? 0.0 : kInf);
+    term.partial_f =
+        variance > 0.0 ? theta[c] * theta[c] / variance : (theta[c] == 0.0 ? 0.0 : kInf);
     fit.terms.push_back(std::move(term));
   }
   return fit;

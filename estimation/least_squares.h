@@ -22,9 +22,9 @@ namespace tailsim::estimation {
 
 /// Named regressor columns of one or several concatenated records.
 struct RegressorMatrix {
-  std::vector<std::string> names;        ///< one per column, unique (cli-contract term names)
-  Eigen::MatrixXd columns;               ///< N × p
-  std::vector<Eigen::Index> segments;    ///< sample counts of the records; empty = one record
+  std::vector<std::string> names;      ///< one per column, unique (cli-contract term names)
+  Eigen::MatrixXd columns;             ///< N × p
+  std::vector<Eigen::Index> segments;  ///< sample counts of the records; empty = one record
 };
 
 enum class FitStatus {
@@ -57,25 +57,24 @@ struct TermEstimate {
 
 struct LeastSquaresFit {
   FitStatus status = FitStatus::ok;
-  std::string message;                      ///< what is wrong and which terms, when not ok
-  std::vector<TermEstimate> terms;          ///< in column order; empty when not ok
-  Eigen::MatrixXd covariance;               ///< conventional, p × p
-  Eigen::MatrixXd covariance_corrected;     ///< empty unless corrected_covariance
-  Eigen::VectorXd residuals;                ///< v = z − Xθ̂
-  Eigen::VectorXd residual_autocorrelation; ///< biased R_vv(k), k = 0.. (empty unless corrected)
+  std::string message;                       ///< what is wrong and which terms, when not ok
+  std::vector<TermEstimate> terms;           ///< in column order; empty when not ok
+  Eigen::MatrixXd covariance;                ///< conventional, p × p
+  Eigen::MatrixXd covariance_corrected;      ///< empty unless corrected_covariance
+  Eigen::VectorXd residuals;                 ///< v = z − Xθ̂
+  Eigen::VectorXd residual_autocorrelation;  ///< biased R_vv(k), k = 0.. (empty unless corrected)
   Eigen::Index samples = 0;
-  double sse = 0.0;                  ///< vᵀv
-  double s2 = 0.0;                   ///< vᵀv / (N − p)
+  double sse = 0.0;  ///< vᵀv
+  double s2 = 0.0;   ///< vᵀv / (N − p)
   double r2 = 0.0;
-  double press = 0.0;                ///< +inf when a sample has leverage 1
-  double reciprocal_condition = 0.0; ///< of X with unit-norm columns
+  double press = 0.0;                 ///< +inf when a sample has leverage 1
+  double reciprocal_condition = 0.0;  ///< of X with unit-norm columns
 
   bool ok() const { return status == FitStatus::ok; }
 };
 
 /// Fits `response` (N) on every column of `regressors`.
-LeastSquaresFit least_squares(const RegressorMatrix& regressors,
-                              const Eigen::VectorXd& response,
+LeastSquaresFit least_squares(const RegressorMatrix& regressors, const Eigen::VectorXd& response,
                               const LeastSquaresOptions& options = {});
 
 }  // namespace tailsim::estimation

@@ -11,6 +11,7 @@
 
 #include <memory>
 
+#include "estimation/oe_residuals.h"
 #include "estimation/output_error_model.h"
 
 namespace tailsim::estimation::detail {
@@ -23,14 +24,7 @@ struct OeResidual {
   template <class T>
   bool operator()(const T* shared, const T* local, T* residuals) const {
     Dynamics::simulate(*record, shared, local, residuals);
-    const Eigen::Index n = record->z.rows();
-    const auto& w = *weights;
-    for (Eigen::Index k = 0; k < n; ++k) {
-      for (int j = 0; j < Dynamics::kOutputs; ++j) {
-        T& r = residuals[k * Dynamics::kOutputs + j];
-        r = (r - record->z(k, j)) * w[j];
-      }
-    }
+    weigh_residuals(*record, *weights, residuals);
     return true;
   }
 };
@@ -42,26 +36,21 @@ ceres::CostFunction* make_cost_function(const OeRecord& record,
   const int residuals = static_cast<int>(record.z.rows()) * Dynamics::kOutputs;
   using F = OeResidual<Dynamics>;
   if (differentiation == Differentiation::automatic) {
-    return new ceres::AutoDiffCostFunction<F, ceres::DYNAMIC, Dynamics::kShared,
-                                           Dynamics::kLocal>(new F{&record, weights},
-                                                             residuals);
+    return new ceres::AutoDiffCostFunction<F, ceres::DYNAMIC, Dynamics::kShared, Dynamics::kLocal>(
+        new F{&record, weights}, residuals);
   }
-  return new ceres::NumericDiffCostFunction<F, ceres::CENTRAL, ceres::DYNAMIC,
-                                            Dynamics::kShared, Dynamics::kLocal>(
-      new F{&record, weights}, ceres::TAKE_OWNERSHIP, residuals);
+  return new ceres::NumericDiffCostFunction<F, ceres::CENTRAL, ceres::DYNAMIC, Dynamics::kShared,
+                                            Dynamics::kLocal>(new F{&record, weights},
+                                                              ceres::TAKE_OWNERSHIP, residuals);
 }
 
 /// Runs Dynamics::simulate in double.
 template <class Dynamics>
 Eigen::MatrixXd simulate_outputs(const OeRecord& record, const Eigen::VectorXd& shared,
                                  const Eigen::VectorXd& local) {
-  const Eigen::Index n = record.z.rows();
-  std::vector<double> y(static_cast<std::size_t>(n * Dynamics::kOutputs));
-  Dynamics::simulate(record, shared.data(), local.data(), y.data());
-  Eigen::MatrixXd out(n, Dynamics::kOutputs);
-  for (Eigen::Index k = 0; k < n; ++k)
-    for (int j = 0; j < Dynamics::kOutputs; ++j) out(k, j) = y[static_cast<std::size_t>(k * Dynamics::kOutputs + j)];
-  return out;
+  return simulated_outputs(record.z.rows(), Dynamics::kOutputs, [&](double* y) {
+    Dynamics::simulate(record, shared.data(), local.data(), y);
+  });
 }
 
 }  // namespace tailsim::estimation::detail

@@ -17,8 +17,8 @@ struct LateralDynamics {
   static constexpr int kShared = 13, kLocal = 9, kOutputs = 5;
 
   template <class T>
-  static void derivative(const Eigen::VectorXd& c, const T* s, const T* l, const T* x,
-                         double da, double dr, T* xdot) {
+  static void derivative(const Eigen::VectorXd& c, const T* s, const T* l, const T* x, double da,
+                         double dr, T* xdot) {
     const T& beta = x[0];
     const T& p = x[1];
     const T& r = x[2];
@@ -64,9 +64,7 @@ class LateralModel final : public OutputErrorModel {
  public:
   explicit LateralModel(LateralModelOptions o) : options_(o) {}
 
-  std::string name() const override {
-    return options_.hold_initial_state ? "sidpac-lat" : "lat";
-  }
+  std::string name() const override { return options_.hold_initial_state ? "sidpac-lat" : "lat"; }
   const std::vector<std::string>& shared_names() const override { return shared_; }
   const std::vector<std::string>& local_names() const override { return local_; }
   const std::vector<std::string>& output_names() const override { return outputs_; }
@@ -107,15 +105,14 @@ class LateralModel final : public OutputErrorModel {
     const double area = detail::mean(detail::geometry(m, "S", model));
     const double span = detail::mean(detail::geometry(m, "b", model));
     rec.c.resize(11);
-    rec.c << qbar * area / (mass * v), std::sin(alpha), std::cos(alpha),
-        g0 * std::cos(theta) / v, std::tan(theta), span / (2.0 * v), qbar * area * span, ixx,
-        izz, ixz, qbar * area / (mass * g0);
+    rec.c << qbar * area / (mass * v), std::sin(alpha), std::cos(alpha), g0 * std::cos(theta) / v,
+        std::tan(theta), span / (2.0 * v), qbar * area * span, ixx, izz, ixz,
+        qbar * area / (mass * g0);
     rec.local_start = Eigen::VectorXd::Zero(9);
     return rec;
   }
 
-  Eigen::VectorXd shared_start(
-      const std::vector<flight_data::Maneuver>& maneuvers) const override {
+  Eigen::VectorXd shared_start(const std::vector<flight_data::Maneuver>& maneuvers) const override {
     Eigen::VectorXd s(13);
     // Typical light-twin values, used when the files have no coefficient columns.
     s << -0.8, 0.8, 0.3, -0.1, -0.5, 0.15, -0.2, 0.03, 0.08, -0.05, -0.2, 0.0, -0.12;
@@ -148,17 +145,15 @@ class LateralModel final : public OutputErrorModel {
   ceres::CostFunction* cost_function(const OeRecord& record,
                                      std::shared_ptr<const Eigen::VectorXd> weights,
                                      Differentiation differentiation) const override {
-    return detail::make_cost_function<LateralDynamics>(record, std::move(weights),
-                                                       differentiation);
+    return detail::make_cost_function<LateralDynamics>(record, std::move(weights), differentiation);
   }
 
  private:
   LateralModelOptions options_;
-  std::vector<std::string> shared_ = {"CY.beta", "CY.rhat",    "CY.rudder", "Cl.beta",
-                                      "Cl.phat", "Cl.rhat",    "Cl.aileron", "Cl.rudder",
-                                      "Cn.beta", "Cn.phat",    "Cn.rhat",   "Cn.aileron",
-                                      "Cn.rudder"};
-  std::vector<std::string> local_ = {"beta0", "p0", "r0", "phi0", "b_betadot",
+  std::vector<std::string> shared_ = {"CY.beta", "CY.rhat",    "CY.rudder", "Cl.beta", "Cl.phat",
+                                      "Cl.rhat", "Cl.aileron", "Cl.rudder", "Cn.beta", "Cn.phat",
+                                      "Cn.rhat", "Cn.aileron", "Cn.rudder"};
+  std::vector<std::string> local_ = {"beta0",  "p0",     "r0",       "phi0", "b_betadot",
                                      "b_pdot", "b_rdot", "b_phidot", "b_ay"};
   std::vector<std::string> outputs_ = {"beta", "p", "r", "phi", "ay"};
 };

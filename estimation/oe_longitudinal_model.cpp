@@ -41,8 +41,7 @@ struct LongitudinalDynamics {
               (ca * (qbar * c[0] * czv / mass + g * std::cos(theta) * std::cos(phi)) -
                sa * (ax - g * std::sin(theta))) /
                   (v * std::cos(beta));
-    xdot[1] = (qbar * c[0] * c[1] * cm + (m[13] - m[11]) * p * r + m[14] * (r * r - p * p)) /
-              m[12];
+    xdot[1] = (qbar * c[0] * c[1] * cm + (m[13] - m[11]) * p * r + m[14] * (r * r - p * p)) / m[12];
   }
 
   template <class T>
@@ -73,9 +72,7 @@ class LongitudinalModel final : public OutputErrorModel {
  public:
   explicit LongitudinalModel(LongitudinalModelOptions o) : options_(o) {}
 
-  std::string name() const override {
-    return options_.hold_initial_state ? "sidpac-lon" : "lon";
-  }
+  std::string name() const override { return options_.hold_initial_state ? "sidpac-lon" : "lon"; }
   const std::vector<std::string>& shared_names() const override { return shared_; }
   const std::vector<std::string>& local_names() const override { return local_; }
   const std::vector<std::string>& output_names() const override { return outputs_; }
@@ -134,8 +131,7 @@ class LongitudinalModel final : public OutputErrorModel {
     return rec;
   }
 
-  Eigen::VectorXd shared_start(
-      const std::vector<flight_data::Maneuver>& maneuvers) const override {
+  Eigen::VectorXd shared_start(const std::vector<flight_data::Maneuver>& maneuvers) const override {
     Eigen::VectorXd s(5);
     s << -5.0, -0.4, -1.0, -30.0, -1.5;  // typical, when there are no coefficient columns
     for (const auto& m : maneuvers)
@@ -174,8 +170,7 @@ class LongitudinalModel final : public OutputErrorModel {
 
 }  // namespace
 
-std::unique_ptr<OutputErrorModel> make_longitudinal_model(
-    const LongitudinalModelOptions& options) {
+std::unique_ptr<OutputErrorModel> make_longitudinal_model(const LongitudinalModelOptions& options) {
   return std::make_unique<LongitudinalModel>(options);
 }
 

@@ -19,7 +19,8 @@ inline std::vector<double> required(const flight_data::Maneuver& m, const std::s
   if (!m.has(name)) {
     throw InputError({.file = m.metadata().source_file, .channel = name},
                      fmt::format("maneuver '{}' has no '{}' channel, needed by the {} "
-                                 "output-error model", m.metadata().maneuver_id, name, model),
+                                 "output-error model",
+                                 m.metadata().maneuver_id, name, model),
                      fmt::format("add the {} channel to the file", name));
   }
   const auto v = m.values(name);

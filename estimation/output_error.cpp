@@ -11,6 +11,7 @@
 #include <exception>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -68,8 +69,8 @@ class CostToleranceCallback final : public ceres::IterationCallback {
     const double actual = std::abs(s.cost_change);
     const double predicted =
         s.relative_decrease != 0.0 ? std::abs(s.cost_change / s.relative_decrease) : actual;
-    const bool small = s.step_is_successful ? actual < tolerance_
-                                            : actual < tolerance_ && predicted < tolerance_;
+    const bool small =
+        s.step_is_successful ? actual < tolerance_ : actual < tolerance_ && predicted < tolerance_;
     return small ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
   }
 
@@ -85,7 +86,8 @@ struct Residuals {
 // f(i) for i in [0, n) on up to `threads` threads (the caller's among them); the first
 // exception thrown by f is rethrown here once every thread has finished.
 void for_each_index(std::size_t n, int threads, const std::function<void(std::size_t)>& f) {
-  const std::size_t workers = std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), n);
+  const std::size_t workers =
+      std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), n);
   std::atomic<std::size_t> next{0};
   std::exception_ptr error;
   std::mutex error_mutex;
@@ -128,50 +130,57 @@ Residuals residuals(const OutputErrorModel& model, const std::vector<OeRecord>& 
 
 double weighted_cost(const Residuals& res, const Eigen::VectorXd& r) {
   double c = 0.0;
-  for (const auto& v : res.v) c += (v.colwise().squaredNorm().transpose().array() / r.array()).sum();
+  for (const auto& v : res.v)
+    c += (v.colwise().squaredNorm().transpose().array() / r.array()).sum();
   return 0.5 * c;
 }
 
-}  // namespace
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
 
-OeResult output_error(const OutputErrorModel& model, const std::vector<OeRecord>& records,
-                      const Eigen::VectorXd& shared_start, const OeOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
+// ---- Set-up ------------------------------------------------------------------------------
+
+// The result at the start: the shared and per-maneuver local start values, sizes checked.
+OeResult starting_point(const OutputErrorModel& model, const std::vector<OeRecord>& records,
+                        const Eigen::VectorXd& shared_start) {
   const int ns = static_cast<int>(model.shared_names().size());
   const int nl = static_cast<int>(model.local_names().size());
-  const auto ny = static_cast<Eigen::Index>(model.output_names().size());
   if (records.empty()) throw std::invalid_argument("output error: no maneuvers");
   if (shared_start.size() != ns) throw std::invalid_argument("output error: shared start size");
-  const std::vector<int> held = model.held_local();
-
   OeResult result;
   result.shared = shared_start;
   for (const auto& rec : records) {
     if (rec.local_start.size() != nl) throw std::invalid_argument("output error: local start");
     result.local.push_back(rec.local_start);
   }
+  return result;
+}
 
-  auto weights = std::make_shared<Eigen::VectorXd>(ny);
-  Residuals res = residuals(model, records, result.shared, result.local, options.threads);
-  Eigen::VectorXd r = res.r;
-  if (!(r.array() > 0.0).all() || !r.allFinite()) {
-    result.status = OeStatus::solver_failure;
-    result.message = "the starting residuals are zero or not finite for an output";
-    return result;
-  }
-  *weights = r.cwiseSqrt().cwiseInverse();
-  const Residuals initial = res;
+// The measurement-noise estimate R = diag(Σ v²/N), the residuals it comes from, and the
+// weights R^(-1/2) that every cost function reads (shared with them, updated in place).
+struct NoiseEstimate {
+  Residuals res;
+  Eigen::VectorXd r;
+  std::shared_ptr<Eigen::VectorXd> weights;
+};
 
-  ceres::Problem::Options problem_options;
-  ceres::Problem problem(problem_options);
+// The Ceres problem over the result's own parameter vectors: the shared block, and per
+// maneuver its residual block and local block (the model's held entries fixed). Returns the
+// Schur ordering: the local blocks eliminated first (group 0), the shared block last.
+std::shared_ptr<ceres::ParameterBlockOrdering> add_maneuvers(
+    ceres::Problem& problem, const OutputErrorModel& model, const std::vector<OeRecord>& records,
+    const std::vector<int>& held, const std::shared_ptr<Eigen::VectorXd>& weights,
+    Differentiation differentiation, OeResult& result) {
+  const int ns = static_cast<int>(model.shared_names().size());
+  const int nl = static_cast<int>(model.local_names().size());
   problem.AddParameterBlock(result.shared.data(), ns);
   auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
   ordering->AddElementToGroup(result.shared.data(), 1);
   for (std::size_t i = 0; i < records.size(); ++i) {
     double* local = result.local[i].data();
-    problem.AddResidualBlock(
-        model.cost_function(records[i], weights, options.differentiation), nullptr,
-        result.shared.data(), local);
+    problem.AddResidualBlock(model.cost_function(records[i], weights, differentiation), nullptr,
+                             result.shared.data(), local);
     if (static_cast<int>(held.size()) == nl) {
       problem.SetParameterBlockConstant(local);
     } else if (!held.empty()) {
@@ -179,21 +188,69 @@ OeResult output_error(const OutputErrorModel& model, const std::vector<OeRecord>
     }
     ordering->AddElementToGroup(local, 0);
   }
+  return ordering;
+}
 
+// Levenberg–Marquardt with the Schur complement: DENSE_SCHUR for one maneuver, SPARSE_SCHUR
+// (SuiteSparse, when available) for more.
+ceres::Solver::Options solver_options(const OeOptions& options, std::size_t maneuvers,
+                                      std::shared_ptr<ceres::ParameterBlockOrdering> ordering) {
   ceres::Solver::Options so;
   so.minimizer_type = ceres::TRUST_REGION;
   so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  const bool sparse = records.size() > 1 &&
-                      ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE);
+  const bool sparse =
+      maneuvers > 1 && ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE);
   so.linear_solver_type = sparse ? ceres::SPARSE_SCHUR : ceres::DENSE_SCHUR;
   so.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
-  so.linear_solver_ordering = ordering;
+  so.linear_solver_ordering = std::move(ordering);
   so.max_num_iterations = options.max_iterations;
   so.function_tolerance = options.function_tolerance;
   so.parameter_tolerance = options.parameter_tolerance;
   so.gradient_tolerance = options.gradient_tolerance;
   so.num_threads = options.threads;
   so.logging_type = ceres::SILENT;
+  return so;
+}
+
+// ---- Relaxation --------------------------------------------------------------------------
+
+// Adds one inner solve's iterations and Ceres timers to the result.
+void add_solve(const ceres::Solver::Summary& summary, OeResult& result) {
+  result.iterations += static_cast<int>(summary.iterations.size()) - 1;
+  result.timings.jacobian += summary.jacobian_evaluation_time_in_seconds;
+  result.timings.residual += summary.residual_evaluation_time_in_seconds;
+  result.timings.linear_solver += summary.linear_solver_time_in_seconds;
+  result.timings.minimizer += summary.minimizer_time_in_seconds;
+  result.timings.linear_solver_type =
+      ceres::LinearSolverTypeToString(summary.linear_solver_type_used);
+}
+
+// R re-estimated at the result's current parameters, the weights with it. Returns the
+// largest relative change of an entry of R, max |R_new/R − 1|.
+double update_noise(const OutputErrorModel& model, const std::vector<OeRecord>& records,
+                    int threads, NoiseEstimate& noise, OeResult& result) {
+  const auto tr = std::chrono::steady_clock::now();
+  noise.res = residuals(model, records, result.shared, result.local, threads);
+  result.timings.r_updates += seconds_since(tr);
+  const double change = (noise.res.r.array() / noise.r.array() - 1.0).abs().maxCoeff();
+  noise.r = noise.res.r;
+  *noise.weights = noise.r.cwiseSqrt().cwiseInverse();
+  return change;
+}
+
+struct Relaxation {
+  int steps = 0;              // relaxation steps completed (inner solve and R update)
+  bool converged = false;     // R changed by at most r_tolerance in the last step
+  std::string inner_problem;  // the last inner solve that hit its iteration limit, if any
+};
+
+// SIDPAC's relaxation: Ceres to convergence with R fixed, then R re-estimated, until no entry
+// of R changes by more than options.r_tolerance or options.max_relaxations steps are done.
+// Leaves the parameters in the result and R at the last optimum in `noise`. Empty when Ceres
+// fails (the result's status and message say why).
+std::optional<Relaxation> relax(ceres::Problem& problem, ceres::Solver::Options so,
+                                const OutputErrorModel& model, const std::vector<OeRecord>& records,
+                                const OeOptions& options, NoiseEstimate& noise, OeResult& result) {
   int relaxation = 0;
   std::unique_ptr<ProgressCallback> callback;
   if (options.progress) {
@@ -203,60 +260,48 @@ OeResult output_error(const OutputErrorModel& model, const std::vector<OeRecord>
   CostToleranceCallback cost_stop(options.cost_tolerance);
   if (options.cost_tolerance > 0.0) so.callbacks.push_back(&cost_stop);
 
-  bool converged = false;
-  std::string inner_problem;
+  Relaxation out;
   for (relaxation = 0; relaxation < options.max_relaxations; ++relaxation) {
     ceres::Solver::Summary summary;
     ceres::Solve(so, &problem, &summary);
-    result.iterations += static_cast<int>(summary.iterations.size()) - 1;
-    result.timings.jacobian += summary.jacobian_evaluation_time_in_seconds;
-    result.timings.residual += summary.residual_evaluation_time_in_seconds;
-    result.timings.linear_solver += summary.linear_solver_time_in_seconds;
-    result.timings.minimizer += summary.minimizer_time_in_seconds;
-    result.timings.linear_solver_type = ceres::LinearSolverTypeToString(summary.linear_solver_type_used);
+    add_solve(summary, result);
     if (summary.termination_type == ceres::FAILURE ||
         summary.termination_type == ceres::USER_FAILURE || !summary.IsSolutionUsable()) {
       result.status = OeStatus::solver_failure;
-      result.message = fmt::format("Ceres failed in relaxation step {}: {}", relaxation,
-                                   summary.message);
-      return result;
+      result.message =
+          fmt::format("Ceres failed in relaxation step {}: {}", relaxation, summary.message);
+      result.relaxations = out.steps;
+      return std::nullopt;
     }
     if (summary.termination_type == ceres::NO_CONVERGENCE) {
-      inner_problem = fmt::format("relaxation step {}: {}", relaxation, summary.message);
+      out.inner_problem = fmt::format("relaxation step {}: {}", relaxation, summary.message);
     }
-    const auto tr = std::chrono::steady_clock::now();
-    res = residuals(model, records, result.shared, result.local, options.threads);
-    result.timings.r_updates += std::chrono::duration<double>(std::chrono::steady_clock::now() - tr).count();
-    const double change = (res.r.array() / r.array() - 1.0).abs().maxCoeff();
-    r = res.r;
-    *weights = r.cwiseSqrt().cwiseInverse();
+    const double change = update_noise(model, records, options.threads, noise, result);
+    ++out.steps;
     if (options.progress) {
       OeProgress p;
       p.relaxation = relaxation;
-      p.cost = weighted_cost(res, r);
+      p.cost = weighted_cost(noise.res, noise.r);
       p.max_r_change = change;
       p.r_update = true;
       options.progress(p);
     }
     if (change <= options.r_tolerance) {
-      converged = true;
+      out.converged = true;
       break;
     }
   }
-  result.relaxations = relaxation + 1;
-  result.cost_initial = weighted_cost(initial, r);
-  result.cost_final = weighted_cost(res, r);
-  result.residuals = res.v;
-  if (!converged) {
-    result.status = OeStatus::not_converged;
-    result.message = fmt::format("R still changed by more than {:g} after {} relaxation steps",
-                                 options.r_tolerance, options.max_relaxations);
-  } else if (!inner_problem.empty()) {
-    result.status = OeStatus::not_converged;
-    result.message = "inner solve hit its iteration limit: " + inner_problem;
-  }
+  return out;
+}
 
-  // Outputs: residual std and R².
+// ---- Fit summary -------------------------------------------------------------------------
+
+// Per output: the residual standard deviation sqrt(R) and R² over all maneuvers.
+std::vector<OeOutputFit> output_fits(const OutputErrorModel& model,
+                                     const std::vector<OeRecord>& records, const Residuals& res,
+                                     const Eigen::VectorXd& r) {
+  std::vector<OeOutputFit> fits;
+  const auto ny = static_cast<Eigen::Index>(model.output_names().size());
   for (Eigen::Index j = 0; j < ny; ++j) {
     double sse = 0.0, sst = 0.0, sum = 0.0, n = 0.0;
     for (const auto& rec : records) {
@@ -268,14 +313,26 @@ OeResult output_error(const OutputErrorModel& model, const std::vector<OeRecord>
       sse += res.v[i].col(j).squaredNorm();
       sst += (records[i].z.col(j).array() - mean).square().sum();
     }
-    result.outputs.push_back({model.output_names()[static_cast<std::size_t>(j)],
-                              std::sqrt(r[j]), sst > 0.0 ? 1.0 - sse / sst : 0.0});
+    fits.push_back({model.output_names()[static_cast<std::size_t>(j)], std::sqrt(r[j]),
+                    sst > 0.0 ? 1.0 - sse / sst : 0.0});
   }
+  return fits;
+}
 
-  // Parameter list and free-parameter indexing.
+// The indices of the local parameters that are estimated (not held).
+std::vector<int> free_locals(int nl, const std::vector<int>& held) {
   std::vector<int> local_free;
   for (int j = 0; j < nl; ++j)
     if (std::find(held.begin(), held.end(), j) == held.end()) local_free.push_back(j);
+  return local_free;
+}
+
+// The parameter list (shared block, then each maneuver's locals) at the estimates, and the
+// parameters[] index of each free one (the covariance's rows).
+void list_parameters(const OutputErrorModel& model, const std::vector<OeRecord>& records,
+                     const std::vector<int>& held, OeResult& result) {
+  const int ns = static_cast<int>(model.shared_names().size());
+  const int nl = static_cast<int>(model.local_names().size());
   for (int j = 0; j < ns; ++j) {
     result.parameters.push_back({model.shared_names()[static_cast<std::size_t>(j)], "",
                                  result.shared[j], false, 0.0, 0.0, false});
@@ -290,127 +347,239 @@ OeResult output_error(const OutputErrorModel& model, const std::vector<OeRecord>
       if (!is_held) result.free_index.push_back(static_cast<int>(result.parameters.size()) - 1);
     }
   }
-  const auto nf = static_cast<Eigen::Index>(result.free_index.size());
-  if (!options.compute_covariance) {
-    result.solve_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return result;
-  }
+}
 
-  // Fisher information and the coloured middle factor, per maneuver, with the final R.
-  const auto tc = std::chrono::steady_clock::now();
+// ---- Cramér–Rao bounds and corrected errors ----------------------------------------------
+
+// What the coloured middle factor needs of the final residuals: each output's
+// autocorrelation over all maneuvers (one segment each), or, with cross-correlated outputs,
+// the cross-correlation matrices.
+struct ResidualCorrelation {
   std::vector<Eigen::VectorXd> autocorrelation;
   std::vector<Eigen::MatrixXd> cross;
-  if (options.cross_correlated_outputs) {
-    cross = residual_cross_correlation(res.v);
-  } else {
-    std::vector<Eigen::Index> segments;
-    Eigen::Index total = 0;
-    for (const auto& rec : records) {
-      segments.push_back(rec.z.rows());
-      total += rec.z.rows();
-    }
-    for (Eigen::Index j = 0; j < ny; ++j) {
-      Eigen::VectorXd v(total);
-      Eigen::Index at = 0;
-      for (const auto& vi : res.v) {
-        v.segment(at, vi.rows()) = vi.col(j);
-        at += vi.rows();
-      }
-      autocorrelation.push_back(residual_autocorrelation(v, segments));
-    }
+};
+
+ResidualCorrelation residual_correlation(const std::vector<OeRecord>& records, const Residuals& res,
+                                         Eigen::Index ny, bool cross_correlated_outputs) {
+  ResidualCorrelation out;
+  if (cross_correlated_outputs) {
+    out.cross = residual_cross_correlation(res.v);
+    return out;
   }
-  Eigen::MatrixXd information = Eigen::MatrixXd::Zero(nf, nf);
-  Eigen::MatrixXd middle = Eigen::MatrixXd::Zero(nf, nf);
+  std::vector<Eigen::Index> segments;
+  Eigen::Index total = 0;
+  for (const auto& rec : records) {
+    segments.push_back(rec.z.rows());
+    total += rec.z.rows();
+  }
+  for (Eigen::Index j = 0; j < ny; ++j) {
+    Eigen::VectorXd v(total);
+    Eigen::Index at = 0;
+    for (const auto& vi : res.v) {
+      v.segment(at, vi.rows()) = vi.col(j);
+      at += vi.rows();
+    }
+    out.autocorrelation.push_back(residual_autocorrelation(v, segments));
+  }
+  return out;
+}
+
+// One maneuver's blocks of the Fisher information (mi) and of the coloured middle factor
+// (ci) over its columns: the shared parameters, then its free locals. `ok` is false when the
+// cost function failed.
+struct InformationBlock {
+  Eigen::MatrixXd mi, ci;
+  bool ok = false;
+};
+
+InformationBlock maneuver_information(const OutputErrorModel& model, const OeRecord& record,
+                                      const std::shared_ptr<Eigen::VectorXd>& weights,
+                                      const Eigen::VectorXd& shared, const Eigen::VectorXd& local,
+                                      const std::vector<int>& local_free,
+                                      const ResidualCorrelation& correlation,
+                                      bool cross_correlated_outputs) {
+  const int ns = static_cast<int>(model.shared_names().size());
+  const int nl = static_cast<int>(model.local_names().size());
+  const auto ny = static_cast<Eigen::Index>(model.output_names().size());
   const auto nlf = static_cast<Eigen::Index>(local_free.size());
-  // Per maneuver (independent, so evaluated on options.threads threads): the information
-  // and middle-factor blocks over its columns (shared, then its free locals). Summed into
-  // the totals afterwards in maneuver order, so the result does not depend on the threads.
-  struct Block {
-    Eigen::MatrixXd mi, ci;
-    bool ok = false;
-  };
-  std::vector<Block> blocks(records.size());
-  const auto block = [&](std::size_t i) {
-    const Eigen::Index n = records[i].z.rows();
-    const auto nr = n * ny;
-    std::unique_ptr<ceres::CostFunction> cost(
-        model.cost_function(records[i], weights, Differentiation::automatic));
-    using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-    RowMajor js(nr, ns), jl(nr, nl);
-    Eigen::VectorXd rv(nr);
-    const double* params[2] = {result.shared.data(), result.local[i].data()};
-    double* jac[2] = {js.data(), jl.data()};
-    if (!cost->Evaluate(params, rv.data(), jac)) return;
-    Eigen::MatrixXd j(nr, ns + nlf);
-    j.leftCols(ns) = js;
-    for (Eigen::Index c = 0; c < nlf; ++c) j.col(ns + c) = jl.col(local_free[static_cast<std::size_t>(c)]);
-    Block& b = blocks[i];
-    b.mi = j.transpose() * j;
-    b.ci = Eigen::MatrixXd::Zero(j.cols(), j.cols());
-    std::vector<Eigen::MatrixXd> per_output;
-    for (Eigen::Index out = 0; out < ny; ++out) {
-      // Rows of output `out`: w·S; the factor wants S/R = (w·S)·w.
-      Eigen::MatrixXd s(n, j.cols());
-      for (Eigen::Index k = 0; k < n; ++k) s.row(k) = j.row(k * ny + out) * (*weights)[out];
-      if (!options.cross_correlated_outputs)
-        b.ci += coloured_information(s, autocorrelation[static_cast<std::size_t>(out)]);
-      per_output.push_back(std::move(s));
-    }
-    if (options.cross_correlated_outputs) b.ci = coloured_information(per_output, cross);
-    b.ok = true;
-  };
-  for_each_index(records.size(), options.threads, block);
-  for (std::size_t i = 0; i < records.size(); ++i) {
-    const Block& b = blocks[i];
-    if (!b.ok) {
-      result.status = OeStatus::solver_failure;
-      result.message = "the cost function failed at the optimum of maneuver " + records[i].id;
-      return result;
-    }
-    std::vector<Eigen::Index> index;
-    for (int c = 0; c < ns; ++c) index.push_back(c);
-    for (Eigen::Index c = 0; c < nlf; ++c) index.push_back(ns + static_cast<Eigen::Index>(i) * nlf + c);
-    for (std::size_t a = 0; a < index.size(); ++a) {
-      for (std::size_t c = 0; c < index.size(); ++c) {
-        information(index[a], index[c]) += b.mi(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(c));
-        middle(index[a], index[c]) += b.ci(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(c));
-      }
+  InformationBlock b;
+  const Eigen::Index n = record.z.rows();
+  const auto nr = n * ny;
+  std::unique_ptr<ceres::CostFunction> cost(
+      model.cost_function(record, weights, Differentiation::automatic));
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  RowMajor js(nr, ns), jl(nr, nl);
+  Eigen::VectorXd rv(nr);
+  const double* params[2] = {shared.data(), local.data()};
+  double* jac[2] = {js.data(), jl.data()};
+  if (!cost->Evaluate(params, rv.data(), jac)) return b;
+  Eigen::MatrixXd j(nr, ns + nlf);
+  j.leftCols(ns) = js;
+  for (Eigen::Index c = 0; c < nlf; ++c)
+    j.col(ns + c) = jl.col(local_free[static_cast<std::size_t>(c)]);
+  b.mi = j.transpose() * j;
+  b.ci = Eigen::MatrixXd::Zero(j.cols(), j.cols());
+  std::vector<Eigen::MatrixXd> per_output;
+  for (Eigen::Index out = 0; out < ny; ++out) {
+    // Rows of output `out`: w·S; the factor wants S/R = (w·S)·w.
+    Eigen::MatrixXd s(n, j.cols());
+    for (Eigen::Index k = 0; k < n; ++k) s.row(k) = j.row(k * ny + out) * (*weights)[out];
+    if (!cross_correlated_outputs)
+      b.ci += coloured_information(s, correlation.autocorrelation[static_cast<std::size_t>(out)]);
+    per_output.push_back(std::move(s));
+  }
+  if (cross_correlated_outputs) b.ci = coloured_information(per_output, correlation.cross);
+  b.ok = true;
+  return b;
+}
+
+// Adds maneuver `i`'s block into the totals over all free parameters (the shared ones, then
+// each maneuver's nlf free locals in turn).
+void add_block(const InformationBlock& b, std::size_t i, Eigen::Index ns, Eigen::Index nlf,
+               Eigen::MatrixXd& information, Eigen::MatrixXd& middle) {
+  std::vector<Eigen::Index> index;
+  for (Eigen::Index c = 0; c < ns; ++c) index.push_back(c);
+  for (Eigen::Index c = 0; c < nlf; ++c)
+    index.push_back(ns + static_cast<Eigen::Index>(i) * nlf + c);
+  for (std::size_t a = 0; a < index.size(); ++a) {
+    for (std::size_t c = 0; c < index.size(); ++c) {
+      information(index[a], index[c]) +=
+          b.mi(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(c));
+      middle(index[a], index[c]) +=
+          b.ci(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(c));
     }
   }
-  // Inverse of the equilibrated information (units of the parameters differ widely).
+}
+
+// Covariance M⁻¹ (inverted equilibrated: the parameters' units differ widely), correlation,
+// CRBs and corrected errors of the free parameters. False, with the status and message set,
+// when the information is singular.
+bool set_bounds(const Eigen::MatrixXd& information, const Eigen::MatrixXd& middle,
+                OeResult& result) {
+  const auto nf = static_cast<Eigen::Index>(result.free_index.size());
   const Eigen::VectorXd d = information.diagonal().cwiseSqrt();
   if (!(d.array() > 0.0).all()) {
     result.status = OeStatus::singular;
     result.message = "a parameter has no influence on any output (zero sensitivity)";
-    return result;
+    return false;
   }
-  const Eigen::MatrixXd scaled = d.cwiseInverse().asDiagonal() * information * d.cwiseInverse().asDiagonal();
+  const Eigen::MatrixXd scaled =
+      d.cwiseInverse().asDiagonal() * information * d.cwiseInverse().asDiagonal();
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(scaled);
   const double rcond = eig.eigenvalues().minCoeff() / eig.eigenvalues().maxCoeff();
   if (!(rcond > 1e-14)) {
     result.status = OeStatus::singular;
-    result.message = fmt::format("the information matrix is singular (reciprocal condition "
-                                 "{:.2g}): some parameters are not identifiable together",
-                                 rcond);
-    return result;
+    result.message = fmt::format(
+        "the information matrix is singular (reciprocal condition "
+        "{:.2g}): some parameters are not identifiable together",
+        rcond);
+    return false;
   }
   const Eigen::MatrixXd scaled_inverse = eig.eigenvectors() *
                                          eig.eigenvalues().cwiseInverse().asDiagonal() *
                                          eig.eigenvectors().transpose();
-  result.covariance = d.cwiseInverse().asDiagonal() * scaled_inverse * d.cwiseInverse().asDiagonal();
+  result.covariance =
+      d.cwiseInverse().asDiagonal() * scaled_inverse * d.cwiseInverse().asDiagonal();
   const Eigen::MatrixXd corrected = result.covariance * middle * result.covariance;
   const Eigen::VectorXd sigma = result.covariance.diagonal().cwiseSqrt();
-  result.correlation = sigma.cwiseInverse().asDiagonal() * result.covariance * sigma.cwiseInverse().asDiagonal();
+  result.correlation =
+      sigma.cwiseInverse().asDiagonal() * result.covariance * sigma.cwiseInverse().asDiagonal();
   for (Eigen::Index f = 0; f < nf; ++f) {
-    auto& p = result.parameters[static_cast<std::size_t>(result.free_index[static_cast<std::size_t>(f)])];
+    auto& p =
+        result.parameters[static_cast<std::size_t>(result.free_index[static_cast<std::size_t>(f)])];
     p.crb = sigma[f];
     p.stderr_corrected = std::sqrt(std::max(corrected(f, f), 0.0));
     p.bound_exceeds_value = p.crb > std::abs(p.value);
   }
-  result.timings.covariance = std::chrono::duration<double>(std::chrono::steady_clock::now() - tc).count();
-  result.solve_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return true;
+}
+
+// Fisher information M = Σ Sᵀ R⁻¹ S and the coloured middle factor, per maneuver with the
+// final R (on options.threads threads), summed in maneuver order so the result does not
+// depend on the threads; then the bounds. False, with the status set, on a failure.
+bool compute_bounds(const OutputErrorModel& model, const std::vector<OeRecord>& records,
+                    const std::vector<int>& held, const NoiseEstimate& noise,
+                    const OeOptions& options, OeResult& result) {
+  const auto ns = static_cast<Eigen::Index>(model.shared_names().size());
+  const auto ny = static_cast<Eigen::Index>(model.output_names().size());
+  const std::vector<int> local_free =
+      free_locals(static_cast<int>(model.local_names().size()), held);
+  const auto nlf = static_cast<Eigen::Index>(local_free.size());
+  const auto nf = static_cast<Eigen::Index>(result.free_index.size());
+  const ResidualCorrelation correlation =
+      residual_correlation(records, noise.res, ny, options.cross_correlated_outputs);
+  std::vector<InformationBlock> blocks(records.size());
+  for_each_index(records.size(), options.threads, [&](std::size_t i) {
+    blocks[i] =
+        maneuver_information(model, records[i], noise.weights, result.shared, result.local[i],
+                             local_free, correlation, options.cross_correlated_outputs);
+  });
+  Eigen::MatrixXd information = Eigen::MatrixXd::Zero(nf, nf);
+  Eigen::MatrixXd middle = Eigen::MatrixXd::Zero(nf, nf);
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    if (!blocks[i].ok) {
+      result.status = OeStatus::solver_failure;
+      result.message = "the cost function failed at the optimum of maneuver " + records[i].id;
+      return false;
+    }
+    add_block(blocks[i], i, ns, nlf, information, middle);
+  }
+  return set_bounds(information, middle, result);
+}
+
+}  // namespace
+
+OeResult output_error(const OutputErrorModel& model, const std::vector<OeRecord>& records,
+                      const Eigen::VectorXd& shared_start, const OeOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  OeResult result = starting_point(model, records, shared_start);
+  const std::vector<int> held = model.held_local();
+  const auto ny = static_cast<Eigen::Index>(model.output_names().size());
+
+  // R at the start values.
+  NoiseEstimate noise{residuals(model, records, result.shared, result.local, options.threads),
+                      {},
+                      std::make_shared<Eigen::VectorXd>(ny)};
+  noise.r = noise.res.r;
+  if (!(noise.r.array() > 0.0).all() || !noise.r.allFinite()) {
+    result.status = OeStatus::solver_failure;
+    result.message = "the starting residuals are zero or not finite for an output";
+    return result;
+  }
+  *noise.weights = noise.r.cwiseSqrt().cwiseInverse();
+  const Residuals initial = noise.res;
+
+  ceres::Problem problem;
+  auto ordering =
+      add_maneuvers(problem, model, records, held, noise.weights, options.differentiation, result);
+  const std::optional<Relaxation> relaxation =
+      relax(problem, solver_options(options, records.size(), std::move(ordering)), model, records,
+            options, noise, result);
+  if (!relaxation) return result;
+
+  result.relaxations = relaxation->steps;
+  result.cost_initial = weighted_cost(initial, noise.r);
+  result.cost_final = weighted_cost(noise.res, noise.r);
+  result.residuals = noise.res.v;
+  if (!relaxation->converged) {
+    result.status = OeStatus::not_converged;
+    result.message = fmt::format("R still changed by more than {:g} after {} relaxation steps",
+                                 options.r_tolerance, options.max_relaxations);
+  } else if (!relaxation->inner_problem.empty()) {
+    result.status = OeStatus::not_converged;
+    result.message = "inner solve hit its iteration limit: " + relaxation->inner_problem;
+  }
+  result.outputs = output_fits(model, records, noise.res, noise.r);
+  list_parameters(model, records, held, result);
+  if (!options.compute_covariance) {
+    result.solve_seconds = seconds_since(t0);
+    return result;
+  }
+
+  const auto tc = std::chrono::steady_clock::now();
+  if (!compute_bounds(model, records, held, noise, options, result)) return result;
+  result.timings.covariance = seconds_since(tc);
+  result.solve_seconds = seconds_since(t0);
   return result;
 }
 

@@ -32,10 +32,10 @@ enum class OeStatus {
 std::string_view to_string(OeStatus status);
 
 struct OeProgress {
-  int relaxation = 0;     ///< R update count (0 = first R)
-  int iteration = 0;      ///< Ceres iteration inside this relaxation step
-  double cost = 0.0;      ///< ½ Σ vᵀR⁻¹v with the current R
-  double step_norm = 0.0; ///< |Δp| of this iteration
+  int relaxation = 0;        ///< R update count (0 = first R)
+  int iteration = 0;         ///< Ceres iteration inside this relaxation step
+  double cost = 0.0;         ///< ½ Σ vᵀR⁻¹v with the current R
+  double step_norm = 0.0;    ///< |Δp| of this iteration
   double cost_change = 0.0;  ///< decrease of the cost this step achieved (< 0: rejected)
   double relative_decrease = 0.0;
   double max_r_change = 0.0;  ///< after a relaxation step: max |R_new/R − 1|
@@ -45,9 +45,9 @@ struct OeProgress {
 struct OeOptions {
   Differentiation differentiation = Differentiation::automatic;
   int max_relaxations = 30;
-  double r_tolerance = 0.05;         ///< SIDPAC: every R entry changed by ≤ 5 %
-  int max_iterations = 200;          ///< Ceres iterations per relaxation step
-  double function_tolerance = 1e-12; ///< inner solve run to convergence (tighter than SIDPAC)
+  double r_tolerance = 0.05;          ///< SIDPAC: every R entry changed by ≤ 5 %
+  int max_iterations = 200;           ///< Ceres iterations per relaxation step
+  double function_tolerance = 1e-12;  ///< inner solve run to convergence (tighter than SIDPAC)
   double parameter_tolerance = 1e-10;
   double gradient_tolerance = 1e-12;
   /// Stop an inner solve at an accepted step that lowered J by less than this, or a rejected
@@ -57,7 +57,7 @@ struct OeOptions {
   /// bench/tuning_bench.cpp, steps there are accepted and rejected at random).
   double cost_tolerance = 0.0;
   int threads = 1;
-  bool compute_covariance = true;    ///< CRB, corrected errors, correlation
+  bool compute_covariance = true;  ///< CRB, corrected errors, correlation
   /// Corrected errors with the residual cross-correlations between outputs (true) or each
   /// output's autocorrelation only (false, default: closer to SIDPAC's published corrected
   /// errors on totter_demo, docs/output-error.md).
@@ -69,7 +69,7 @@ struct OeParameter {
   std::string name;      ///< shared: the model's name; local: "<maneuver>:<name>"
   std::string maneuver;  ///< empty for shared parameters
   double value = 0.0;
-  bool held = false;     ///< not estimated (crb and corrected error 0)
+  bool held = false;  ///< not estimated (crb and corrected error 0)
   double crb = 0.0;
   double stderr_corrected = 0.0;
   bool bound_exceeds_value = false;  ///< crb > |value| (free parameters only)
@@ -89,14 +89,14 @@ struct OeResult {
   Eigen::MatrixXd covariance;           ///< M⁻¹ over the free parameters
   Eigen::MatrixXd correlation;
   std::vector<OeOutputFit> outputs;
-  Eigen::VectorXd shared;               ///< estimated shared block
-  std::vector<Eigen::VectorXd> local;   ///< per maneuver
+  Eigen::VectorXd shared;                  ///< estimated shared block
+  std::vector<Eigen::VectorXd> local;      ///< per maneuver
   std::vector<Eigen::MatrixXd> residuals;  ///< per maneuver, N × outputs, z − y
-  double cost_initial = 0.0;            ///< ½ Σ vᵀR⁻¹v at the start, with the final R
-  double cost_final = 0.0;              ///< the same at the optimum (= N·outputs/2)
-  int iterations = 0;                   ///< Ceres iterations, all relaxation steps
-  int relaxations = 0;
-  double solve_seconds = 0.0;           ///< wall, the whole call
+  double cost_initial = 0.0;               ///< ½ Σ vᵀR⁻¹v at the start, with the final R
+  double cost_final = 0.0;                 ///< the same at the optimum (= N·outputs/2)
+  int iterations = 0;                      ///< Ceres iterations, all relaxation steps
+  int relaxations = 0;                     ///< relaxation steps done (inner solve, then R update)
+  double solve_seconds = 0.0;              ///< wall, the whole call
   /// Where the wall time went (s), summed over the relaxation steps: Ceres' own timers
   /// (Jacobian evaluations, residual-only evaluations, linear solves, whole minimiser) and
   /// the estimator's serial parts (R updates; CRB and corrected errors).

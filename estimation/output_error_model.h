@@ -25,11 +25,11 @@ namespace tailsim::estimation {
 
 /// One maneuver prepared for a model. Rows are samples (uniform step dt).
 struct OeRecord {
-  std::string id;           ///< the maneuver's id (file stem or key)
-  double dt = 0.0;          ///< sample interval, s
-  Eigen::MatrixXd z;        ///< N × outputs, measured outputs in the model's output units
-  Eigen::MatrixXd u;        ///< N × columns, inputs and measured time histories (SI)
-  Eigen::VectorXd c;        ///< flight-condition constants (model-defined, SI)
+  std::string id;               ///< the maneuver's id (file stem or key)
+  double dt = 0.0;              ///< sample interval, s
+  Eigen::MatrixXd z;            ///< N × outputs, measured outputs in the model's output units
+  Eigen::MatrixXd u;            ///< N × columns, inputs and measured time histories (SI)
+  Eigen::VectorXd c;            ///< flight-condition constants (model-defined, SI)
   Eigen::VectorXd local_start;  ///< start of the local block (held entries stay there)
 };
 
@@ -48,7 +48,8 @@ class OutputErrorModel {
   /// Throws InputError (file, channel, fix) if a channel or constant is missing.
   virtual OeRecord prepare(const flight_data::Maneuver& maneuver) const = 0;
   /// Start of the shared block for these maneuvers (e.g. from equation error).
-  virtual Eigen::VectorXd shared_start(const std::vector<flight_data::Maneuver>& maneuvers) const = 0;
+  virtual Eigen::VectorXd shared_start(
+      const std::vector<flight_data::Maneuver>& maneuvers) const = 0;
   /// Simulated outputs, N × outputs.
   virtual Eigen::MatrixXd simulate(const OeRecord& record, const Eigen::VectorXd& shared,
                                    const Eigen::VectorXd& local) const = 0;

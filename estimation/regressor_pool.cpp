@@ -81,8 +81,7 @@ Eigen::VectorXd channel(const flight_data::Maneuver& m, std::string_view name) {
 
 // A non-dimensional rate: the record's own channel, else rate · length / 2V.
 Eigen::VectorXd rate(const flight_data::Maneuver& m, const std::string& name,
-                     const std::string& rate_channel, bool chord,
-                     const PoolOptions& options) {
+                     const std::string& rate_channel, bool chord, const PoolOptions& options) {
   if (m.has(name)) return channel(m, name);
   const auto& geometry = options.geometry ? options.geometry : m.metadata().reference_geometry;
   if (!geometry) {

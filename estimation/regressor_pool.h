@@ -30,9 +30,9 @@ namespace tailsim::estimation {
 
 /// One factor of a term: variable^power, or the spline (variable − knot)+ when knot is set.
 struct TermFactor {
-  std::string variable;         ///< alpha, beta, phat, ..., flap
+  std::string variable;  ///< alpha, beta, phat, ..., flap
   int power = 1;
-  std::optional<double> knot;   ///< rad (SI)
+  std::optional<double> knot;  ///< rad (SI)
 };
 
 struct Term {

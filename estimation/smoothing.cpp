@@ -23,10 +23,9 @@ void check_input(std::span<const double> x, double dt, std::size_t min_samples,
                      "pass a uniformly sampled signal with a positive time step");
   }
   if (x.size() < min_samples) {
-    throw InputError(where,
-                     fmt::format("{} samples are too few to smooth (need {})", x.size(),
-                                 min_samples),
-                     "use a longer record");
+    throw InputError(
+        where, fmt::format("{} samples are too few to smooth (need {})", x.size(), min_samples),
+        "use a longer record");
   }
   const auto bad = std::find_if(x.begin(), x.end(), [](double v) { return !std::isfinite(v); });
   if (bad != x.end()) {
@@ -45,14 +44,13 @@ struct LocalFit {
 // Least-squares polynomial of degree `order` through x[begin, begin + count), evaluated
 // at sample `at`. The abscissa is scaled to about [-1, 1] to keep the Vandermonde matrix
 // well conditioned.
-LocalFit fit_at(std::span<const double> x, std::size_t begin, std::size_t count,
-                std::size_t at, int order, double dt) {
+LocalFit fit_at(std::span<const double> x, std::size_t begin, std::size_t count, std::size_t at,
+                int order, double dt) {
   const double scale = 0.5 * static_cast<double>(count - 1);
   Eigen::MatrixXd a(count, order + 1);
   Eigen::VectorXd y(count);
   for (std::size_t k = 0; k < count; ++k) {
-    const double tau =
-        (static_cast<double>(begin + k) - static_cast<double>(at)) / scale;
+    const double tau = (static_cast<double>(begin + k) - static_cast<double>(at)) / scale;
     double power = 1.0;
     for (int j = 0; j <= order; ++j, power *= tau) a(k, j) = power;
     y(k) = x[begin + k];
@@ -78,8 +76,8 @@ struct WienerPass {
   std::size_t cutoff_index = 0;
 };
 
-WienerPass wiener_pass(Eigen::FFT<double>& fft, std::span<const double> x, double dt,
-                       double first, double last) {
+WienerPass wiener_pass(Eigen::FFT<double>& fft, std::span<const double> x, double dt, double first,
+                       double last) {
   const std::size_t m = x.size() - 1;
   const double md = static_cast<double>(m);
   // Odd extension of the detrended signal over 2M samples; its end samples are zero.
@@ -94,8 +92,7 @@ WienerPass wiener_pass(Eigen::FFT<double>& fft, std::span<const double> x, doubl
   std::vector<double> power(m, 0.0);
   for (std::size_t j = 1; j < m; ++j) power[j] = std::norm(spectrum[j]) / (md * md);
 
-  std::vector<double> upper(power.begin() + static_cast<std::ptrdiff_t>(m / 2 + 1),
-                            power.end());
+  std::vector<double> upper(power.begin() + static_cast<std::ptrdiff_t>(m / 2 + 1), power.end());
   double floor = 0.0;
   if (!upper.empty()) {
     auto mid = upper.begin() + static_cast<std::ptrdiff_t>(upper.size() / 2);
@@ -154,8 +151,8 @@ FourierSmoothing fourier_smooth(std::span<const double> x, double dt, std::strin
   const std::size_t first_cutoff = wiener_pass(fft, x, dt, x.front(), x.back()).cutoff_index;
   // Half a period of the cut-off frequency is M / m_c samples; a quadratic over it
   // follows the kept signal closely while averaging the noise on the end values.
-  const std::size_t window = std::clamp<std::size_t>(
-      first_cutoff == 0 ? n : (n - 1) / first_cutoff, 5, n / 2);
+  const std::size_t window =
+      std::clamp<std::size_t>(first_cutoff == 0 ? n : (n - 1) / first_cutoff, 5, n / 2);
   const double first = fit_at(x, 0, window, 0, 2, dt).value;
   const double last = fit_at(x, n - window, window, n - 1, 2, dt).value;
   return wiener_pass(fft, x, dt, first, last).result;

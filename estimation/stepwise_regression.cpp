@@ -30,8 +30,12 @@ std::string format(double value) {
 class Search {
  public:
   Search(const RegressorMatrix& pool, const Eigen::VectorXd& z, const StepwiseOptions& options)
-      : pool_(pool), z_(z), options_(options), in_(pool.names.size(), false),
-        excluded_(pool.names.size(), false), n_(static_cast<double>(z.size())),
+      : pool_(pool),
+        z_(z),
+        options_(options),
+        in_(pool.names.size(), false),
+        excluded_(pool.names.size(), false),
+        n_(static_cast<double>(z.size())),
         sst_((z.array() - z.mean()).square().sum()) {
     stacked_.resize(z.size(), pool.columns.cols() + 1);
     stacked_ << z, pool.columns;
@@ -43,9 +47,9 @@ class Search {
     for (std::size_t c = 0; c < p; ++c) {
       const Eigen::VectorXd col = pool_.columns.col(static_cast<Eigen::Index>(c));
       const bool finite = col.allFinite();
-      const bool varies = finite && (col.maxCoeff() - col.minCoeff() >
-                                     8.0 * std::numeric_limits<double>::epsilon() *
-                                         col.cwiseAbs().maxCoeff());
+      const bool varies =
+          finite && (col.maxCoeff() - col.minCoeff() >
+                     8.0 * std::numeric_limits<double>::epsilon() * col.cwiseAbs().maxCoeff());
       if (is_forced(pool_.names[c])) {
         in_[c] = true;
       } else if (!finite || !varies) {
@@ -93,16 +97,16 @@ class Search {
       const double f_best = *f[best];
       const double threshold = entry_threshold();
       if (f_best < options_.f_in) {
-        stop_record(pool_.names[best], f_best, "best candidate's F " + format(f_best) +
-                                                   " < F_in " + format(options_.f_in));
+        stop_record(pool_.names[best], f_best,
+                    "best candidate's F " + format(f_best) + " < F_in " + format(options_.f_in));
         break;
       }
       const double pse_new =
           (sse_ - entry_gain(best)) / n_ + result_.sigma2_max * (terms() + 1) / n_;
       if (pse_new >= pse_) {
         stop_record(pool_.names[best], f_best,
-                    "entering would raise PSE from " + format(pse_) + " to " +
-                        format(pse_new) + " (PSE needs F > " + format(pse_entry_f()) + ")");
+                    "entering would raise PSE from " + format(pse_) + " to " + format(pse_new) +
+                        " (PSE needs F > " + format(pse_entry_f()) + ")");
         break;
       }
       auto next = in_;
@@ -127,8 +131,7 @@ class Search {
   }
 
   bool is_forced(const std::string& name) const {
-    return std::find(options_.forced.begin(), options_.forced.end(), name) !=
-           options_.forced.end();
+    return std::find(options_.forced.begin(), options_.forced.end(), name) != options_.forced.end();
   }
 
   double terms() const { return static_cast<double>(std::count(in_.begin(), in_.end(), true)); }
@@ -163,8 +166,8 @@ class Search {
       const auto r = qr_.matrixQR().topLeftCorner(p, p).triangularView<Eigen::Upper>();
       const Eigen::VectorXd theta = r.solve(rotated_.col(0).head(p));
       const Eigen::MatrixXd r_inverse = r.solve(Eigen::MatrixXd::Identity(p, p));
-      const double s2 = rotated_.col(0).tail(z_.size() - p).squaredNorm() /
-                        static_cast<double>(z_.size() - p);
+      const double s2 =
+          rotated_.col(0).tail(z_.size() - p).squaredNorm() / static_cast<double>(z_.size() - p);
       for (Eigen::Index k = 0; k < p; ++k) {
         // Var(θ_k) = s² [(XᵀX)⁻¹]_kk = s² |row k of R⁻¹|².
         const double variance = s2 * r_inverse.row(k).squaredNorm();
@@ -326,8 +329,9 @@ StepwiseResult stepwise_regression(const RegressorMatrix& pool, const Eigen::Vec
   }
   if (static_cast<Eigen::Index>(pool.names.size()) != pool.columns.cols() ||
       pool.columns.rows() != response.size() || pool.names.empty()) {
-    throw std::invalid_argument("stepwise regression: pool names, columns and response "
-                                "sizes do not match");
+    throw std::invalid_argument(
+        "stepwise regression: pool names, columns and response "
+        "sizes do not match");
   }
   if (response.size() < 2) {
     StepwiseResult result;

@@ -34,13 +34,13 @@ enum class SigmaMax {
 };
 
 struct StepwiseOptions {
-  double f_in = 20.0;    ///< partial F a candidate needs to enter
-  double f_out = 20.0;   ///< partial F below which a model term leaves; ≤ f_in
+  double f_in = 20.0;   ///< partial F a candidate needs to enter
+  double f_out = 20.0;  ///< partial F below which a model term leaves; ≤ f_in
   SigmaMax sigma_max = SigmaMax::response_variance;
   /// Terms in the model from the start that never leave (SIDPAC always keeps the constant).
   /// Names absent from the pool are ignored.
   std::vector<std::string> forced = {"bias"};
-  int max_steps = 200;   ///< guard; a search longer than this stops with a note
+  int max_steps = 200;                ///< guard; a search longer than this stops with a note
   LeastSquaresOptions least_squares;  ///< rank tolerance of every fit
 
   /// Empty when usable, else the broken rule ("f_out must not exceed f_in", ...).
@@ -80,9 +80,9 @@ struct StepwiseResult {
   FitStatus status = FitStatus::ok;  ///< of the final fit (or of the forced-terms start)
   std::string message;
   std::vector<StepRecord> steps;
-  std::vector<std::string> selected;     ///< final model terms, in pool order
-  LeastSquaresFit fit;                   ///< final model, with corrected standard errors
-  std::vector<CandidateStat> left_out;   ///< pool terms not selected (excluded ones omitted)
+  std::vector<std::string> selected;    ///< final model terms, in pool order
+  LeastSquaresFit fit;                  ///< final model, with corrected standard errors
+  std::vector<CandidateStat> left_out;  ///< pool terms not selected (excluded ones omitted)
   double pse = 0.0;
   double sigma2_max = 0.0;
 

@@ -9,7 +9,7 @@ add_library(tailsim_flight_data STATIC
   campaign_hdf5.cpp
   read_maneuver.cpp
 )
-target_include_directories(tailsim_flight_data PUBLIC ${PROJECT_SOURCE_DIR})
+tailsim_module(tailsim_flight_data flight_data)
 target_link_libraries(tailsim_flight_data
   PUBLIC tailsim_core
   PRIVATE PkgConfig::MATIO)

@@ -94,19 +94,21 @@ Metadata read_metadata(const hdf5::Group& g, const std::string& id) {
   md.test_date = g.read_string_attribute("test_date");
   md.description = g.read_string_attribute("description");
   const std::string ice = g.read_string_attribute("ice");
-  const std::optional<IceState> state = parse_ice_state(ice);
-  if (!state) {
+  if (!read_ice_state(ice, md.configuration.ice)) {
     throw g.error("attribute 'ice' is '" + ice + "', not unknown, clean or iced",
                   "write the campaign again with tailsim");
   }
-  md.configuration.ice = *state;
   md.configuration.flap_rad = read_optional(g, "flap_rad");
   md.configuration.thrust_coefficient = read_optional(g, "thrust_coefficient");
   md.configuration.power_w = read_optional(g, "power_W");
   if (g.has_attribute("mass_kg")) {
     const std::vector<double> inertia = read_fixed(g, "inertia_kg_m2", 4);
-    MassProperties mp{g.read_double_attribute("mass_kg"), inertia[0], inertia[1], inertia[2],
-                      inertia[3], std::nullopt};
+    MassProperties mp{g.read_double_attribute("mass_kg"),
+                      inertia[0],
+                      inertia[1],
+                      inertia[2],
+                      inertia[3],
+                      std::nullopt};
     if (g.has_attribute("cg_m")) {
       const std::vector<double> cg = read_fixed(g, "cg_m", 3);
       mp.cg_m = std::array{cg[0], cg[1], cg[2]};
@@ -114,9 +116,9 @@ Metadata read_metadata(const hdf5::Group& g, const std::string& id) {
     md.mass_properties = mp;
   }
   if (g.has_attribute("reference_area_m2")) {
-    md.reference_geometry = ReferenceGeometry{g.read_double_attribute("reference_area_m2"),
-                                              g.read_double_attribute("span_m"),
-                                              g.read_double_attribute("chord_m")};
+    md.reference_geometry =
+        ReferenceGeometry{g.read_double_attribute("reference_area_m2"),
+                          g.read_double_attribute("span_m"), g.read_double_attribute("chord_m")};
   }
   if (g.has_attribute("other_keys")) {
     const std::vector<std::string> keys = g.read_strings_attribute("other_keys");
@@ -180,14 +182,16 @@ std::vector<Maneuver> read_campaign(const std::filesystem::path& path,
   const hdf5::File h5 = hdf5::File::open(path);
   const hdf5::Group root = h5.root();
   if (!root.has_attribute("schema") || root.read_string_attribute("schema") != kSchema) {
-    throw root.error("not a tailsim campaign (root attribute schema is not '" +
-                         std::string(kSchema) + "')",
-                     "give a campaign file written by tailsim, or read the CSV or .mat files");
+    throw root.error(
+        "not a tailsim campaign (root attribute schema is not '" + std::string(kSchema) + "')",
+        "give a campaign file written by tailsim, or read the CSV or .mat files");
   }
   const std::string version = root.read_string_attribute("version");
   if (version.substr(0, version.find('.')) != kMajor) {
-    throw root.error("campaign schema version " + version + " is not readable by this tailsim, "
-                         "which reads versions " + kMajor + ".x",
+    throw root.error("campaign schema version " + version +
+                         " is not readable by this tailsim, "
+                         "which reads versions " +
+                         kMajor + ".x",
                      "read it with the tailsim release that wrote it, or export the "
                      "maneuvers to CSV");
   }

@@ -123,21 +123,19 @@ units::Unit channel_unit(std::string_view name, std::string_view unit_text,
   try {
     unit = units::parse(unit_text);
   } catch (const units::UnknownUnit& e) {
-    throw InputError(where,
-                     "unknown unit '" + std::string(unit_text) + "': " + e.reason(),
+    throw InputError(where, "unknown unit '" + std::string(unit_text) + "': " + e.reason(),
                      "write the unit with the symbols listed (docs/units.md), e.g. deg/s, "
                      "ft/s, lbf/ft2, slug-ft2, or 1 for a dimensionless value");
   }
   const KnownChannel* k = find_known_channel(name);
   if (k != nullptr && unit.dimension != k->dimension) {
-    throw InputError(where,
-                     "unit '" + std::string(unit_text) + "' (" + unit.dimension.to_string() +
-                         ") does not fit channel '" + std::string(name) + "' (" +
-                         std::string(k->description) + "; expected: " + std::string(k->kind) +
-                         ", SI " + units::si_text(k->dimension) + ")",
-                     "write " + std::string(name) + " in a unit of that kind, e.g. " +
-                         std::string(name) + "_" + units::si_text(k->dimension) +
-                         ", or rename the column if it holds another quantity");
+    throw InputError(
+        where,
+        "unit '" + std::string(unit_text) + "' (" + unit.dimension.to_string() +
+            ") does not fit channel '" + std::string(name) + "' (" + std::string(k->description) +
+            "; expected: " + std::string(k->kind) + ", SI " + units::si_text(k->dimension) + ")",
+        "write " + std::string(name) + " in a unit of that kind, e.g. " + std::string(name) + "_" +
+            units::si_text(k->dimension) + ", or rename the column if it holds another quantity");
   }
   return unit;
 }

@@ -49,11 +49,11 @@ std::vector<Channel> parse_header(const Line& header, const std::string& file) {
     const std::string_view cell = cells[i];
     const std::size_t cut = cell.rfind('_');
     if (cut == std::string_view::npos || cut == 0 || cut + 1 == cell.size()) {
-      throw InputError(where,
-                       "header cell '" + std::string(cell) +
-                           "' has no unit; columns are named <channel>_<unit>",
-                       "rename the column, e.g. alpha_deg or V_ft/s, or CX_1 for a "
-                       "dimensionless value");
+      throw InputError(
+          where,
+          "header cell '" + std::string(cell) + "' has no unit; columns are named <channel>_<unit>",
+          "rename the column, e.g. alpha_deg or V_ft/s, or CX_1 for a "
+          "dimensionless value");
     }
     std::string name(cell.substr(0, cut));
     where.channel = name;
@@ -99,8 +99,7 @@ Maneuver read_csv(const std::filesystem::path& path, const CheckOptions& options
       const std::size_t colon = body.find(':');
       if (colon != std::string_view::npos) {
         entries.push_back({std::string(trim(body.substr(0, colon))),
-                           std::string(trim(body.substr(colon + 1))),
-                           at_line(file, number)});
+                           std::string(trim(body.substr(colon + 1))), at_line(file, number)});
       }
     } else {
       header = Line{number, line};
@@ -113,8 +112,7 @@ Maneuver read_csv(const std::filesystem::path& path, const CheckOptions& options
                      "t_s,V_ft/s,alpha_deg, then one row per sample");
   }
   if (rows.empty()) {
-    throw InputError(at_line(file, header->number),
-                     "the file has a header but no data rows",
+    throw InputError(at_line(file, header->number), "the file has a header but no data rows",
                      "add the samples below the header, one row per time step");
   }
 
@@ -126,9 +124,8 @@ Maneuver read_csv(const std::filesystem::path& path, const CheckOptions& options
     const Line& row = rows[k];
     const std::vector<std::string_view> cells = split_cells(row.text);
     if (cells.size() != channels.size()) {
-      const std::string counts =
-          std::to_string(cells.size()) + " cells but the header has " +
-          std::to_string(channels.size());
+      const std::string counts = std::to_string(cells.size()) + " cells but the header has " +
+                                 std::to_string(channels.size());
       if (k + 1 == rows.size() && cells.size() < channels.size()) {
         throw InputError(at_line(file, row.number),
                          "the last row has " + counts + ": the file looks truncated",

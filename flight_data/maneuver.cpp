@@ -9,9 +9,6 @@
 namespace tailsim::flight_data {
 namespace {
 
-constexpr std::array<std::pair<IceState, std::string_view>, 3> kIceStates{{
-    {IceState::unknown, "unknown"}, {IceState::clean, "clean"}, {IceState::iced, "iced"}}};
-
 std::string channel_list(const std::vector<Channel>& channels) {
   std::string list;
   for (const Channel& c : channels) list += (list.empty() ? "" : ", ") + c.name;
@@ -20,16 +17,18 @@ std::string channel_list(const std::vector<Channel>& channels) {
 
 }  // namespace
 
-std::string_view to_string(IceState state) {
-  for (const auto& [s, text] : kIceStates)
-    if (s == state) return text;
-  return "unknown";
+std::string_view to_string(const std::optional<IceState>& ice) {
+  return ice ? tailsim::to_string(*ice) : "unknown";
 }
 
-std::optional<IceState> parse_ice_state(std::string_view text) {
-  for (const auto& [s, name] : kIceStates)
-    if (name == text) return s;
-  return std::nullopt;
+bool read_ice_state(std::string_view text, std::optional<IceState>& ice) {
+  if (text == "unknown") {
+    ice.reset();
+    return true;
+  }
+  const std::optional<IceState> state = parse_ice_state(text);
+  if (state) ice = *state;
+  return state.has_value();
 }
 
 std::vector<double> Channel::in_source_unit() const {
@@ -95,24 +94,24 @@ const Channel& Maneuver::channel(std::string_view name) const {
   for (const Channel& c : channels_)
     if (c.name == name) return c;
   throw InputError(in_file(metadata_.source_file, std::string(name)),
-                   "maneuver '" + metadata_.maneuver_id + "' has no channel '" +
-                       std::string(name) + "'; it has: " + channel_list(channels_),
+                   "maneuver '" + metadata_.maneuver_id + "' has no channel '" + std::string(name) +
+                       "'; it has: " + channel_list(channels_),
                    "use one of the channels listed, or add the channel to the file");
 }
 
 Maneuver Maneuver::slice(std::size_t begin, std::size_t end) const {
   if (end > samples() || begin + 2 > end) {
     throw InputError(in_file(metadata_.source_file),
-                     "maneuver '" + metadata_.maneuver_id + "': slice [" +
-                         std::to_string(begin) + ", " + std::to_string(end) +
-                         ") is not a range of at least two of its " +
+                     "maneuver '" + metadata_.maneuver_id + "': slice [" + std::to_string(begin) +
+                         ", " + std::to_string(end) + ") is not a range of at least two of its " +
                          std::to_string(samples()) + " samples",
                      "choose 0 <= begin, begin + 2 <= end <= " + std::to_string(samples()));
   }
   std::vector<Channel> cut;
   cut.reserve(channels_.size());
   for (const Channel& c : channels_) {
-    cut.push_back({c.name, c.unit,
+    cut.push_back({c.name,
+                   c.unit,
                    {c.si.begin() + static_cast<std::ptrdiff_t>(begin),
                     c.si.begin() + static_cast<std::ptrdiff_t>(end)}});
   }

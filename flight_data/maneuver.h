@@ -16,23 +16,22 @@
 #include <utility>
 #include <vector>
 
+#include "core/ice_state.h"
 #include "core/units.h"
 
 namespace tailsim::flight_data {
 
-enum class IceState { unknown, clean, iced };
-
-/// "unknown", "clean" or "iced".
-std::string_view to_string(IceState state);
-/// Inverse of to_string(); nullopt for any other text.
-std::optional<IceState> parse_ice_state(std::string_view text);
+/// A record's ice state: "clean", "iced", or "unknown" when it does not say (nullopt).
+std::string_view to_string(const std::optional<IceState>& ice);
+/// Reads to_string()'s text into `ice`; false, `ice` untouched, for any other text.
+bool read_ice_state(std::string_view text, std::optional<IceState>& ice);
 
 /// The aircraft configuration a maneuver was flown in (what a database is scheduled on).
 struct Configuration {
   std::optional<double> flap_rad;            ///< trailing-edge flap deflection
   std::optional<double> thrust_coefficient;  ///< SIDPAC CT = thrust / (qbar S)
   std::optional<double> power_w;             ///< engine power
-  IceState ice = IceState::unknown;
+  std::optional<IceState> ice;               ///< nullopt: the record does not say
   friend bool operator==(const Configuration&, const Configuration&) = default;
 };
 
@@ -45,9 +44,9 @@ struct MassProperties {
 };
 
 struct ReferenceGeometry {
-  double area_m2 = 0.0;   ///< wing reference area S
-  double span_m = 0.0;    ///< wing span b
-  double chord_m = 0.0;   ///< mean aerodynamic chord cbar
+  double area_m2 = 0.0;  ///< wing reference area S
+  double span_m = 0.0;   ///< wing span b
+  double chord_m = 0.0;  ///< mean aerodynamic chord cbar
   friend bool operator==(const ReferenceGeometry&, const ReferenceGeometry&) = default;
 };
 

@@ -20,8 +20,8 @@ std::string seconds(double s) { return number(s) + " s"; }
 }  // namespace
 
 std::vector<std::string> default_required_channels() {
-  return {"t", "V", "alpha", "beta", "p", "q", "r", "phi", "theta",
-          "ax", "ay", "az", "elevator", "aileron", "rudder"};
+  return {"t",     "V",  "alpha", "beta", "p",        "q",       "r",     "phi",
+          "theta", "ax", "ay",    "az",   "elevator", "aileron", "rudder"};
 }
 
 InputLocation SampleOrigin::locate(std::size_t sample, std::size_t channel_index,

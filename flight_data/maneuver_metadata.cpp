@@ -35,10 +35,9 @@ std::optional<double> quantity(std::string_view name, std::span<const MetadataEn
     const units::Unit unit = channel_unit(name, key.substr(cut + 1), e.where);
     const std::optional<double> number = parse_number(value);
     if (!number || !std::isfinite(*number)) {
-      throw InputError(e.where,
-                       "metadata '" + std::string(key) + "': '" + value +
-                           "' is not a finite number",
-                       "write a decimal number, e.g. '# " + std::string(key) + ": 1.5'");
+      throw InputError(
+          e.where, "metadata '" + std::string(key) + "': '" + value + "' is not a finite number",
+          "write a decimal number, e.g. '# " + std::string(key) + ": 1.5'");
     }
     return unit.to_si(*number);
   }
@@ -70,12 +69,10 @@ Metadata make_metadata(const std::filesystem::path& file, std::span<const Metada
     } else if (key == "description") {
       m.description = std::move(value);
     } else if (key == "ice") {
-      const std::optional<IceState> ice = parse_ice_state(value.empty() ? "unknown" : value);
-      if (!ice) {
+      if (!read_ice_state(value.empty() ? "unknown" : value, m.configuration.ice)) {
         throw InputError(e.where, "metadata 'ice': '" + value + "' is not an ice state",
                          "write 'ice: clean', 'ice: iced' or 'ice: unknown'");
       }
-      m.configuration.ice = *ice;
     } else {
       m.other.emplace_back(key, std::move(value));
     }

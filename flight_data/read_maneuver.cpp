@@ -5,9 +5,9 @@
 #include <string>
 
 #include "core/input_error.h"
-#include "flight_data/location.h"
 #include "flight_data/campaign_hdf5.h"
 #include "flight_data/csv_reader.h"
+#include "flight_data/location.h"
 #include "flight_data/sidpac_mat_reader.h"
 
 namespace tailsim::flight_data {
@@ -20,8 +20,7 @@ std::vector<Maneuver> read_maneuvers(const std::filesystem::path& path,
   if (extension == ".csv") return {read_csv(path, options)};
   if (extension == ".mat") return {read_sidpac_mat(path, options)};
   if (extension == ".h5" || extension == ".hdf5") return read_campaign(path, options);
-  throw InputError(in_file(path.string()),
-                   "unknown flight-data file type '" + extension + "'",
+  throw InputError(in_file(path.string()), "unknown flight-data file type '" + extension + "'",
                    "give a .csv, a SIDPAC .mat or a tailsim campaign .h5/.hdf5 file");
 }
 

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "core/input_error.h"
-#include "flight_data/location.h"
 #include "flight_data/channel_vocabulary.h"
+#include "flight_data/location.h"
 #include "flight_data/maneuver_metadata.h"
 #include "flight_data/number_text.h"
 
@@ -27,29 +27,74 @@ struct SidpacColumn {
   std::string_view unit;
 };
 constexpr auto kLayout = std::to_array<SidpacColumn>({
-    {1, "time", "s"},           {2, "V", "ft/s"},          {3, "beta", "deg"},
-    {4, "alpha", "deg"},        {5, "p", "deg/s"},         {6, "q", "deg/s"},
-    {7, "r", "deg/s"},          {8, "phi", "deg"},         {9, "theta", "deg"},
-    {10, "psi", "deg"},         {11, "ax", "g"},           {12, "ay", "g"},
-    {13, "az", "g"},            {14, "elevator", "deg"},   {15, "aileron", "deg"},
-    {16, "rudder", "deg"},      {17, "te_flap", "deg"},    {18, "le_flap", "deg"},
-    {27, "qbar", "lbf/ft2"},    {28, "mach", "1"},         {29, "rho", "slug/ft3"},
-    {30, "alt", "ft"},          {31, "lon_stick", "in"},   {32, "lat_stick", "in"},
-    {33, "rudder_pedal", "in"}, {34, "throttle", "deg"},   {38, "thrust", "lbf"},
-    {39, "thrust2", "lbf"},     {40, "thrust3", "lbf"},    {41, "thrust4", "lbf"},
-    {42, "pdot", "deg/s2"},     {43, "qdot", "deg/s2"},    {44, "rdot", "deg/s2"},
-    {45, "xcg", "in"},          {46, "ycg", "in"},         {47, "zcg", "in"},
-    {48, "mass", "slug"},       {49, "Ixx", "slug-ft2"},   {50, "Iyy", "slug-ft2"},
-    {51, "Izz", "slug-ft2"},    {52, "Ixz", "slug-ft2"},   {53, "ax_meas", "g"},
-    {54, "ay_meas", "g"},       {55, "az_meas", "g"},      {56, "alphadot", "deg/s"},
-    {57, "betadot", "deg/s"},   {58, "roll_tv", "deg"},    {59, "pitch_tv", "deg"},
-    {60, "yaw_tv", "deg"},      {61, "CX", "1"},           {62, "CY", "1"},
-    {63, "CZ", "1"},            {64, "Cl", "1"},           {65, "Cm", "1"},
-    {66, "Cn", "1"},            {67, "CD", "1"},           {68, "CYw", "1"},
-    {69, "CL", "1"},            {70, "CT", "1"},           {71, "phat", "1"},
-    {72, "qhat", "1"},          {73, "rhat", "1"},         {74, "u", "ft/s"},
-    {75, "v", "ft/s"},          {76, "w", "ft/s"},         {77, "S", "ft2"},
-    {78, "b", "ft"},            {79, "cbar", "ft"},
+    {1, "time", "s"},
+    {2, "V", "ft/s"},
+    {3, "beta", "deg"},
+    {4, "alpha", "deg"},
+    {5, "p", "deg/s"},
+    {6, "q", "deg/s"},
+    {7, "r", "deg/s"},
+    {8, "phi", "deg"},
+    {9, "theta", "deg"},
+    {10, "psi", "deg"},
+    {11, "ax", "g"},
+    {12, "ay", "g"},
+    {13, "az", "g"},
+    {14, "elevator", "deg"},
+    {15, "aileron", "deg"},
+    {16, "rudder", "deg"},
+    {17, "te_flap", "deg"},
+    {18, "le_flap", "deg"},
+    {27, "qbar", "lbf/ft2"},
+    {28, "mach", "1"},
+    {29, "rho", "slug/ft3"},
+    {30, "alt", "ft"},
+    {31, "lon_stick", "in"},
+    {32, "lat_stick", "in"},
+    {33, "rudder_pedal", "in"},
+    {34, "throttle", "deg"},
+    {38, "thrust", "lbf"},
+    {39, "thrust2", "lbf"},
+    {40, "thrust3", "lbf"},
+    {41, "thrust4", "lbf"},
+    {42, "pdot", "deg/s2"},
+    {43, "qdot", "deg/s2"},
+    {44, "rdot", "deg/s2"},
+    {45, "xcg", "in"},
+    {46, "ycg", "in"},
+    {47, "zcg", "in"},
+    {48, "mass", "slug"},
+    {49, "Ixx", "slug-ft2"},
+    {50, "Iyy", "slug-ft2"},
+    {51, "Izz", "slug-ft2"},
+    {52, "Ixz", "slug-ft2"},
+    {53, "ax_meas", "g"},
+    {54, "ay_meas", "g"},
+    {55, "az_meas", "g"},
+    {56, "alphadot", "deg/s"},
+    {57, "betadot", "deg/s"},
+    {58, "roll_tv", "deg"},
+    {59, "pitch_tv", "deg"},
+    {60, "yaw_tv", "deg"},
+    {61, "CX", "1"},
+    {62, "CY", "1"},
+    {63, "CZ", "1"},
+    {64, "Cl", "1"},
+    {65, "Cm", "1"},
+    {66, "Cn", "1"},
+    {67, "CD", "1"},
+    {68, "CYw", "1"},
+    {69, "CL", "1"},
+    {70, "CT", "1"},
+    {71, "phat", "1"},
+    {72, "qhat", "1"},
+    {73, "rhat", "1"},
+    {74, "u", "ft/s"},
+    {75, "v", "ft/s"},
+    {76, "w", "ft/s"},
+    {77, "S", "ft2"},
+    {78, "b", "ft"},
+    {79, "cbar", "ft"},
 });
 constexpr std::size_t kLayoutColumns = 90;
 
@@ -155,17 +200,17 @@ Maneuver read_sidpac_mat(const std::filesystem::path& path, const CheckOptions& 
   }
   const std::unique_ptr<matvar_t, VarFreer> t(Mat_VarRead(mat.get(), "t"));
   if (!t || !is_real_double_matrix(*t) || element_count(*t) != rows) {
-    throw InputError(in_file(file, "t"),
-                     !t ? "no variable 't'"
-                        : "t is not a real vector of " + std::to_string(rows) +
-                              " doubles (one per fdata row)",
-                     "save the time from the start of the record (s) as t, N x 1");
+    throw InputError(
+        in_file(file, "t"),
+        !t ? "no variable 't'"
+           : "t is not a real vector of " + std::to_string(rows) + " doubles (one per fdata row)",
+        "save the time from the start of the record (s) as t, N x 1");
   }
 
   std::vector<Channel> channels;
   const auto* time = static_cast<const double*>(t->data);
-  channels.push_back({"t", channel_unit("t", "s", in_file(file, "t")),
-                      std::vector<double>(time, time + rows)});
+  channels.push_back(
+      {"t", channel_unit("t", "s", in_file(file, "t")), std::vector<double>(time, time + rows)});
   const auto* data = static_cast<const double*>(fdata->data);
   for (std::size_t col = 0; col < cols; ++col) {
     const double* first = data + col * rows;  // column-major
@@ -174,8 +219,7 @@ Maneuver read_sidpac_mat(const std::filesystem::path& path, const CheckOptions& 
                                      [&](const SidpacColumn& c) { return c.column == col + 1; });
     const bool known = layout != kLayout.end();
     std::string name = known ? std::string(layout->name) : "fdata" + std::to_string(col + 1);
-    units::Unit unit = channel_unit(name, known ? layout->unit : "1",
-                                    in_file(file, name));
+    units::Unit unit = channel_unit(name, known ? layout->unit : "1", in_file(file, name));
     Channel channel{std::move(name), unit, {}};
     channel.si.reserve(rows);
     for (const double* x = first; x != first + rows; ++x) channel.si.push_back(unit.to_si(*x));

@@ -3,5 +3,5 @@ add_library(tailsim_report STATIC
   figure.cpp
   html_report.cpp
 )
-target_include_directories(tailsim_report PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tailsim_report PUBLIC tailsim_core tailsim_options PRIVATE fmt::fmt)
+tailsim_module(tailsim_report report)
+target_link_libraries(tailsim_report PUBLIC tailsim_core PRIVATE fmt::fmt)

@@ -30,16 +30,16 @@ std::string quoted(const std::string& text) {
 }
 
 void check(const Figure& figure) {
-  if (figure.series.empty()) throw std::invalid_argument("figure '" + figure.title + "' has no series");
+  if (figure.series.empty())
+    throw std::invalid_argument("figure '" + figure.title + "' has no series");
   if (figure.width_px <= 0 || figure.height_px <= 0) {
     throw std::invalid_argument("figure '" + figure.title + "' has a non-positive size");
   }
   for (const Series& s : figure.series) {
     const bool bars = s.style == SeriesStyle::error_bars;
     if (s.x.size() != s.y.size() || (bars && s.y_error.size() != s.y.size())) {
-      throw std::invalid_argument(
-          fmt::format("figure '{}', series '{}': x, y{} lengths differ", figure.title, s.label,
-                      bars ? " and y_error" : ""));
+      throw std::invalid_argument(fmt::format("figure '{}', series '{}': x, y{} lengths differ",
+                                              figure.title, s.label, bars ? " and y_error" : ""));
     }
   }
 }
@@ -100,8 +100,9 @@ std::string gnuplot_script(const Figure& figure, const std::filesystem::path& sv
     << "set grid\nset key outside right top\nset datafile missing 'nan'\nplot ";
   for (std::size_t i = 0; i < figure.series.size(); ++i) {
     const Series& series = figure.series[i];
-    s << (i ? ", " : "") << "$d" << i << " using 1:2" << (series.style == SeriesStyle::error_bars ? ":3" : "")
-      << ' ' << plot_style(series.style) << " title " << quoted(series.label);
+    s << (i ? ", " : "") << "$d" << i << " using 1:2"
+      << (series.style == SeriesStyle::error_bars ? ":3" : "") << ' ' << plot_style(series.style)
+      << " title " << quoted(series.label);
   }
   s << "\nunset output\n";
   return s.str();

@@ -59,10 +59,12 @@ void HtmlReport::figure(const std::filesystem::path& svg, const std::string& cap
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   const auto start = text.find("<svg");
   if (!in.good() && text.empty()) throw std::runtime_error("report: cannot read " + svg.string());
-  if (start == std::string::npos) throw std::runtime_error("report: no <svg> element in " + svg.string());
-  body_ += fmt::format("<figure>\n{}\n<figcaption>{} (<a href=\"{}\">{}</a>)</figcaption>\n</figure>\n",
-                       text.substr(start), html_escape(caption),
-                       html_escape(svg.filename().string()), html_escape(svg.filename().string()));
+  if (start == std::string::npos)
+    throw std::runtime_error("report: no <svg> element in " + svg.string());
+  body_ +=
+      fmt::format("<figure>\n{}\n<figcaption>{} (<a href=\"{}\">{}</a>)</figcaption>\n</figure>\n",
+                  text.substr(start), html_escape(caption), html_escape(svg.filename().string()),
+                  html_escape(svg.filename().string()));
 }
 
 std::string HtmlReport::html() const {

@@ -1,12 +1,17 @@
 # tailsim_simulator: the embedded 6-DOF nonlinear simulator. Uses core only.
 # The dynamics core (rigid body, RK4, composite state, elevator circuit, pilot model) is
-# header-only templates on the scalar type; the .cpp files hold the non-template parts.
+# header-only templates on the scalar type; the .cpp files hold the non-template parts and
+# the explicit instances of the heavy templates for the scalars the library uses (double and
+# its Jets: aero_buildup.cpp, aircraft_model.cpp, aircraft_model_jets.cpp, simulation.cpp),
+# compiled once rather than in every file that uses them (extern templates in the headers).
 add_library(tailsim_simulator STATIC
   elevator_circuit.cpp
   pilot_model.cpp
   linear_database.cpp
   configured_database.cpp
+  aero_buildup.cpp
   aircraft_model.cpp
+  aircraft_model_jets.cpp
   trim.cpp
   twin_otter_mass.cpp
   linearization.cpp
@@ -24,7 +29,8 @@ add_library(tailsim_simulator STATIC
   vn_diagram.cpp
   step_response.cpp
 )
-target_include_directories(tailsim_simulator PUBLIC ${PROJECT_SOURCE_DIR})
+tailsim_module(tailsim_simulator simulator)
 find_package(Threads REQUIRED)  # batch.h runs on std::thread
 target_link_libraries(tailsim_simulator PUBLIC tailsim_core Eigen3::Eigen Threads::Threads
-  PRIVATE fmt::fmt Ceres::ceres)  # Ceres for ceres::Jet only (trim, linearization, pilot gain)
+  PRIVATE fmt::fmt Ceres::ceres)  # Ceres for ceres::Jet only (trim, linearization, pilot gain,
+                                 # the Jet instances)

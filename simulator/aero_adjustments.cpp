@@ -6,9 +6,9 @@ namespace tailsim::simulator {
 namespace {
 
 constexpr std::array<std::string_view, kAdjustedTableCount> kNames{
-    "CX_wb",   "CZ_wb", "Cm_wb", "CZq_wb", "Cmq_wb", "CL_t",  "CD_t",  "Cm_t",
-    "CY_beta", "CY_p",  "CY_r",  "CY_da",  "CY_dr",  "Cl_beta", "Cl_p", "Cl_r",
-    "Cl_da",   "Cl_dr", "Cn_beta", "Cn_p", "Cn_r",   "Cn_da", "Cn_dr"};
+    "CX_wb",   "CZ_wb", "Cm_wb",   "CZq_wb", "Cmq_wb", "CL_t",    "CD_t", "Cm_t",
+    "CY_beta", "CY_p",  "CY_r",    "CY_da",  "CY_dr",  "Cl_beta", "Cl_p", "Cl_r",
+    "Cl_da",   "Cl_dr", "Cn_beta", "Cn_p",   "Cn_r",   "Cn_da",   "Cn_dr"};
 
 }  // namespace
 
@@ -25,10 +25,8 @@ bool lateral_table(AdjustedTable table) {
     case AdjustedTable::cmq_wb:
     case AdjustedTable::cl_t:
     case AdjustedTable::cd_t:
-    case AdjustedTable::cm_t:
-      return false;
-    default:
-      return true;
+    case AdjustedTable::cm_t: return false;
+    default: return true;
   }
 }
 

@@ -24,11 +24,29 @@ namespace tailsim::simulator {
 /// The hinge moment is not among them: it does not move the aircraft with a prescribed
 /// elevator. Lateral entries are in groups of five (beta, p, r, aileron, rudder).
 enum class AdjustedTable {
-  cx_wb, cz_wb, cm_wb, czq_wb, cmq_wb,
-  cl_t, cd_t, cm_t,
-  cy_beta, cy_p, cy_r, cy_aileron, cy_rudder,
-  cl_beta, cl_p, cl_r, cl_aileron, cl_rudder,
-  cn_beta, cn_p, cn_r, cn_aileron, cn_rudder,
+  cx_wb,
+  cz_wb,
+  cm_wb,
+  czq_wb,
+  cmq_wb,
+  cl_t,
+  cd_t,
+  cm_t,
+  cy_beta,
+  cy_p,
+  cy_r,
+  cy_aileron,
+  cy_rudder,
+  cl_beta,
+  cl_p,
+  cl_r,
+  cl_aileron,
+  cl_rudder,
+  cn_beta,
+  cn_p,
+  cn_r,
+  cn_aileron,
+  cn_rudder,
 };
 inline constexpr int kAdjustedTableCount = 23;
 

@@ -15,7 +15,8 @@
 /// Signs: body axes x forward, z down; a down-loading tail has CL_t < 0; elevator trailing
 /// edge down positive. eps_lag is the lagged downwash, a state of the simulation
 /// (downwash_lag.h); the build-up also returns the unlagged eps and d eps/d alpha that drive
-/// it. Templated on the scalar T (double, ceres::Jet): one set of equations for both.
+/// it. Templated on the scalar T (double, ceres::Jet): one set of equations for both,
+/// compiled once for double and the library's Jets (aero_buildup.cpp, aero_buildup_jets.h).
 /// `adjust` (aero_adjustments.h; default none) scales or increments chosen tables in T.
 /// A configuration may carry BuildupCorrections (below): the moment transfer to a c.g.
 /// other than the database's moment reference, and constant coefficient increments.
@@ -59,8 +60,8 @@ struct BuildupCorrections {
   double cx = 0.0, cy = 0.0, cz = 0.0, cl = 0.0, cm = 0.0, cn = 0.0;
 
   bool any() const noexcept {
-    return transfer_x != 0.0 || transfer_y != 0.0 || transfer_z != 0.0 || cx != 0.0 ||
-           cy != 0.0 || cz != 0.0 || cl != 0.0 || cm != 0.0 || cn != 0.0;
+    return transfer_x != 0.0 || transfer_y != 0.0 || transfer_z != 0.0 || cx != 0.0 || cy != 0.0 ||
+           cz != 0.0 || cl != 0.0 || cm != 0.0 || cn != 0.0;
   }
 };
 
@@ -111,10 +112,10 @@ AeroBuildup<T> aero_buildup(const AeroDatabase& db, const FlightCondition<T>& f,
   const SharedGridQuery<T, 3> config(wb.cx, {alpha, flap, ct}, shared.wing_body);
   const SharedGridQuery<T, 2> wing(wb.cz_q, {alpha, flap}, shared.wing_body_rates);
   const T cx = adjust(A::cx_wb, config(wb.cx), alpha);
-  const T cz = adjust(A::cz_wb, config(wb.cz), alpha) +
-               adjust(A::czq_wb, wing(wb.cz_q), alpha) * qhat;
-  const T cm = adjust(A::cm_wb, config(wb.cm), alpha) +
-               adjust(A::cmq_wb, wing(wb.cm_q), alpha) * qhat;
+  const T cz =
+      adjust(A::cz_wb, config(wb.cz), alpha) + adjust(A::czq_wb, wing(wb.cz_q), alpha) * qhat;
+  const T cm =
+      adjust(A::cm_wb, config(wb.cm), alpha) + adjust(A::cmq_wb, wing(wb.cm_q), alpha) * qhat;
 
   AeroBuildup<T> out;
   const DownwashTables& dw = db.downwash();
@@ -128,16 +129,16 @@ AeroBuildup<T> aero_buildup(const AeroDatabase& db, const FlightCondition<T>& f,
   // A held eta_t is its one value: its axes' checks are the wing-body lookup's, just made.
   out.eta_t = shared.eta_held(k.ice) ? T(tail.eta.values()[0]) : tail.eta(flap, ct);
   const T qt = out.eta_t * f.dynamic_pressure;
-  const SharedGridQuery<T, 2> at_tail(tail.lift, {out.alpha_tail, c.elevator},
-                                      shared.tail(k.ice));
+  const SharedGridQuery<T, 2> at_tail(tail.lift, {out.alpha_tail, c.elevator}, shared.tail(k.ice));
   out.lift_coefficient_tail = adjust(A::cl_t, at_tail(tail.lift), out.alpha_tail);
   const T lift = qt * g.area * out.lift_coefficient_tail;
   const T drag = qt * g.area * adjust(A::cd_t, at_tail(tail.drag), out.alpha_tail);
   const T sf = sin(flow), cf = cos(flow);
   const T x_tail = lift * sf - drag * cf;
   const T z_tail = -lift * cf - drag * sf;
-  const T m_tail = g.arm * z_tail + qt * g.area * g.chord *
-                                       adjust(A::cm_t, at_tail(tail.pitching_moment), out.alpha_tail);
+  const T m_tail =
+      g.arm * z_tail +
+      qt * g.area * g.chord * adjust(A::cm_t, at_tail(tail.pitching_moment), out.alpha_tail);
   out.hinge_coefficient = at_tail(tail.hinge_moment);
   out.hinge_moment = qt * g.elevator_area * g.elevator_chord * out.hinge_coefficient;
 
@@ -166,9 +167,9 @@ AeroBuildup<T> aero_buildup(const AeroDatabase& db, const FlightCondition<T>& f,
     const BuildupCorrections& b = *k.corrections;
     const T fx = out.wrench.force.x() - out.thrust, fy = out.wrench.force.y(),
             fz = out.wrench.force.z();
-    out.wrench.moment += Vector3<T>(b.transfer_y * fz - b.transfer_z * fy,
-                                    b.transfer_z * fx - b.transfer_x * fz,
-                                    b.transfer_x * fy - b.transfer_y * fx);
+    out.wrench.moment +=
+        Vector3<T>(b.transfer_y * fz - b.transfer_z * fy, b.transfer_z * fx - b.transfer_x * fz,
+                   b.transfer_x * fy - b.transfer_y * fx);
     out.wrench.force += qs * Vector3<T>(T(b.cx), T(b.cy), T(b.cz));
     out.wrench.moment += qs * Vector3<T>(T(w.span * b.cl), T(w.chord * b.cm), T(w.span * b.cn));
   }
@@ -179,5 +180,12 @@ AeroBuildup<T> aero_buildup(const AeroDatabase& db, const FlightCondition<T>& f,
   }
   return out;
 }
+
+// Compiled once, in aero_buildup.cpp (the library's Jets: aero_buildup_jets.h).
+extern template AeroBuildup<double> aero_buildup(const AeroDatabase&,
+                                                 const FlightCondition<double>&,
+                                                 const ControlSurfaces<double>&,
+                                                 const AeroConfiguration<double>&, const double&,
+                                                 const AeroAdjustments<double>&);
 
 }  // namespace tailsim::simulator

@@ -30,12 +30,9 @@ void check_input(const GriddedTable& t, std::string_view unit) {
 
 std::string_view pitch_unit(PitchInputMode mode) {
   switch (mode) {
-    case PitchInputMode::elevator:
-      return "rad";
-    case PitchInputMode::stick_force:
-      return "N";
-    case PitchInputMode::load_factor:
-      return "1";
+    case PitchInputMode::elevator: return "rad";
+    case PitchInputMode::stick_force: return "N";
+    case PitchInputMode::load_factor: return "1";
   }
   return "rad";
 }
@@ -98,26 +95,27 @@ AircraftModel::InputValues AircraftModel::inputs_at(double t) const {
   // t located once on the pitch table's time base; the tables on that base blend there
   // (GridPoint: bit for bit the table's own lookup), the others look t up themselves.
   const std::array<double, 1> query{t};
-  const GridPoint<double, 1> point =
-      inputs_.pitch.locate<1>(std::span<const double>(query));
+  const GridPoint<double, 1> point = inputs_.pitch.locate<1>(std::span<const double>(query));
   const auto at = [&](const GriddedTable& table, InputLookup how) {
     switch (how) {
-      case InputLookup::constant:
-        return table.values()[0];
-      case InputLookup::shared:
-        return table.at(point);
-      case InputLookup::own:
-        break;
+      case InputLookup::constant: return table.values()[0];
+      case InputLookup::shared: return table.at(point);
+      case InputLookup::own: break;
     }
     return table(t);
   };
   return {inputs_.pitch.at(point), at(inputs_.aileron, input_lookup_[0]),
-          at(inputs_.rudder, input_lookup_[1]),
-          at(inputs_.thrust_coefficient, input_lookup_[2])};
+          at(inputs_.rudder, input_lookup_[1]), at(inputs_.thrust_coefficient, input_lookup_[2])};
 }
 
 double AircraftModel::time_step() const noexcept {
   return inputs_.mode == PitchInputMode::elevator ? kDefaultTimeStep : kCircuitTimeStep;
 }
+
+template AircraftEvaluation<double> AircraftModel::evaluate(const AircraftModel::InputValues&,
+                                                            const AircraftState<double>&,
+                                                            const AeroAdjustments<double>&) const;
+template AircraftState<double> AircraftModel::steady_state(const RigidBodyState<double>&,
+                                                           const double&, double) const;
 
 }  // namespace tailsim::simulator

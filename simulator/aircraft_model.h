@@ -23,7 +23,9 @@
 /// 0.02 s so 50-Hz outputs fall on steps). The density is evaluated in double; a Jet gets
 /// d rho/dh from a central difference of it (the double path is unchanged).
 ///
-/// Templated on the scalar T; no heap allocation in an evaluation.
+/// Templated on the scalar T; no heap allocation in an evaluation. evaluate() and
+/// steady_state() are compiled once for double (aircraft_model.cpp) and for the library's
+/// Jets (aircraft_model_jets.h); the files that use them do not compile them again.
 
 #include <array>
 #include <cmath>
@@ -102,9 +104,9 @@ struct AircraftEvaluation {
   AeroBuildup<T> aero;
   T airspeed, alpha, beta, dynamic_pressure;
   StaticAir ambient;  ///< the standard atmosphere at the altitude (its value for a Jet)
-  T elevator;        ///< rad
-  T stick_force;     ///< N, pull positive
-  T epsilon_lagged;  ///< rad
+  T elevator;         ///< rad
+  T stick_force;      ///< N, pull positive
+  T epsilon_lagged;   ///< rad
   Vector3<T> load_factors;
 };
 
@@ -152,61 +154,7 @@ class AircraftModel {
   /// result, for a run that evaluates several states at one time (simulate()).
   template <class T>
   AircraftEvaluation<T> evaluate(const InputValues& u, const AircraftState<T>& x,
-                                 const AeroAdjustments<T>& adjust = {}) const {
-    using namespace aircraft_model;
-    namespace rb = rigid_body;
-    const RigidBodyState<T> body = Body::get(x);
-    const ElevatorCircuitState<T> circuit = Circuit::get(x);
-    const bool prescribed = inputs_.mode == PitchInputMode::elevator;
-    const AirData<T> air = air_data(body);
-    const T elevator = prescribed ? T(u.pitch) : T(circuit[elevator_circuit::kElevatorAngle]);
-    const T& epsilon_lagged = x[Downwash::kBegin];
-    // The build-up is made in place, not assigned: copying a returned one reads values
-    // just stored (a store-forwarding stall per wide load). Every member gets a run-time
-    // value (stick_force a placeholder each mode sets below): a constant one makes GCC
-    // clear the whole evaluation first with a `rep stos`.
-    AircraftEvaluation<T> e{.derivative = {},
-                            .aero = aero_at(u, body, air, elevator, epsilon_lagged, adjust),
-                            .airspeed = air.airspeed,
-                            .alpha = air.alpha,
-                            .beta = air.beta,
-                            .dynamic_pressure = air.dynamic_pressure,
-                            .ambient = air.ambient,
-                            .elevator = elevator,
-                            .stick_force = elevator,
-                            .epsilon_lagged = epsilon_lagged,
-                            .load_factors = {}};
-    e.load_factors = load_factors(e.aero.wrench, T(setup_.mass.mass));
-    const MassProperties<T> mass{T(setup_.mass.mass), T(setup_.mass.ixx), T(setup_.mass.iyy),
-                                 T(setup_.mass.izz), T(setup_.mass.ixz)};
-
-    Body::view(e.derivative) = rigid_body_derivative(body, e.aero.wrench, mass);
-    Circuit::view(e.derivative).setZero();
-    Pilot::view(e.derivative).setZero();
-    const T alpha_rate = angle_of_attack_rate(body[rb::kU], body[rb::kW], e.derivative[rb::kU],
-                                              e.derivative[rb::kW]);
-    e.derivative[Downwash::kBegin] = downwash_lag_derivative(
-        e.epsilon_lagged, e.aero.epsilon, T(e.aero.depsilon_dalpha * alpha_rate),
-        T(db_.tail_geometry().downwash_lag_length / e.airspeed));
-
-    const double gearing = setup_.circuit.gearing();
-    if (prescribed) {
-      e.stick_force = gearing * e.aero.hinge_moment;
-      return e;
-    }
-    if (inputs_.mode == PitchInputMode::stick_force) {
-      e.stick_force = T(u.pitch);
-    } else {
-      const PilotModelState<T> pilot = Pilot::get(x);
-      const T q_c = pitch_rate_command(T(u.pitch), e.airspeed);
-      Pilot::view(e.derivative) = pilot_.derivative(pilot, T(q_c - body[rb::kQ]));
-      const T command = pilot_.elevator_command(pilot, T(setup_.pilot_gain));
-      e.stick_force = gearing * clean_hinge_moment(e, configuration<T>(u), command);
-    }
-    Circuit::view(e.derivative) =
-        elevator_circuit_derivative(circuit, e.stick_force, e.aero.hinge_moment, setup_.circuit);
-    return e;
-  }
+                                 const AeroAdjustments<T>& adjust = {}) const;
 
   template <class T>
   AircraftState<T> derivative(double t, const AircraftState<T>& x,
@@ -218,19 +166,7 @@ class AircraftModel {
   /// = eps, circuit at rest under the hinge moment, pilot at rest commanding delta_e.
   template <class T>
   AircraftState<T> steady_state(const RigidBodyState<T>& body, const T& elevator,
-                                double t = 0.0) const {
-    using namespace aircraft_model;
-    AircraftState<T> x = AircraftState<T>::Zero();
-    Body::view(x) = body;
-    const InputValues u = inputs_at(t);
-    const AirData<T> air = air_data(body);
-    const T epsilon = aero_at(u, body, air, elevator, T(0.0)).epsilon;  // eps needs no eps_lag
-    x[Downwash::kBegin] = epsilon;
-    const T hinge = aero_at(u, body, air, elevator, epsilon).hinge_moment;
-    Circuit::view(x) = elevator_circuit_at_rest(elevator, hinge, setup_.circuit);
-    Pilot::view(x) = pilot_.at_rest(elevator, T(setup_.pilot_gain));
-    return x;
-  }
+                                double t = 0.0) const;
 
  private:
   template <class T>
@@ -271,8 +207,8 @@ class AircraftModel {
 
   // The build-up with the inputs u at the air data `air`.
   template <class T>
-  AeroBuildup<T> aero_at(const InputValues& u, const RigidBodyState<T>& body,
-                         const AirData<T>& air, const T& elevator, const T& epsilon_lagged,
+  AeroBuildup<T> aero_at(const InputValues& u, const RigidBodyState<T>& body, const AirData<T>& air,
+                         const T& elevator, const T& epsilon_lagged,
                          const AeroAdjustments<T>& adjust = {}) const {
     namespace rb = rigid_body;
     const FlightCondition<T> f{.airspeed = air.airspeed,
@@ -307,5 +243,89 @@ class AircraftModel {
   void choose_input_lookups();
   PilotModel pilot_;
 };
+
+// evaluate() and steady_state() are defined out of the class, so not inline: GCC compiles
+// an inline member wherever it is used, extern template or not.
+template <class T>
+AircraftEvaluation<T> AircraftModel::evaluate(const InputValues& u, const AircraftState<T>& x,
+                                              const AeroAdjustments<T>& adjust) const {
+  using namespace aircraft_model;
+  namespace rb = rigid_body;
+  const RigidBodyState<T> body = Body::get(x);
+  const ElevatorCircuitState<T> circuit = Circuit::get(x);
+  const bool prescribed = inputs_.mode == PitchInputMode::elevator;
+  const AirData<T> air = air_data(body);
+  const T elevator = prescribed ? T(u.pitch) : T(circuit[elevator_circuit::kElevatorAngle]);
+  const T& epsilon_lagged = x[Downwash::kBegin];
+  // The build-up is made in place, not assigned: copying a returned one reads values
+  // just stored (a store-forwarding stall per wide load). Every member gets a run-time
+  // value (stick_force a placeholder each mode sets below): a constant one makes GCC
+  // clear the whole evaluation first with a `rep stos`.
+  AircraftEvaluation<T> e{.derivative = {},
+                          .aero = aero_at(u, body, air, elevator, epsilon_lagged, adjust),
+                          .airspeed = air.airspeed,
+                          .alpha = air.alpha,
+                          .beta = air.beta,
+                          .dynamic_pressure = air.dynamic_pressure,
+                          .ambient = air.ambient,
+                          .elevator = elevator,
+                          .stick_force = elevator,
+                          .epsilon_lagged = epsilon_lagged,
+                          .load_factors = {}};
+  e.load_factors = load_factors(e.aero.wrench, T(setup_.mass.mass));
+  const MassProperties<T> mass{T(setup_.mass.mass), T(setup_.mass.ixx), T(setup_.mass.iyy),
+                               T(setup_.mass.izz), T(setup_.mass.ixz)};
+
+  Body::view(e.derivative) = rigid_body_derivative(body, e.aero.wrench, mass);
+  Circuit::view(e.derivative).setZero();
+  Pilot::view(e.derivative).setZero();
+  const T alpha_rate =
+      angle_of_attack_rate(body[rb::kU], body[rb::kW], e.derivative[rb::kU], e.derivative[rb::kW]);
+  e.derivative[Downwash::kBegin] = downwash_lag_derivative(
+      e.epsilon_lagged, e.aero.epsilon, T(e.aero.depsilon_dalpha * alpha_rate),
+      T(db_.tail_geometry().downwash_lag_length / e.airspeed));
+
+  const double gearing = setup_.circuit.gearing();
+  if (prescribed) {
+    e.stick_force = gearing * e.aero.hinge_moment;
+    return e;
+  }
+  if (inputs_.mode == PitchInputMode::stick_force) {
+    e.stick_force = T(u.pitch);
+  } else {
+    const PilotModelState<T> pilot = Pilot::get(x);
+    const T q_c = pitch_rate_command(T(u.pitch), e.airspeed);
+    Pilot::view(e.derivative) = pilot_.derivative(pilot, T(q_c - body[rb::kQ]));
+    const T command = pilot_.elevator_command(pilot, T(setup_.pilot_gain));
+    e.stick_force = gearing * clean_hinge_moment(e, configuration<T>(u), command);
+  }
+  Circuit::view(e.derivative) =
+      elevator_circuit_derivative(circuit, e.stick_force, e.aero.hinge_moment, setup_.circuit);
+  return e;
+}
+
+template <class T>
+AircraftState<T> AircraftModel::steady_state(const RigidBodyState<T>& body, const T& elevator,
+                                             double t) const {
+  using namespace aircraft_model;
+  AircraftState<T> x = AircraftState<T>::Zero();
+  Body::view(x) = body;
+  const InputValues u = inputs_at(t);
+  const AirData<T> air = air_data(body);
+  const T epsilon = aero_at(u, body, air, elevator, T(0.0)).epsilon;  // eps needs no eps_lag
+  x[Downwash::kBegin] = epsilon;
+  const T hinge = aero_at(u, body, air, elevator, epsilon).hinge_moment;
+  Circuit::view(x) = elevator_circuit_at_rest(elevator, hinge, setup_.circuit);
+  Pilot::view(x) = pilot_.at_rest(elevator, T(setup_.pilot_gain));
+  return x;
+}
+
+// Compiled once, in aircraft_model.cpp: the files that evaluate the model in double call
+// these instead of compiling their own (the library's Jets: aircraft_model_jets.h).
+extern template AircraftEvaluation<double> AircraftModel::evaluate(
+    const AircraftModel::InputValues&, const AircraftState<double>&,
+    const AeroAdjustments<double>&) const;
+extern template AircraftState<double> AircraftModel::steady_state(const RigidBodyState<double>&,
+                                                                  const double&, double) const;
 
 }  // namespace tailsim::simulator

@@ -41,8 +41,8 @@ auto parallel_map(std::size_t n, const Run& run, unsigned threads = 0)
       }
     }
   };
-  const unsigned count = static_cast<unsigned>(
-      std::min<std::size_t>(batch_threads(threads), n == 0 ? 1 : n));
+  const unsigned count =
+      static_cast<unsigned>(std::min<std::size_t>(batch_threads(threads), n == 0 ? 1 : n));
   std::vector<std::thread> pool;
   pool.reserve(count > 0 ? count - 1 : 0);
   for (unsigned k = 1; k < count; ++k) pool.emplace_back(work);

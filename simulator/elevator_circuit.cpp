@@ -9,9 +9,9 @@ bool ElevatorCircuitParams::is_valid(std::string* why) const {
     if (why != nullptr) *why = rule;
     return false;
   };
-  const double all[] = {stick_cable_arm, elevator_horn_arm, stick_grip_arm, stick_inertia,
-                        elevator_inertia, cable_stiffness, stick_damping, elevator_damping,
-                        elevator_min, elevator_max, stop_frequency, stop_damping_ratio};
+  const double all[] = {stick_cable_arm,  elevator_horn_arm, stick_grip_arm, stick_inertia,
+                        elevator_inertia, cable_stiffness,   stick_damping,  elevator_damping,
+                        elevator_min,     elevator_max,      stop_frequency, stop_damping_ratio};
   for (const double v : all)
     if (!std::isfinite(v)) return fail("every elevator circuit constant must be finite");
   if (!(stick_cable_arm > 0.0 && elevator_horn_arm > 0.0 && stick_grip_arm > 0.0))

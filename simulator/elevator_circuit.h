@@ -48,17 +48,17 @@ using ElevatorCircuitState = Eigen::Matrix<T, elevator_circuit::kSize, 1>;
 struct ElevatorCircuitParams {
   static constexpr double kSlugFoot2 = units::kSlug * units::kFoot * units::kFoot;  // kg m^2
 
-  double stick_cable_arm = 6.0 * units::kInch;    ///< a_s, m
-  double elevator_horn_arm = 3.0 * units::kInch;  ///< a_e, m
-  double stick_grip_arm = 28.6 * units::kInch;    ///< b_s, stick force arm, m
-  double stick_inertia = 0.44 * kSlugFoot2;       ///< I_s, kg m^2 (12 lb at k = 13 in)
-  double elevator_inertia = 1.08 * kSlugFoot2;    ///< I_e, kg m^2 (50 lb at k = 10 in)
-  double cable_stiffness =                        ///< Kc, N/m (two 1/4-in steel cables,
+  double stick_cable_arm = 6.0 * units::kInch;     ///< a_s, m
+  double elevator_horn_arm = 3.0 * units::kInch;   ///< a_e, m
+  double stick_grip_arm = 28.6 * units::kInch;     ///< b_s, stick force arm, m
+  double stick_inertia = 0.44 * kSlugFoot2;        ///< I_s, kg m^2 (12 lb at k = 13 in)
+  double elevator_inertia = 1.08 * kSlugFoot2;     ///< I_e, kg m^2 (50 lb at k = 10 in)
+  double cable_stiffness =                         ///< Kc, N/m (two 1/4-in steel cables,
       5890.0 * units::kPoundForce / units::kInch;  ///  500 in long)
-  double stick_damping = 4.0;      ///< Cs, 1/s
-  double elevator_damping = 20.0;  ///< Ce, 1/s
-  double elevator_min = -26.6 * units::kDegree;  ///< lower stop (trailing edge up), rad
-  double elevator_max = 14.2 * units::kDegree;   ///< upper stop (trailing edge down), rad
+  double stick_damping = 4.0;                      ///< Cs, 1/s
+  double elevator_damping = 20.0;                  ///< Ce, 1/s
+  double elevator_min = -26.6 * units::kDegree;    ///< lower stop (trailing edge up), rad
+  double elevator_max = 14.2 * units::kDegree;     ///< upper stop (trailing edge down), rad
   /// Natural frequency of the elevator alone on a stop, rad/s: stiffness I_e w^2.
   double stop_frequency = 2.0 * std::numbers::pi * 30.0;
   double stop_damping_ratio = 1.0;  ///< damping c = 2 zeta I_e w of the stop
@@ -94,8 +94,7 @@ T elevator_stop_moment(const T& delta_e, const T& omega_e, const ElevatorCircuit
 /// hinge moment He (N m, trailing edge down positive). Precondition: c.is_valid().
 template <class T>
 ElevatorCircuitState<T> elevator_circuit_derivative(const ElevatorCircuitState<T>& x,
-                                                    const T& stick_force,
-                                                    const T& hinge_moment,
+                                                    const T& stick_force, const T& hinge_moment,
                                                     const ElevatorCircuitParams& c) {
   using namespace elevator_circuit;
   const T& omega_s = x[kStickRate];

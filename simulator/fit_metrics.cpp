@@ -80,7 +80,8 @@ FitMetrics fit_metrics(std::span<const double> time, std::span<const double> mea
                        std::span<const double> simulated) {
   const std::size_t n = time.size();
   if (n == 0 || measured.size() != n || simulated.size() != n)
-    throw std::invalid_argument("fit_metrics: time, measured and simulated need one equal length >= 1");
+    throw std::invalid_argument(
+        "fit_metrics: time, measured and simulated need one equal length >= 1");
   const double count = static_cast<double>(n);
   double see = 0.0, sss = 0.0, smm = 0.0, ms = 0.0, mm = 0.0;
   FitMetrics f;
@@ -106,8 +107,8 @@ FitMetrics fit_metrics(std::span<const double> time, std::span<const double> mea
     vs += ds * ds;
     vm += dm * dm;
   }
-  f.correlation = vs > 0.0 && vm > 0.0 ? cov / std::sqrt(vs * vm)
-                                       : std::numeric_limits<double>::quiet_NaN();
+  f.correlation =
+      vs > 0.0 && vm > 0.0 ? cov / std::sqrt(vs * vm) : std::numeric_limits<double>::quiet_NaN();
   const std::vector<double> ma = averaged(time, measured), sa = averaged(time, simulated);
   const std::size_t pm = peak_index(ma);
   const double sign = ma[pm] >= ma[0] ? 1.0 : -1.0;

@@ -10,6 +10,8 @@
 
 #include "core/atmosphere.h"
 #include "simulator/aero_buildup.h"
+#include "simulator/aero_buildup_jets.h"
+#include "simulator/aircraft_model_jets.h"
 
 namespace tailsim::simulator {
 namespace {
@@ -18,9 +20,8 @@ namespace rb = rigid_body;
 namespace am = aircraft_model;
 
 // Indices of the linear states in the AircraftModel state.
-constexpr std::array<int, kLinearStates> kStates{rb::kU, rb::kV,   rb::kW,     rb::kP,
-                                                  rb::kQ, rb::kR,   rb::kPhi,   rb::kTheta,
-                                                  am::Downwash::kBegin};
+constexpr std::array<int, kLinearStates> kStates{
+    rb::kU, rb::kV, rb::kW, rb::kP, rb::kQ, rb::kR, rb::kPhi, rb::kTheta, am::Downwash::kBegin};
 constexpr std::array<int, 5> kLongitudinal{0, 2, 4, 7, 8};  // u w q theta eps_lag (of kStates)
 
 AircraftState<double> model_derivative(const AeroDatabase& db, const AircraftSetup& setup,
@@ -113,22 +114,27 @@ ShortPeriodDerivatives short_period_derivatives(const AeroDatabase& db, const Ai
   using J = ceres::Jet<double, 4>;  // alpha, q, eps_lag, delta_e
   const double v = trim.true_airspeed, a0 = trim.alpha;
   const double rho = standard_atmosphere(trim.body[rb::kAltitude]).density_kg_m3;
-  const FlightCondition<double> f0{v, a0, trim.beta, trim.body[rb::kP], trim.body[rb::kQ],
-                                   trim.body[rb::kR], 0.5 * rho * v * v};
+  const FlightCondition<double> f0{
+      v, a0, trim.beta, trim.body[rb::kP], trim.body[rb::kQ], trim.body[rb::kR], 0.5 * rho * v * v};
   const AeroConfiguration<double> k0{setup.flap, trim.thrust_coefficient, setup.ice,
                                      corrections_of(setup)};
   const ControlSurfaces<double> c0{trim.elevator, trim.aileron, trim.rudder};
   const AeroBuildup<double> steady = aero_buildup(db, f0, c0, k0, 0.0);
 
-  const FlightCondition<J> f{J(v),        J(a0, 0),    J(trim.beta),          J(trim.body[rb::kP]),
-                             J(trim.body[rb::kQ], 1), J(trim.body[rb::kR]), J(f0.dynamic_pressure)};
+  const FlightCondition<J> f{J(v),
+                             J(a0, 0),
+                             J(trim.beta),
+                             J(trim.body[rb::kP]),
+                             J(trim.body[rb::kQ], 1),
+                             J(trim.body[rb::kR]),
+                             J(f0.dynamic_pressure)};
   const AeroConfiguration<J> k{setup.flap, J(trim.thrust_coefficient), setup.ice,
                                corrections_of(setup)};
   const ControlSurfaces<J> c{J(trim.elevator, 3), J(trim.aileron), J(trim.rudder)};
   const AeroBuildup<J> b = aero_buildup(db, f, c, k, J(steady.epsilon, 2));
   // Stability-axis normal force per unit mass and pitching moment per Iyy.
-  const J z = (b.wrench.force.z() * std::cos(a0) - b.wrench.force.x() * std::sin(a0)) /
-              setup.mass.mass;
+  const J z =
+      (b.wrench.force.z() * std::cos(a0) - b.wrench.force.x() * std::sin(a0)) / setup.mass.mass;
   const J m = b.wrench.moment.y() / setup.mass.iyy;
   const double eps_a = steady.depsilon_dalpha;
   const double tau = db.tail_geometry().downwash_lag_length / v;

@@ -64,8 +64,8 @@ struct StepValue {
 };
 
 struct ShortPeriodAnalysis {
-  double frequency;  ///< omega_n, rad/s
-  double damping;    ///< zeta
+  double frequency;                         ///< omega_n, rad/s
+  double damping;                           ///< zeta
   StepValue alpha, pitch_rate, alpha_tail;  ///< rad, rad/s, rad per rad of delta_e
 };
 

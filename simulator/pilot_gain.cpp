@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/input_error.h"
+#include "simulator/aircraft_model_jets.h"
 
 namespace tailsim::simulator {
 

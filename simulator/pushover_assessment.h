@@ -28,28 +28,29 @@ namespace tailsim::simulator {
 
 struct PushoverCriteria {
   double lightening_fraction = 0.5;
-  double settle_window = 2.0;   ///< s
-  double divergence_nz = 0.5;   ///< g
+  double settle_window = 2.0;                         ///< s
+  double divergence_nz = 0.5;                         ///< g
   double divergence_q = 10.0 * 0.017453292519943295;  ///< rad/s
-  double departure_nz = -1.0;   ///< g
+  double departure_nz = -1.0;                         ///< g
 };
 
 struct PushoverAssessment {
   bool trimmed = false;
-  double min_alpha_tail = 0.0, min_alpha_tail_time = 0.0;  ///< rad, s
-  double q_at_min_alpha_tail = 0.0;                        ///< rad/s
-  double elevator_at_min_alpha_tail = 0.0;                 ///< rad
+  double min_alpha_tail = 0.0, min_alpha_tail_time = 0.0;       ///< rad, s
+  double q_at_min_alpha_tail = 0.0;                             ///< rad/s
+  double elevator_at_min_alpha_tail = 0.0;                      ///< rad
   double stall_alpha_tail = 0.0, hinge_break_alpha_tail = 0.0;  ///< rad, at that elevator
-  double min_nz = 0.0, max_nz = 0.0, final_nz = 0.0;       ///< g
-  double min_q = 0.0;                                      ///< rad/s
-  double max_elevator = 0.0;                               ///< rad
+  double min_nz = 0.0, max_nz = 0.0, final_nz = 0.0;            ///< g
+  double min_q = 0.0;                                           ///< rad/s
+  double max_elevator = 0.0;                                    ///< rad
   double q_at_half_g = 0.0;  ///< rad/s at the first push sample with nz <= 0.5 (0 if none)
-  double gradient_reference = 0.0, gradient_min = 0.0;     ///< S_ref, min S, N/g
+  double gradient_reference = 0.0, gradient_min = 0.0;  ///< S_ref, min S, N/g
   bool hinge_break = false, tail_stall = false, lightening = false, reversal = false;
   bool divergent = false, departure = false, positive_control = false;
 };
 
 PushoverAssessment assess_pushover(const AeroDatabase& db, const PushoverRun& run,
-                                   const TailLimitSchedule& limits, const PushoverCriteria& criteria = {});
+                                   const TailLimitSchedule& limits,
+                                   const PushoverCriteria& criteria = {});
 
 }  // namespace tailsim::simulator

@@ -76,8 +76,7 @@ bool PushoverCommand::on_sample(double t, double theta, double nz) {
       phase_ = Phase::recovery;
       return true;
     }
-    case Phase::recovery:
-      return false;
+    case Phase::recovery: return false;
   }
   return false;
 }

@@ -8,10 +8,10 @@
 /// target_nz + command_offset (the seed commands -0.2 g below the target so the slow pilot
 /// reaches it in time) until nz <= target_nz (event 2, or `max_push` s after event 1; the
 /// push is then held 1-2 s in all, ramp included); hold `hold` s more (default 0: the seed's
-/// pilot model recovers as the target is reached, §6.5); recover with a ramp to `recovery_nz` and hold it `recovery_duration` s.
-/// Alternate pushover (§6.6, `alternate_pushover_profile`): no first push and no pull: from
-/// 1 g straight to n_c = 0.3 g at a low maneuvering speed, through 0.5 g near -10 deg/s.
-/// Load factors in g, times in s, angles in rad.
+/// pilot model recovers as the target is reached, §6.5); recover with a ramp to `recovery_nz` and
+/// hold it `recovery_duration` s. Alternate pushover (§6.6, `alternate_pushover_profile`): no first
+/// push and no pull: from 1 g straight to n_c = 0.3 g at a low maneuvering speed, through 0.5 g
+/// near -10 deg/s. Load factors in g, times in s, angles in rad.
 
 #include <vector>
 
@@ -23,7 +23,7 @@ struct PushoverProfile {
   bool first_push_and_pull = true;  ///< false: the alternate pushover's direct push
   double first_push_nz = 0.8;
   double first_push_hold = 1.5;
-  double pull_nz = 1.6;     ///< assumed: the seed gives only the end condition theta ~ 20 deg
+  double pull_nz = 1.6;  ///< assumed: the seed gives only the end condition theta ~ 20 deg
   double pull_theta = 0.3490658503988659;  ///< 20 deg
   double max_pull = 10.0;
   double target_nz = 0.0;
@@ -40,10 +40,10 @@ PushoverProfile alternate_pushover_profile();
 
 /// The phase boundaries a run found (s; negative = not reached).
 struct PushoverEvents {
-  double push_start = -1.0;       ///< event 1 (theta reached, or max_pull)
-  double target_reached = -1.0;   ///< event 2 (nz <= target), -1 if only max_push ended it
-  double recovery_start = -1.0;   ///< start of the recovery ramp
-  double end = -1.0;              ///< the run's planned end
+  double push_start = -1.0;      ///< event 1 (theta reached, or max_pull)
+  double target_reached = -1.0;  ///< event 2 (nz <= target), -1 if only max_push ended it
+  double recovery_start = -1.0;  ///< start of the recovery ramp
+  double end = -1.0;             ///< the run's planned end
 };
 
 /// The command as a table of points (linear between them, last value held), grown by

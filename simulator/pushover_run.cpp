@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "core/input_error.h"
+#include "core/numerical_error.h"
 #include "core/units.h"
 #include "simulator/pilot_gain.h"
 #include "simulator/rk4.h"
@@ -49,8 +50,8 @@ std::string left_model(const SimulationOutputs<double>& o) {
 // RK4 steps of at most h_max from output time a to b (simulation.h substeps). False, with
 // run.left_model and its reason set, when a table's or the atmosphere's range refused a
 // state on the way.
-bool advance(const AircraftModel& model, double a, double b, double h_max,
-             AircraftState<double>& x, PushoverRun& run) {
+bool advance(const AircraftModel& model, double a, double b, double h_max, AircraftState<double>& x,
+             PushoverRun& run) {
   const auto rate = [&model](double t, const AircraftState<double>& y) {
     return model.derivative(t, y);
   };
@@ -60,9 +61,7 @@ bool advance(const AircraftModel& model, double a, double b, double h_max,
     for (long k = 0; k < n; ++k) x = rk4_step(rate, a + static_cast<double>(k) * step, x, step);
     run.history.steps += n;
     return true;
-  } catch (const std::out_of_range& e) {
-    run.left_model_reason = e.what();
-  } catch (const InputError& e) {
+  } catch (const NumericalError& e) {
     run.left_model_reason = e.what();
   }
   run.left_model = true;
@@ -117,22 +116,23 @@ PushoverRun fly_pilot(const AeroDatabase& db, const PushoverRequest& r, const Ai
 
 // Open-loop replay of a pilot run's elevator or stick-force history on another trim.
 PushoverRun replay_pilot_run(const AeroDatabase& db, const PushoverRequest& r,
-                             const AircraftSetup& setup, TrimResult trim, const PushoverRun& pilot) {
+                             const AircraftSetup& setup, TrimResult trim,
+                             const PushoverRun& pilot) {
   PushoverRun run;
   run.trim = std::move(trim);
   run.pilot_gain = pilot.pilot_gain;
   run.events = pilot.events;
   const std::vector<double>& times = pilot.history.time;
-  const AircraftModel probe(
-      db, setup,
-      inputs(run.trim, PitchInputMode::elevator,
-             time_table("elevator", "rad", {0.0}, {run.trim.elevator})),
-      TableHolding::whole);  // one evaluation
+  const AircraftModel probe(db, setup,
+                            inputs(run.trim, PitchInputMode::elevator,
+                                   time_table("elevator", "rad", {0.0}, {run.trim.elevator})),
+                            TableHolding::whole);  // one evaluation
   const AircraftState<double> x0 = probe.steady_state(run.trim.body, run.trim.elevator);
   const bool stick = r.command == PushoverCommandMode::stick;
   const OutputChannel channel = stick ? OutputChannel::stick_force : OutputChannel::elevator;
   const std::vector<double> source = pilot.history.channel(channel);
-  const double offset = (stick ? probe.evaluate(0.0, x0).stick_force : run.trim.elevator) - source[0];
+  const double offset =
+      (stick ? probe.evaluate(0.0, x0).stick_force : run.trim.elevator) - source[0];
   std::vector<double> values = source;
   for (double& v : values) v += offset;
   run.command = values;
@@ -163,9 +163,9 @@ PushoverRun replay_pilot_run(const AeroDatabase& db, const PushoverRequest& r,
 
 }  // namespace
 
-// (pushover_run.h) The elevator command x with eta_clean Ch_clean(alpha_t, x) = eta_iced Ch_iced(alpha_t,
-// delta_e) at the trim, by bisection over the elevator's travel (Ch falls with delta_e);
-// the nearer stop when no x in the travel matches.
+// (pushover_run.h) The elevator command x with eta_clean Ch_clean(alpha_t, x) = eta_iced
+// Ch_iced(alpha_t, delta_e) at the trim, by bisection over the elevator's travel (Ch falls with
+// delta_e); the nearer stop when no x in the travel matches.
 double clean_equivalent_command(const AeroDatabase& db, const AircraftSetup& s,
                                 const TrimResult& trim) {
   const TailTables& clean = db.tail(IceState::clean);
@@ -196,9 +196,10 @@ PushoverRun run_pushover(const AeroDatabase& db, const PushoverRequest& r) {
     return run;
   }
   // Kp of the clean tail at the clean trim (frozen for ice, seed §6.5).
-  const double kp =
-      pilot_gain(db, clean_setup, clean_trim.body, clean_trim.elevator, clean_trim.thrust_coefficient);
-  if (r.command == PushoverCommandMode::pilot) return fly_pilot(db, r, setup, std::move(own_trim), kp);
+  const double kp = pilot_gain(db, clean_setup, clean_trim.body, clean_trim.elevator,
+                               clean_trim.thrust_coefficient);
+  if (r.command == PushoverCommandMode::pilot)
+    return fly_pilot(db, r, setup, std::move(own_trim), kp);
   const PushoverRun clean_pilot = fly_pilot(db, r, clean_setup, clean_trim, kp);
   return replay_pilot_run(db, r, setup, std::move(own_trim), clean_pilot);
 }

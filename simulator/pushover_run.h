@@ -28,9 +28,9 @@ namespace tailsim::simulator {
 enum class PushoverCommandMode { pilot, elevator, stick };
 
 struct PushoverRequest {
-  double flap = 0.0;             ///< rad
+  double flap = 0.0;  ///< rad
   IceState ice = IceState::clean;
-  double calibrated_airspeed = 0.0;  ///< m/s
+  double calibrated_airspeed = 0.0;   ///< m/s
   double altitude = 7000.0 * 0.3048;  ///< m (the seed's 7,000 ft)
   double weight_lb = 10000.0;
   PushoverCommandMode command = PushoverCommandMode::pilot;
@@ -43,7 +43,7 @@ struct PushoverRun {
   double pilot_gain = 0.0;
   SimulationHistory<double> history;  ///< empty without a trim
   std::vector<double> command;        ///< the pitch input at every output time (g, rad or N)
-  PushoverEvents events;              ///< of the pilot-model run (the replayed one for elevator/stick)
+  PushoverEvents events;  ///< of the pilot-model run (the replayed one for elevator/stick)
   bool left_model = false;
   std::string left_model_reason;
 };

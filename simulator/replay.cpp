@@ -54,8 +54,8 @@ ReplaySetup make_replay(const AeroDatabase& db, const AircraftSetup& setup,
     }
   }
   // From a trim, the surfaces act as increments on the trim's (elevator, 0, 0, CT).
-  std::vector<double> elevator = record.elevator, aileron = record.aileron,
-                      rudder = record.rudder, ct = record.thrust_coefficient;
+  std::vector<double> elevator = record.elevator, aileron = record.aileron, rudder = record.rudder,
+                      ct = record.thrust_coefficient;
   std::vector<double> ct_time = record.time;
   if (!measured_ct) ct = {trim_ct}, ct_time = {record.time[0]};
   if (record.start_from_trim) {

@@ -28,10 +28,10 @@
 namespace tailsim::simulator {
 
 struct ReplayRecord {
-  std::vector<double> time;      ///< s, strictly increasing
-  std::vector<double> elevator;  ///< rad, trailing edge down
-  std::vector<double> aileron;   ///< rad
-  std::vector<double> rudder;    ///< rad
+  std::vector<double> time;                ///< s, strictly increasing
+  std::vector<double> elevator;            ///< rad, trailing edge down
+  std::vector<double> aileron;             ///< rad
+  std::vector<double> rudder;              ///< rad
   std::vector<double> thrust_coefficient;  ///< CT per sample; empty: constant, from a trim
   RigidBodyState<double> initial = RigidBodyState<double>::Zero();  ///< measured, at time[0]
   bool start_from_trim = false;  ///< start from the trim instead of `initial`

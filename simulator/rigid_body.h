@@ -31,11 +31,18 @@ using Matrix3 = Eigen::Matrix<T, 3, 3>;
 namespace rigid_body {
 /// Position of each state in RigidBodyState.
 enum Index : int {
-  kU, kV, kW,          ///< body-axis velocity of the cg, m/s
-  kP, kQ, kR,          ///< body-axis angular rate, rad/s
-  kPhi, kTheta, kPsi,  ///< Euler angles (roll, pitch, heading), rad
-  kNorth, kEast,       ///< cg position north and east of the origin, m
-  kAltitude,           ///< cg height above the origin (minus NED down), m
+  kU,
+  kV,
+  kW,  ///< body-axis velocity of the cg, m/s
+  kP,
+  kQ,
+  kR,  ///< body-axis angular rate, rad/s
+  kPhi,
+  kTheta,
+  kPsi,  ///< Euler angles (roll, pitch, heading), rad
+  kNorth,
+  kEast,      ///< cg position north and east of the origin, m
+  kAltitude,  ///< cg height above the origin (minus NED down), m
   kSize
 };
 }  // namespace rigid_body
@@ -77,12 +84,11 @@ struct BodyWrench {
 namespace detail {
 // ned_from_body() from the sines and cosines of (phi, theta, psi), computed once.
 template <class T>
-Matrix3<T> ned_from_body(const T& sph, const T& cph, const T& sth, const T& cth,
-                         const T& sps, const T& cps) {
+Matrix3<T> ned_from_body(const T& sph, const T& cph, const T& sth, const T& cth, const T& sps,
+                         const T& cps) {
   Matrix3<T> c;
-  c << cth * cps, sph * sth * cps - cph * sps, cph * sth * cps + sph * sps,
-       cth * sps, sph * sth * sps + cph * cps, cph * sth * sps - sph * cps,
-       -sth,      sph * cth,                   cph * cth;
+  c << cth * cps, sph * sth * cps - cph * sps, cph * sth * cps + sph * sps, cth * sps,
+      sph * sth * sps + cph * cps, cph * sth * sps - sph * cps, -sth, sph * cth, cph * cth;
   return c;
 }
 }  // namespace detail
@@ -94,15 +100,14 @@ Matrix3<T> ned_from_body(const RigidBodyState<T>& x) {
   using std::cos;
   using std::sin;
   using namespace rigid_body;
-  return detail::ned_from_body<T>(sin(x[kPhi]), cos(x[kPhi]), sin(x[kTheta]),
-                                  cos(x[kTheta]), sin(x[kPsi]), cos(x[kPsi]));
+  return detail::ned_from_body<T>(sin(x[kPhi]), cos(x[kPhi]), sin(x[kTheta]), cos(x[kTheta]),
+                                  sin(x[kPsi]), cos(x[kPsi]));
 }
 
 /// dx/dt of the rigid body under the external wrench, with uniform gravity g (m/s^2)
 /// along NED down. Precondition: m.is_valid() and cos(theta) != 0.
 template <class T>
-RigidBodyState<T> rigid_body_derivative(const RigidBodyState<T>& x,
-                                        const BodyWrench<T>& wrench,
+RigidBodyState<T> rigid_body_derivative(const RigidBodyState<T>& x, const BodyWrench<T>& wrench,
                                         const MassProperties<T>& m,
                                         double g = units::kStandardGravity) {
   using std::cos;

@@ -17,8 +17,8 @@ namespace tailsim::simulator {
 /// The seed's step, 50 Hz (seed §5.1), s.
 inline constexpr double kDefaultTimeStep = 0.02;
 
-/// x(t + dt) from x(t) by one RK4 step with k1 = rate(t, x) already known (e.g. from the evaluation that gave
-/// the outputs at t): rk4_step's result bit for bit, with one evaluation fewer.
+/// x(t + dt) from x(t) by one RK4 step with k1 = rate(t, x) already known (e.g. from the evaluation
+/// that gave the outputs at t): rk4_step's result bit for bit, with one evaluation fewer.
 template <class State, class Rate>
 State rk4_step_from(const Rate& rate, double t, const State& x, const State& k1,
                     double dt = kDefaultTimeStep) {

@@ -59,4 +59,10 @@ void check_time_base(std::span<const double> times) {
   }
 }
 
+template SimulationOutputs<double> simulation_outputs(const AircraftEvaluation<double>&,
+                                                      const AircraftState<double>&);
+template SimulationHistory<double> simulate(const AircraftModel&, const AircraftState<double>&,
+                                            std::span<const double>, double,
+                                            const AeroAdjustments<double>&);
+
 }  // namespace tailsim::simulator

@@ -16,7 +16,8 @@
 /// stick force (N, pull positive).
 ///
 /// Templated on the scalar T: a ceres::Jet state flows through the same equations (the
-/// output-error estimator needs d outputs / d parameters). Throws what the model throws
+/// output-error estimator needs d outputs / d parameters); simulate() is compiled once for
+/// double, in simulation.cpp, not in every file that runs one. Throws what the model throws
 /// (InputError from a table, std::out_of_range when the altitude leaves the atmosphere).
 
 #include <bit>
@@ -53,17 +54,17 @@ T calibrated_airspeed(const T& v, double pressure_Pa, double speed_of_sound_m_s)
 /// for (two pow a sample, which most consumers, the tuning's Jet runs among them, never read).
 template <class T>
 struct SimulationOutputs {
-  T airspeed;                       ///< m/s, true
-  T alpha, beta;                    ///< rad
-  T p, q, r;                        ///< rad/s
-  T phi, theta, psi;                ///< rad
-  T nx, ny, nz;                     ///< g
-  T gamma;                          ///< rad
-  T altitude;                       ///< m
+  T airspeed;                                       ///< m/s, true
+  T alpha, beta;                                    ///< rad
+  T p, q, r;                                        ///< rad/s
+  T phi, theta, psi;                                ///< rad
+  T nx, ny, nz;                                     ///< g
+  T gamma;                                          ///< rad
+  T altitude;                                       ///< m
   T alpha_tail, epsilon, epsilon_lagged, elevator;  ///< rad
-  T hinge_moment;                   ///< N m, trailing edge down positive
-  T stick_force;                    ///< N, pull positive
-  StaticAir ambient;                ///< standard atmosphere at the altitude (its value)
+  T hinge_moment;                                   ///< N m, trailing edge down positive
+  T stick_force;                                    ///< N, pull positive
+  StaticAir ambient;  ///< standard atmosphere at the altitude (its value)
 
   /// m/s, from airspeed and ambient (calibrated_airspeed() above).
   T calibrated_airspeed() const {
@@ -75,8 +76,27 @@ struct SimulationOutputs {
 /// The output channels by name, in SimulationOutputs' order with V_cas after V (names of
 /// the flight-data vocabulary where one exists: V, alpha, ..., alt).
 enum class OutputChannel {
-  airspeed, calibrated_airspeed, alpha, beta, p, q, r, phi, theta, psi, nx, ny, nz, gamma,
-  altitude, alpha_tail, epsilon, epsilon_lagged, elevator, hinge_moment, stick_force
+  airspeed,
+  calibrated_airspeed,
+  alpha,
+  beta,
+  p,
+  q,
+  r,
+  phi,
+  theta,
+  psi,
+  nx,
+  ny,
+  nz,
+  gamma,
+  altitude,
+  alpha_tail,
+  epsilon,
+  epsilon_lagged,
+  elevator,
+  hinge_moment,
+  stick_force
 };
 inline constexpr int kOutputChannelCount = 21;
 
@@ -115,8 +135,7 @@ T output_value(const SimulationOutputs<T>& o, OutputChannel c) {
 
 /// The outputs of state x from its evaluation e (AircraftModel::evaluate at x).
 template <class T>
-SimulationOutputs<T> simulation_outputs(const AircraftEvaluation<T>& e,
-                                        const AircraftState<T>& x) {
+SimulationOutputs<T> simulation_outputs(const AircraftEvaluation<T>& e, const AircraftState<T>& x) {
   namespace rb = rigid_body;
   using std::asin;
   const RigidBodyState<T> body = aircraft_model::Body::get(x);
@@ -167,7 +186,7 @@ long substeps(double a, double b, double max_step);
 
 template <class T>
 struct SimulationHistory {
-  std::vector<double> time;                  ///< s, the requested time base
+  std::vector<double> time;                   ///< s, the requested time base
   std::vector<SimulationOutputs<T>> outputs;  ///< one per time
   AircraftState<T> final_state;               ///< the state at time.back()
   long steps = 0;                             ///< RK4 steps taken
@@ -224,5 +243,13 @@ SimulationHistory<T> simulate(const AircraftModel& model, const AircraftState<T>
   h.final_state = x;
   return h;
 }
+
+// Compiled once, in simulation.cpp; a run in a Jet (the tuning's, the tests') compiles its own.
+extern template SimulationOutputs<double> simulation_outputs(const AircraftEvaluation<double>&,
+                                                             const AircraftState<double>&);
+extern template SimulationHistory<double> simulate(const AircraftModel&,
+                                                   const AircraftState<double>&,
+                                                   std::span<const double>, double,
+                                                   const AeroAdjustments<double>&);
 
 }  // namespace tailsim::simulator

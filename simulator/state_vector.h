@@ -26,8 +26,7 @@ struct StateSlot {
 
   /// A copy of this slot's states as a Size-vector.
   template <class Derived>
-  static Eigen::Matrix<typename Derived::Scalar, Size, 1> get(
-      const Eigen::MatrixBase<Derived>& x) {
+  static Eigen::Matrix<typename Derived::Scalar, Size, 1> get(const Eigen::MatrixBase<Derived>& x) {
     static_assert(Derived::RowsAtCompileTime >= kEnd, "slot lies past the state vector");
     return x.template segment<Size>(Begin);
   }

@@ -58,9 +58,8 @@ StepComparison compare_step_response(const AeroDatabase& db, const AircraftSetup
   const AircraftModel model(db, setup, inputs);
   std::vector<double> times;
   for (long k = 0; k <= steps; ++k) times.push_back(k * h);
-  const SimulationHistory<double> run =
-      simulate(model, model.steady_state(trim.body, trim.elevator),
-               std::span<const double>(times), h);
+  const SimulationHistory<double> run = simulate(
+      model, model.steady_state(trim.body, trim.elevator), std::span<const double>(times), h);
   for (std::size_t k = 1; k < times.size(); ++k) {
     const SimulationOutputs<double>& o = run.outputs[k];
     track(c.nonlinear.alpha, o.alpha - trim.alpha, times[k]);

@@ -33,9 +33,9 @@ struct TailAngle {
 };
 
 struct TailLimits {
-  TailAngle stall;         ///< CL_t minimum over alpha_t <= reference
-  double stall_lift = 0.0; ///< CL_t there
-  TailAngle hinge_break;   ///< dCh_t/dalpha_t break
+  TailAngle stall;          ///< CL_t minimum over alpha_t <= reference
+  double stall_lift = 0.0;  ///< CL_t there
+  TailAngle hinge_break;    ///< dCh_t/dalpha_t break
 };
 
 /// Throws InputError if a table is not over (alpha_tail, elevator) or break_fraction is not

@@ -2,17 +2,19 @@
 
 #include <fmt/format.h>
 
+#include <ceres/jet.h>
 #include <Eigen/Dense>
 #include <algorithm>
-#include <ceres/jet.h>
 #include <cmath>
 #include <limits>
 
 #include "core/airspeed.h"
 #include "core/atmosphere.h"
 #include "core/input_error.h"
+#include "core/numerical_error.h"
 #include "core/units.h"
 #include "simulator/aero_buildup.h"
+#include "simulator/aero_buildup_jets.h"
 
 namespace tailsim::simulator {
 namespace {
@@ -96,7 +98,8 @@ Point<T> evaluate(const Context& c, const Vector6<T>& z) {
   x[rb::kU] = v * cos(alpha) * cos(beta);
   x[rb::kV] = v * sin(beta);
   x[rb::kW] = v * sin(alpha) * cos(beta);
-  const Vector3<T> omega = T(c.turn_rate) * c_bn.col(2) + Vector3<T>(T(0.0), T(c.pitch_rate), T(0.0));
+  const Vector3<T> omega =
+      T(c.turn_rate) * c_bn.col(2) + Vector3<T>(T(0.0), T(c.pitch_rate), T(0.0));
   x[rb::kP] = omega[0];
   x[rb::kQ] = omega[1];
   x[rb::kR] = omega[2];
@@ -105,8 +108,8 @@ Point<T> evaluate(const Context& c, const Vector6<T>& z) {
   x[rb::kPsi] = atan2(c_bn(0, 1), c_bn(0, 0));
   x[rb::kAltitude] = T(c.altitude);
 
-  const FlightCondition<T> f{v, alpha, beta, x[rb::kP], x[rb::kQ], x[rb::kR],
-                             T(c.dynamic_pressure)};
+  const FlightCondition<T> f{
+      v, alpha, beta, x[rb::kP], x[rb::kQ], x[rb::kR], T(c.dynamic_pressure)};
   const ControlSurfaces<T> s{elevator, z[4], z[5]};
   const AeroConfiguration<T> k{c.setup.flap, p.thrust_coefficient, c.setup.ice,
                                corrections_of(c.setup)};
@@ -126,7 +129,7 @@ double max_abs(const Vector6<double>& r, int n) { return r.head(n).cwiseAbs().ma
 double trial_norm(const Context& c, const Vector6<double>& z, int n) {
   try {
     return evaluate(c, z).residual.head(n).norm();
-  } catch (const InputError&) {
+  } catch (const NumericalError&) {
     return std::numeric_limits<double>::infinity();
   }
 }
@@ -136,7 +139,7 @@ template <class F>
 double lift_or_nothing(F&& f) {
   try {
     return f();
-  } catch (const InputError&) {
+  } catch (const NumericalError&) {
     return -std::numeric_limits<double>::infinity();
   }
 }
@@ -242,16 +245,11 @@ double full_model_residual(const AeroDatabase& db, const AircraftSetup& setup,
 
 const char* to_string(TrimStatus status) {
   switch (status) {
-    case TrimStatus::converged:
-      return "converged";
-    case TrimStatus::thrust_limited:
-      return "thrust_limited";
-    case TrimStatus::elevator_limit:
-      return "elevator_limit";
-    case TrimStatus::clmax_exceeded:
-      return "clmax_exceeded";
-    case TrimStatus::no_convergence:
-      return "no_convergence";
+    case TrimStatus::converged: return "converged";
+    case TrimStatus::thrust_limited: return "thrust_limited";
+    case TrimStatus::elevator_limit: return "elevator_limit";
+    case TrimStatus::clmax_exceeded: return "clmax_exceeded";
+    case TrimStatus::no_convergence: return "no_convergence";
   }
   return "no_convergence";
 }
@@ -376,9 +374,9 @@ TrimResult trim(const AeroDatabase& db, const AircraftSetup& setup, const TrimRe
           l.needed, l.available);
     } else {
       out.status = TrimStatus::no_convergence;
-      out.message = fmt::format(
-          "no trim: no convergence after {} iterations (largest residual {:.3g} SI)",
-          s.iterations, s.residual);
+      out.message =
+          fmt::format("no trim: no convergence after {} iterations (largest residual {:.3g} SI)",
+                      s.iterations, s.residual);
     }
     out.max_residual = s.residual;
     return out;
@@ -389,9 +387,10 @@ TrimResult trim(const AeroDatabase& db, const AircraftSetup& setup, const TrimRe
   for (int i = 0; i < kUnknowns; ++i) zj[i] = Jet(s.z[i], i);
   if (!(lift(evaluate(c, zj)).v[0] > 0.0)) {
     out.status = TrimStatus::clmax_exceeded;
-    out.message = fmt::format("no trim: CLmax exceeded (alpha {} is past the lift peak)",
-                              degrees(out.alpha));
-  } else if (out.elevator > setup.circuit.elevator_max || out.elevator < setup.circuit.elevator_min) {
+    out.message =
+        fmt::format("no trim: CLmax exceeded (alpha {} is past the lift peak)", degrees(out.alpha));
+  } else if (out.elevator > setup.circuit.elevator_max ||
+             out.elevator < setup.circuit.elevator_min) {
     const double stop =
         out.elevator > 0.0 ? setup.circuit.elevator_max : setup.circuit.elevator_min;
     out.status = TrimStatus::elevator_limit;

@@ -32,9 +32,9 @@
 namespace tailsim::simulator {
 
 struct TrimRequest {
-  double airspeed = 0.0;        ///< m/s, true or calibrated as `calibrated` says
-  bool calibrated = false;      ///< airspeed is CAS (core/airspeed.h), else TAS
-  double altitude = 0.0;        ///< m, standard atmosphere
+  double airspeed = 0.0;    ///< m/s, true or calibrated as `calibrated` says
+  bool calibrated = false;  ///< airspeed is CAS (core/airspeed.h), else TAS
+  double altitude = 0.0;    ///< m, standard atmosphere
   /// Set: CT fixed and gamma free. Unset: gamma = flight_path_angle and CT free.
   std::optional<double> thrust_coefficient;
   double flight_path_angle = 0.0;  ///< rad, climb positive
@@ -62,14 +62,14 @@ struct TrimResult {
   bool trimmed() const noexcept {
     return status == TrimStatus::converged || status == TrimStatus::thrust_limited;
   }
-  double true_airspeed = 0.0;  ///< m/s
-  double alpha = 0.0, beta = 0.0;                         ///< rad
-  double elevator = 0.0, aileron = 0.0, rudder = 0.0;     ///< rad
+  double true_airspeed = 0.0;                          ///< m/s
+  double alpha = 0.0, beta = 0.0;                      ///< rad
+  double elevator = 0.0, aileron = 0.0, rudder = 0.0;  ///< rad
   double thrust_coefficient = 0.0;
-  double flight_path_angle = 0.0, bank = 0.0;             ///< gamma, mu, rad
-  double turn_rate = 0.0;                                 ///< chi', rad/s
-  double alpha_tail = 0.0;                                ///< rad
-  double load_factor = 0.0;  ///< |specific force| / g of aerodynamics and thrust
+  double flight_path_angle = 0.0, bank = 0.0;  ///< gamma, mu, rad
+  double turn_rate = 0.0;                      ///< chi', rad/s
+  double alpha_tail = 0.0;                     ///< rad
+  double load_factor = 0.0;                    ///< |specific force| / g of aerodynamics and thrust
   RigidBodyState<double> body = RigidBodyState<double>::Zero();
   /// Largest |du/dt|, |dv/dt|, |dw/dt| (m/s^2), |dp/dt|, |dq/dt|, |dr/dt| (rad/s^2) of the
   /// full AircraftModel at the point (elevator input, steady downwash).

@@ -16,8 +16,7 @@ MassProperties<double> twin_otter_mass(double weight_lb) {
   const double s = std::clamp((weight_lb - low_w) / (high_w - low_w), 0.0, 1.0);
   const auto mix = [s](double low, double high) { return low + s * (high - low); };
   return MassProperties<double>{weight_lb * units::kPoundMass, mix(26189.0, 26659.0),
-                                mix(33459.0, 34649.0), mix(47918.0, 51648.0),
-                                mix(1490.0, 1560.0)};
+                                mix(33459.0, 34649.0), mix(47918.0, 51648.0), mix(1490.0, 1560.0)};
 }
 
 }  // namespace tailsim::simulator

@@ -128,9 +128,8 @@ VnLimitPoint refine(Scan& scan, Sample a, Sample b, const AlphaTailLimit& limit)
   const auto g = [&](const Sample& s) { return s.trim.alpha_tail - limit(s.trim.elevator); };
   double fa = g(a), fb = g(b);
   int side = 0;
-  for (int it = 0; it < 200 && std::abs(a.q - b.q) > scan.options().pitch_rate_tolerance &&
-                   fb != 0.0;
-       ++it) {
+  for (int it = 0;
+       it < 200 && std::abs(a.q - b.q) > scan.options().pitch_rate_tolerance && fb != 0.0; ++it) {
     double c = (a.q * fb - b.q * fa) / (fb - fa);
     if (!(c < std::max(a.q, b.q) && c > std::min(a.q, b.q))) c = 0.5 * (a.q + b.q);
     Sample s = scan.at(c);

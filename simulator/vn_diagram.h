@@ -65,22 +65,22 @@ const char* to_string(VnStatus status);
 /// The state where a limit applies (the root, or the last trim before the bound).
 struct VnLimitPoint {
   VnStatus status = VnStatus::no_trim;
-  double pitch_rate = 0.0;    ///< q, rad/s
-  double nz = 0.0;            ///< body-axis load factor, g
-  double load_factor = 0.0;   ///< normal to the path, g
+  double pitch_rate = 0.0;   ///< q, rad/s
+  double nz = 0.0;           ///< body-axis load factor, g
+  double load_factor = 0.0;  ///< normal to the path, g
   double alpha = 0.0, alpha_tail = 0.0, elevator = 0.0, flight_path_angle = 0.0;  ///< rad
   double limit_alpha_tail = 0.0;  ///< the limit angle at that elevator, rad
 };
 
 struct VnPoint {
   VnCondition condition;
-  double true_airspeed = 0.0;       ///< m/s
+  double true_airspeed = 0.0;                           ///< m/s
   TrimStatus trim_status = TrimStatus::no_convergence;  ///< of the 1-g trim
-  double trim_alpha_tail = 0.0;     ///< 1-g trim alpha_t, rad
-  double trim_elevator = 0.0;       ///< rad
+  double trim_alpha_tail = 0.0;                         ///< 1-g trim alpha_t, rad
+  double trim_elevator = 0.0;                           ///< rad
   double trim_thrust_coefficient = 0.0;
   VnLimitPoint stall, hinge_break;
-  int trims = 0;                    ///< trims this point took
+  int trims = 0;  ///< trims this point took
 };
 
 /// A limit angle as a function of the trimmed elevator (rad -> rad).
@@ -96,9 +96,9 @@ VnPoint vn_point(const AeroDatabase& db, const VnCondition& condition, const VnO
 /// Every flap x CT x airspeed (that order, airspeed fastest), on `threads` threads (batch.h;
 /// 0 = all cores). Bit-identical to a serial loop.
 struct VnGrid {
-  std::vector<double> flaps;                  ///< rad
+  std::vector<double> flaps;  ///< rad
   std::vector<double> thrust_coefficients;
-  std::vector<double> calibrated_airspeeds;   ///< m/s
+  std::vector<double> calibrated_airspeeds;  ///< m/s
 };
 std::vector<VnPoint> vn_diagram(const AeroDatabase& db, const VnGrid& grid,
                                 const VnOptions& options, unsigned threads = 0);

@@ -44,7 +44,7 @@ target_compile_definitions(cli_trim_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tail
 add_dependencies(cli_trim_test tailsim)
 tailsim_add_test(NAME cli_sim_test
   SOURCES cli_sim_test.cpp
-  LIBS tailsim_cli nlohmann_json::nlohmann_json)
+  LIBS tailsim_workflows nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_sim_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
 add_dependencies(cli_sim_test tailsim)
 find_package(LibXml2 REQUIRED)
@@ -60,13 +60,13 @@ target_compile_definitions(cli_estimate_oe_nasa_test PRIVATE TAILSIM_EXE="$<TARG
 add_dependencies(cli_estimate_oe_nasa_test tailsim)
 tailsim_add_test(NAME cli_pushover_test
   SOURCES cli_pushover_test.cpp
-  LIBS tailsim_simulator tailsim_database_builder nlohmann_json::nlohmann_json)
+  LIBS tailsim_simulator tailsim_synthetic nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_pushover_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
 add_dependencies(cli_pushover_test tailsim)
 
 tailsim_add_test(NAME campaign_estimation_test
   SOURCES campaign_estimation_test.cpp
-  LIBS tailsim_cli tailsim_simulator)
+  LIBS tailsim_workflows tailsim_simulator)
 
 tailsim_add_test(NAME cli_campaign_test
   SOURCES cli_campaign_test.cpp
@@ -76,25 +76,25 @@ add_dependencies(cli_campaign_test tailsim)
 find_package(tomlplusplus REQUIRED)
 tailsim_add_test(NAME campaign_generator_test
   SOURCES campaign_generator_test.cpp
-  LIBS tailsim_cli nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+  LIBS tailsim_workflows nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 target_compile_definitions(campaign_generator_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
 add_dependencies(campaign_generator_test tailsim)
 tailsim_add_test(NAME cli_vn_test
   SOURCES cli_vn_test.cpp
-  LIBS tailsim_simulator tailsim_database_builder nlohmann_json::nlohmann_json)
+  LIBS tailsim_simulator tailsim_synthetic nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_vn_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
 add_dependencies(cli_vn_test tailsim)
 tailsim_add_test(NAME tune_test
   SOURCES tune_test.cpp
-  LIBS tailsim_cli Ceres::ceres)
+  LIBS tailsim_workflows Ceres::ceres)
 tailsim_add_test(NAME cli_tune_test
   SOURCES cli_tune_test.cpp
-  LIBS tailsim_cli nlohmann_json::nlohmann_json)
+  LIBS tailsim_workflows nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tune_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
 add_dependencies(cli_tune_test tailsim)
 tailsim_add_test(NAME replay_record_test
   SOURCES replay_record_test.cpp
-  LIBS tailsim_cli)
+  LIBS tailsim_workflows)
 tailsim_add_nasa_test(NAME cli_nasa_pipeline_test
   SOURCES cli_nasa_pipeline_test.cpp
   LIBS tailsim_flight_data nlohmann_json::nlohmann_json)

@@ -3,7 +3,7 @@
 // states and controls over several α ranges, coefficients = truth + white noise), then the
 // recovered totals compared with the truth at the breakpoints, and a candidate built from
 // them checked against the simulator's build-up.
-#include "app/campaign_estimation.h"
+#include "workflows/campaign_estimation.h"
 
 #include <catch2/catch.hpp>
 
@@ -16,11 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "app/build_command.h"
 #include "core/input_error.h"
 #include "core/units.h"
 #include "database_builder/database_build.h"
 #include "simulator/aero_buildup.h"
+#include "workflows/build_campaign.h"
 
 using namespace tailsim;
 using flight_data::Maneuver;
@@ -73,8 +73,8 @@ struct Truth {
   }
 };
 
-constexpr double kRate = 50.0;         // Hz
-constexpr std::size_t kSamples = 1000; // 20 s per maneuver
+constexpr double kRate = 50.0;          // Hz
+constexpr std::size_t kSamples = 1000;  // 20 s per maneuver
 // White-noise standard deviations of the coefficients (equation error).
 constexpr double kNoiseCX = 0.002, kNoiseCZ = 0.01, kNoiseCm = 0.003;
 constexpr double kNoiseCY = 0.002, kNoiseCl = 5e-4, kNoiseCn = 5e-4;
@@ -98,8 +98,8 @@ Maneuver synthetic(std::mt19937& rng, const Truth& truth, double flap, double ct
   std::normal_distribution<double> white(0.0, 1.0);
   auto alpha = smooth(rng, 0.9 * kDegree);
   for (auto& a : alpha) a += alpha0;
-  const auto beta = smooth(rng, 4.0 * kDegree), phat = smooth(rng, 0.02),
-             qhat = smooth(rng, 0.01), rhat = smooth(rng, 0.01);
+  const auto beta = smooth(rng, 4.0 * kDegree), phat = smooth(rng, 0.02), qhat = smooth(rng, 0.01),
+             rhat = smooth(rng, 0.01);
   auto elevator = smooth(rng, 3.0 * kDegree);
   for (auto& e : elevator) e -= 2.0 * kDegree;
   const auto aileron = smooth(rng, 5.0 * kDegree), rudder = smooth(rng, 5.0 * kDegree);
@@ -126,7 +126,7 @@ Maneuver synthetic(std::mt19937& rng, const Truth& truth, double flap, double ct
   meta.maneuver_id = id;
   if (with_flap) meta.configuration.flap_rad = flap;
   meta.configuration.thrust_coefficient = ct;
-  meta.configuration.ice = flight_data::IceState::clean;
+  meta.configuration.ice = IceState::clean;
   const auto rad = units::parse("rad"), one = units::parse("1"), s = units::parse("s");
   return Maneuver(meta, {{"t", s, t},
                          {"alpha", rad, alpha},
@@ -161,8 +161,8 @@ std::vector<Maneuver> campaign(unsigned seed, const Truth& truth) {
 }
 
 // The truth of every totals column at a point (α, δe_ref) of a configuration.
-std::map<std::string, double> truth_totals(const Truth& truth, double a, double de,
-                                           double flap, double ct) {
+std::map<std::string, double> truth_totals(const Truth& truth, double a, double de, double flap,
+                                           double ct) {
   std::map<std::string, double> v;
   for (const auto& [name, poly] : truth.d) v[name] = truth.at(name, a, flap, ct);
   v["CX"] = v["CX0"];
@@ -180,13 +180,28 @@ std::map<std::string, std::vector<double>> normalised_errors(
       if (p.alpha < c.alpha_min || p.alpha > c.alpha_max) continue;
       const auto want = truth_totals(truth, p.alpha, p.elevator, c.flap, c.thrust_coefficient);
       const auto& l = p.lateral;
-      const std::map<std::string, database_builder::Estimate> got = {
-          {"CX", p.cx}, {"CZ", p.cz}, {"Cm", p.cm}, {"CZq", p.cz_q}, {"Cmq", p.cm_q},
-          {"CZde", p.cz_elevator}, {"Cmde", p.cm_elevator},
-          {"CYbeta", l.cy_beta}, {"CYp", l.cy_p}, {"CYr", l.cy_r}, {"CYda", l.cy_aileron},
-          {"CYdr", l.cy_rudder}, {"Clbeta", l.cl_beta}, {"Clp", l.cl_p}, {"Clr", l.cl_r},
-          {"Clda", l.cl_aileron}, {"Cldr", l.cl_rudder}, {"Cnbeta", l.cn_beta},
-          {"Cnp", l.cn_p}, {"Cnr", l.cn_r}, {"Cnda", l.cn_aileron}, {"Cndr", l.cn_rudder}};
+      const std::map<std::string, database_builder::Estimate> got = {{"CX", p.cx},
+                                                                     {"CZ", p.cz},
+                                                                     {"Cm", p.cm},
+                                                                     {"CZq", p.cz_q},
+                                                                     {"Cmq", p.cm_q},
+                                                                     {"CZde", p.cz_elevator},
+                                                                     {"Cmde", p.cm_elevator},
+                                                                     {"CYbeta", l.cy_beta},
+                                                                     {"CYp", l.cy_p},
+                                                                     {"CYr", l.cy_r},
+                                                                     {"CYda", l.cy_aileron},
+                                                                     {"CYdr", l.cy_rudder},
+                                                                     {"Clbeta", l.cl_beta},
+                                                                     {"Clp", l.cl_p},
+                                                                     {"Clr", l.cl_r},
+                                                                     {"Clda", l.cl_aileron},
+                                                                     {"Cldr", l.cl_rudder},
+                                                                     {"Cnbeta", l.cn_beta},
+                                                                     {"Cnp", l.cn_p},
+                                                                     {"Cnr", l.cn_r},
+                                                                     {"Cnda", l.cn_aileron},
+                                                                     {"Cndr", l.cn_rudder}};
       for (const auto& [name, e] : got) {
         REQUIRE(e.std_error > 0.0);
         z[name].push_back((e.value - want.at(name)) / e.std_error);
@@ -199,7 +214,7 @@ std::map<std::string, std::vector<double>> normalised_errors(
 
 TEST_CASE("campaign totals recover a nonlinear-in-alpha truth within 3 sigma", "[campaign]") {
   const Truth truth;
-  const auto result = cli::estimate_campaign_totals(campaign(1, truth));
+  const auto result = workflows::estimate_campaign_totals(campaign(1, truth));
   const auto& totals = result.totals;
   REQUIRE(totals.configurations.size() == 4);
   CHECK(totals.cx_includes_thrust);
@@ -216,8 +231,8 @@ TEST_CASE("campaign totals recover a nonlinear-in-alpha truth within 3 sigma", "
   for (const auto& [name, errors] : z) {
     double worst = 0.0;
     for (const double e : errors) worst = std::max(worst, std::abs(e));
-    std::printf("recovery %-7s max |error|/sigma %.2f over %zu breakpoints\n", name.c_str(),
-                worst, errors.size());
+    std::printf("recovery %-7s max |error|/sigma %.2f over %zu breakpoints\n", name.c_str(), worst,
+                errors.size());
     // 3 sigma: the brief's bar; the errors of one table at neighbouring breakpoints are
     // strongly correlated (3 or 4 polynomial coefficients per configuration), so about
     // 80 independent normal draws are behind all the tables together.
@@ -231,16 +246,16 @@ TEST_CASE("campaign totals' standard errors match the scatter over seeds", "[cam
   const Truth truth;
   std::map<std::string, std::vector<double>> all;
   for (const unsigned seed : {11u, 12u, 13u, 14u}) {
-    const auto z = normalised_errors(cli::estimate_campaign_totals(campaign(seed, truth)).totals,
-                                     truth);
+    const auto z =
+        normalised_errors(workflows::estimate_campaign_totals(campaign(seed, truth)).totals, truth);
     for (const auto& [name, e] : z) all[name].insert(all[name].end(), e.begin(), e.end());
   }
   for (const auto& [name, e] : all) {
     double s = 0.0;
     for (const double x : e) s += x * x;
     const double rms = std::sqrt(s / static_cast<double>(e.size()));
-    std::printf("scatter %-7s rms(error/sigma) %.2f over %zu points (4 seeds)\n", name.c_str(),
-                rms, e.size());
+    std::printf("scatter %-7s rms(error/sigma) %.2f over %zu points (4 seeds)\n", name.c_str(), rms,
+                e.size());
     // Within a factor of 2 of the scatter (the brief); rms of ~16 effectively independent
     // unit normals lies in [0.5, 2] with probability far above 99 %.
     CHECK(rms > 0.5);
@@ -250,9 +265,9 @@ TEST_CASE("campaign totals' standard errors match the scatter over seeds", "[cam
 
 TEST_CASE("a candidate built from campaign totals gives back the totals", "[campaign]") {
   const Truth truth;
-  const auto totals = cli::estimate_campaign_totals(campaign(1, truth)).totals;
-  auto campaign_file = cli::read_campaign(std::string(TAILSIM_SOURCE_DIR) +
-                                          "/data/campaigns/twin_otter.toml");
+  const auto totals = workflows::estimate_campaign_totals(campaign(1, truth)).totals;
+  auto campaign_file =
+      workflows::read_campaign(std::string(TAILSIM_SOURCE_DIR) + "/data/campaigns/twin_otter.toml");
   campaign_file.inputs.totals = totals;
   const AeroDatabase db = database_builder::build_database(campaign_file.inputs).database;
   constexpr double kSpeed = 60.0, kDensity = 1.0;
@@ -291,7 +306,7 @@ TEST_CASE("campaign estimation names the file and the missing configuration key"
   std::mt19937 rng(3);
   const std::vector<Maneuver> ms = {synthetic(rng, truth, 0.0, 0.0, 0.0, "noflap", false)};
   try {
-    cli::estimate_campaign_totals(ms);
+    workflows::estimate_campaign_totals(ms);
     FAIL("no error");
   } catch (const InputError& e) {
     const std::string what = e.what();
@@ -306,8 +321,7 @@ TEST_CASE("records without coefficient columns are conditioned from the motion",
   // ...): force_moment_coefficients must give the coefficients back, hence the same totals.
   const Truth truth;
   const auto direct = campaign(5, truth);
-  constexpr double kQbar = 1800.0, kMass = 4500.0, kIxx = 26000.0, kIyy = 33000.0,
-                   kIzz = 48000.0;
+  constexpr double kQbar = 1800.0, kMass = 4500.0, kIxx = 26000.0, kIyy = 33000.0, kIzz = 48000.0;
   const flight_data::ReferenceGeometry geometry{39.0, 19.8, 1.98};
   std::vector<Maneuver> motion;
   for (const auto& m : direct) {
@@ -337,16 +351,19 @@ TEST_CASE("records without coefficient columns are conditioned from the motion",
     motion.emplace_back(meta, std::move(channels));
   }
   REQUIRE_FALSE(motion.front().has("CX"));
-  const auto a = cli::estimate_campaign_totals(direct).totals;
-  const auto b = cli::estimate_campaign_totals(motion).totals;
+  const auto a = workflows::estimate_campaign_totals(direct).totals;
+  const auto b = workflows::estimate_campaign_totals(motion).totals;
   REQUIRE(a.configurations.size() == b.configurations.size());
   double worst = 0.0;
   for (std::size_t i = 0; i < a.configurations.size(); ++i)
     for (std::size_t j = 0; j < a.configurations[i].points.size(); ++j) {
       const auto& p = a.configurations[i].points[j];
       const auto& q = b.configurations[i].points[j];
-      for (const auto& [x, y] : {std::pair{p.cx, q.cx}, {p.cz, q.cz}, {p.cm, q.cm},
-                                 {p.cm_q, q.cm_q}, {p.lateral.cl_p, q.lateral.cl_p},
+      for (const auto& [x, y] : {std::pair{p.cx, q.cx},
+                                 {p.cz, q.cz},
+                                 {p.cm, q.cm},
+                                 {p.cm_q, q.cm_q},
+                                 {p.lateral.cl_p, q.lateral.cl_p},
                                  {p.lateral.cn_r, q.lateral.cn_r}}) {
         // Only rounding differs (scaling by k and back): far below the standard error.
         worst = std::max(worst, std::abs(x.value - y.value) / x.std_error);
@@ -388,7 +405,7 @@ TEST_CASE("one speed's maneuvers get one local model over the covered alpha rang
   std::vector<Maneuver> ms;
   for (int k = 0; k < 2; ++k)
     ms.push_back(synthetic(rng, truth, 0.0, 0.0, 0.5 * kDegree, "local" + std::to_string(k)));
-  const auto result = cli::estimate_campaign_totals(ms);
+  const auto result = workflows::estimate_campaign_totals(ms);
   REQUIRE(result.configurations.size() == 1);
   const auto& report = result.configurations.front();
   CHECK(report.local_model);
@@ -400,7 +417,7 @@ TEST_CASE("one speed's maneuvers get one local model over the covered alpha rang
   CHECK(c.alpha_max == Approx(std::ceil(report.covered_alpha_max / (2 * kDegree)) * 2 * kDegree));
   // The reference elevator is the model's trim line: Cm = 0 along it, and its slope is
   // -Cm_alpha / Cm_de of the truth (hand: -(-0.6) / -1.74 = -0.345).
-  const auto& p0 = point_at(c, 0.0), &p1 = point_at(c, 2.0 * kDegree);
+  const auto &p0 = point_at(c, 0.0), &p1 = point_at(c, 2.0 * kDegree);
   const double slope = (p1.elevator - p0.elevator) / (p1.alpha - p0.alpha);
   const double cma = truth.d.at("Cm0")[1], cmde = truth.d.at("Cmde")[0];
   CHECK(slope == Approx(-cma / cmde).epsilon(0.03));
@@ -409,12 +426,17 @@ TEST_CASE("one speed's maneuvers get one local model over the covered alpha rang
     if (p.alpha < c.alpha_min || p.alpha > c.alpha_max) continue;
     CHECK(std::abs(p.cm.value) < 3.0 * p.cm.std_error + 1e-12);
     const auto want = truth_totals(truth, p.alpha, p.elevator, c.flap, c.thrust_coefficient);
-    for (const auto& [name, e] :
-         {std::pair{"CZ", p.cz}, {"CZq", p.cz_q}, {"Cmq", p.cm_q}, {"CZde", p.cz_elevator},
-          {"Cmde", p.cm_elevator}, {"Clp", p.lateral.cl_p}, {"Cnr", p.lateral.cn_r},
-          {"Cnbeta", p.lateral.cn_beta}, {"Clda", p.lateral.cl_aileron}}) {
-      INFO(name << " at alpha " << p.alpha / kDegree << " deg: " << e.value << " +- "
-                << e.std_error << ", truth " << want.at(name));
+    for (const auto& [name, e] : {std::pair{"CZ", p.cz},
+                                  {"CZq", p.cz_q},
+                                  {"Cmq", p.cm_q},
+                                  {"CZde", p.cz_elevator},
+                                  {"Cmde", p.cm_elevator},
+                                  {"Clp", p.lateral.cl_p},
+                                  {"Cnr", p.lateral.cn_r},
+                                  {"Cnbeta", p.lateral.cn_beta},
+                                  {"Clda", p.lateral.cl_aileron}}) {
+      INFO(name << " at alpha " << p.alpha / kDegree << " deg: " << e.value << " +- " << e.std_error
+                << ", truth " << want.at(name));
       CHECK(std::abs(e.value - want.at(name)) < 3.0 * e.std_error);
       ++checked;
     }
@@ -439,11 +461,11 @@ TEST_CASE("each axis's equations come from the maneuvers of that axis", "[campai
   const std::vector<Maneuver> ms = {
       spoilt(synthetic(rng, truth, 0.0, 0.0, 0.5 * kDegree, "lon"), {"CY", "Cl", "Cn"}),
       spoilt(synthetic(rng, truth, 0.0, 0.0, 0.5 * kDegree, "lat"), {"CX", "CZ", "Cm"})};
-  using cli::ManeuverAxes;
-  const auto split = cli::estimate_campaign_totals(
+  using workflows::ManeuverAxes;
+  const auto split = workflows::estimate_campaign_totals(
       ms, {}, {ManeuverAxes::longitudinal, ManeuverAxes::lateral});
-  const auto mixed = cli::estimate_campaign_totals(ms);
-  const auto at_zero = [](const cli::CampaignEstimation& e) {
+  const auto mixed = workflows::estimate_campaign_totals(ms);
+  const auto at_zero = [](const workflows::CampaignEstimation& e) {
     return point_at(e.totals.configurations.front(), 0.0);
   };
   const auto s = at_zero(split), m = at_zero(mixed);
@@ -461,6 +483,6 @@ TEST_CASE("each axis's equations come from the maneuvers of that axis", "[campai
   CHECK(std::abs(split_clp) < 4.0 * s.lateral.cl_p.std_error);
   CHECK(std::abs(mixed_cz) > 10.0 * std::abs(split_cz));
   // A configuration without a lateral maneuver cannot estimate CY Cl Cn.
-  CHECK_THROWS_AS(cli::estimate_campaign_totals({ms[0]}, {}, {ManeuverAxes::longitudinal}),
+  CHECK_THROWS_AS(workflows::estimate_campaign_totals({ms[0]}, {}, {ManeuverAxes::longitudinal}),
                   InputError);
 }

@@ -1,40 +1,40 @@
-// The SYNTHETIC reference campaign (app/campaign_generator.h, data/campaign/): the shipped
+// The SYNTHETIC reference campaign (synthetic/campaign_generator.h, data/campaign/): the shipped
 // files are what the generator makes, byte for byte; every file reads and passes the
 // checks on read; data compatibility recovers the injected sensor biases (an independent
 // check of the synthetic kinematics: flight-path reconstruction knows nothing of the
 // simulator); `tailsim data info` reads them; a noise-free maneuver replayed against the
 // truth database reproduces itself; the per-alpha-bin estimation of the shipped estimation
 // maneuvers covers at least five alpha bins in every configuration and column and recovers
-// the truth totals (database_builder::reference_twin_otter_totals(), independent numbers).
+// the truth totals (synthetic::reference_twin_otter_totals(), independent numbers).
 
 #include <catch2/catch.hpp>
 
+#include <toml++/toml.h>
 #include <cmath>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
-#include <tuple>
-#include <toml++/toml.h>
 #include <string>
+#include <tuple>
 
-#include "app/campaign_estimation.h"
-#include "app/campaign_generator.h"
-#include "app/maneuver_replay.h"
-#include "database_builder/reference_twin_otter.h"
 #include "estimation/data_compatibility.h"
 #include "flight_data/csv_reader.h"
 #include "flight_data/read_maneuver.h"
 #include "simulator/replay.h"
+#include "synthetic/campaign_generator.h"
+#include "synthetic/reference_twin_otter.h"
 #include "tests/run_command.h"
 #include "tests/temp_dir.h"
+#include "workflows/campaign_estimation.h"
+#include "workflows/maneuver_replay.h"
 
 namespace {
 
-using tailsim::cli::CampaignOptions;
-using tailsim::cli::ManeuverAxis;
-using tailsim::cli::ManeuverPlan;
-using tailsim::cli::reference_campaign_plan;
+using tailsim::synthetic::CampaignOptions;
+using tailsim::synthetic::ManeuverAxis;
+using tailsim::synthetic::ManeuverPlan;
+using tailsim::synthetic::reference_campaign_plan;
 
 const std::filesystem::path kShipped = std::filesystem::path(TAILSIM_SOURCE_DIR) / "data/campaign";
 
@@ -71,7 +71,7 @@ std::size_t first_index(const std::vector<ManeuverPlan>& plan, Pred pred) {
 TEST_CASE("the shipped campaign is what the generator makes, byte for byte", "[campaign]") {
   tailsim::test::TempDir dir;
   // Two threads: parallel_map must not change a bit.
-  const auto summary = tailsim::cli::generate_campaign(dir.path(), CampaignOptions{}, 2);
+  const auto summary = tailsim::synthetic::generate_campaign(dir.path(), CampaignOptions{}, 2);
   REQUIRE(summary.files.size() == reference_campaign_plan().size());
   std::set<std::string> shipped;
   for (const auto& e : std::filesystem::directory_iterator(kShipped))
@@ -94,7 +94,8 @@ TEST_CASE("the plan covers every configuration, input shape and both splits", "[
   std::set<std::string> validation_lon_per_flap, validation_lat_per_flap;
   int validation = 0;
   for (const auto& m : plan) {
-    const std::string config = std::to_string(m.flap_deg) + "/" + std::to_string(m.thrust_coefficient);
+    const std::string config =
+        std::to_string(m.flap_deg) + "/" + std::to_string(m.thrust_coefficient);
     configs.insert(config + (m.ice == tailsim::IceState::iced ? "i" : "c"));
     // The surfaces with an input are exactly those of the axis.
     CHECK(m.elevator.has_value() == (m.axis != ManeuverAxis::lateral));
@@ -127,10 +128,11 @@ TEST_CASE("the plan covers every configuration, input shape and both splits", "[
   CHECK(validation < static_cast<int>(plan.size()) / 2);
 }
 
-TEST_CASE("the inputs of a maneuver come one axis after the other, inside the record", "[campaign]") {
+TEST_CASE("the inputs of a maneuver come one axis after the other, inside the record",
+          "[campaign]") {
   for (const auto& m : reference_campaign_plan()) {
     INFO(m.id);
-    const auto s = tailsim::cli::maneuver_schedule(m);
+    const auto s = tailsim::synthetic::maneuver_schedule(m);
     CHECK(s.elevator.has_value() == m.elevator.has_value());
     CHECK(s.aileron.has_value() == m.aileron.has_value());
     CHECK(s.rudder.has_value() == m.rudder.has_value());
@@ -147,13 +149,14 @@ TEST_CASE("the inputs of a maneuver come one axis after the other, inside the re
   }
 }
 
-TEST_CASE("campaign.toml lists every maneuver with its split, file and configuration", "[campaign]") {
+TEST_CASE("campaign.toml lists every maneuver with its split, file and configuration",
+          "[campaign]") {
   const toml::table t = toml::parse_file((kShipped / "campaign.toml").string());
   CHECK(t["campaign"]["seed"].value<std::int64_t>() == CampaignOptions{}.seed);
   CHECK(t["campaign"]["synthetic"].value<bool>() == true);
   CHECK(t["truth"]["database"].value<std::string>() ==
-        tailsim::database_builder::reference_twin_otter().identity().name);
-  const auto b = tailsim::cli::campaign_biases();
+        tailsim::synthetic::reference_twin_otter().identity().name);
+  const auto b = tailsim::synthetic::campaign_biases();
   CHECK(t["biases"]["q_deg_s"].value<double>().value_or(0.0) == Approx(b.q * 180.0 / M_PI));
   const toml::array* list = t["maneuver"].as_array();
   const auto plan = reference_campaign_plan();
@@ -171,7 +174,8 @@ TEST_CASE("campaign.toml lists every maneuver with its split, file and configura
   }
 }
 
-TEST_CASE("every shipped file reads, passes the checks on read and carries its split", "[campaign]") {
+TEST_CASE("every shipped file reads, passes the checks on read and carries its split",
+          "[campaign]") {
   for (const auto& m : reference_campaign_plan()) {
     INFO(m.id);
     const auto r = read_one(kShipped / (m.id + ".csv"));
@@ -181,9 +185,7 @@ TEST_CASE("every shipped file reads, passes the checks on read and carries its s
     CHECK(r.metadata().reference_geometry.has_value());
     REQUIRE(r.metadata().configuration.flap_rad.has_value());
     CHECK(*r.metadata().configuration.flap_rad == Approx(m.flap_deg * M_PI / 180.0).margin(1e-12));
-    CHECK(r.metadata().configuration.ice ==
-          (m.ice == tailsim::IceState::iced ? tailsim::flight_data::IceState::iced
-                                            : tailsim::flight_data::IceState::clean));
+    CHECK(r.metadata().configuration.ice == m.ice);
     bool split_found = false;
     for (const auto& [k, v] : r.metadata().other)
       if (k == "split") {
@@ -216,7 +218,7 @@ tailsim::estimation::CompatibilityResult compatibility(const tailsim::flight_dat
 }
 
 TEST_CASE("data compatibility recovers the injected biases within 3 sigma", "[campaign]") {
-  const auto b = tailsim::cli::campaign_biases();
+  const auto b = tailsim::synthetic::campaign_biases();
   const double rate_noise = 0.05 * M_PI / 180.0;  // campaign_generator.h
   for (const char* id : {"f00_ct007_clean_lon_edbl_105kt", "f10_ct007_iced_lat_adbl_r211_92kt"}) {
     INFO(id);
@@ -224,9 +226,12 @@ TEST_CASE("data compatibility recovers the injected biases within 3 sigma", "[ca
     const auto r = compatibility(m, std::string(id).find("_lon_") != std::string::npos);
     REQUIRE(r.status == tailsim::estimation::CompatibilityStatus::converged);
     const double walk = walk_sigma(rate_noise, 0.02, m.duration_s());
-    for (const auto& [name, truth] :
-         {std::pair{"ax_bias", b.ax}, {"ay_bias", b.ay}, {"az_bias", b.az}, {"p_bias", b.p},
-          {"q_bias", b.q}, {"r_bias", b.r}}) {
+    for (const auto& [name, truth] : {std::pair{"ax_bias", b.ax},
+                                      {"ay_bias", b.ay},
+                                      {"az_bias", b.az},
+                                      {"p_bias", b.p},
+                                      {"q_bias", b.q},
+                                      {"r_bias", b.r}}) {
       double se = 0.0;
       const double value = estimate(r, name, se);
       const bool rate = name[0] == 'p' || name[0] == 'q' || name[0] == 'r';
@@ -242,11 +247,11 @@ TEST_CASE("without noise, data compatibility recovers the biases almost exactly"
   // Biases and turbulence on, white noise off: only the kinematics' consistency (and the
   // reconstruction's linear-between-samples inputs) limits the estimates. Bounds: 1 % of
   // each injected bias, far below the differences a wrong sign or frame would make.
-  const auto truth = tailsim::database_builder::reference_twin_otter();
+  const auto truth = tailsim::synthetic::reference_twin_otter();
   CampaignOptions o;
   o.noise = false;
   const auto plan = reference_campaign_plan();
-  const auto b = tailsim::cli::campaign_biases();
+  const auto b = tailsim::synthetic::campaign_biases();
   const std::size_t lon = first_index(plan, [](const ManeuverPlan& m) {
     return m.axis == ManeuverAxis::longitudinal && m.ice == tailsim::IceState::iced;
   });
@@ -255,11 +260,14 @@ TEST_CASE("without noise, data compatibility recovers the biases almost exactly"
   });
   for (const std::size_t i : {lon, lat}) {
     INFO(plan[i].id);
-    const auto m = tailsim::cli::generate_maneuver(truth, plan[i], i, o);
+    const auto m = tailsim::synthetic::generate_maneuver(truth, plan[i], i, o);
     const auto r = compatibility(m, plan[i].axis == ManeuverAxis::longitudinal);
-    for (const auto& [name, injected] :
-         {std::pair{"ax_bias", b.ax}, {"ay_bias", b.ay}, {"az_bias", b.az}, {"p_bias", b.p},
-          {"q_bias", b.q}, {"r_bias", b.r}}) {
+    for (const auto& [name, injected] : {std::pair{"ax_bias", b.ax},
+                                         {"ay_bias", b.ay},
+                                         {"az_bias", b.az},
+                                         {"p_bias", b.p},
+                                         {"q_bias", b.q},
+                                         {"r_bias", b.r}}) {
       double se = 0.0;
       const double value = estimate(r, name, se);
       INFO(name << " = " << value << ", injected " << injected);
@@ -282,7 +290,7 @@ TEST_CASE("tailsim data info reads the campaign files", "[campaign]") {
 }
 
 TEST_CASE("a noise-free maneuver replays against the truth with Theil U below 1e-5", "[campaign]") {
-  const auto truth = tailsim::database_builder::reference_twin_otter();
+  const auto truth = tailsim::synthetic::reference_twin_otter();
   CampaignOptions clean;
   clean.noise = clean.biases = clean.turbulence = false;
   const auto plan = reference_campaign_plan();
@@ -301,11 +309,11 @@ TEST_CASE("a noise-free maneuver replays against the truth with Theil U below 1e
   });
   for (const std::size_t i : {lon, lat, combined}) {
     INFO(plan[i].id);
-    const auto made = tailsim::cli::generate_maneuver(truth, plan[i], i, clean);
+    const auto made = tailsim::synthetic::generate_maneuver(truth, plan[i], i, clean);
     const auto path = dir.path() / (plan[i].id + ".csv");
-    tailsim::cli::write_maneuver_csv(path, made);
+    tailsim::synthetic::write_maneuver_csv(path, made);
     const auto m = read_one(path);
-    const auto r = tailsim::cli::replay_record(m, truth);
+    const auto r = tailsim::workflows::replay_record(m, truth);
     const auto h = tailsim::simulator::replay(truth, r.setup, r.record);
     // The channels the maneuver excites (acceptance.longitudinal / .lateral); the files keep
     // 7 significant digits, so the replayed surfaces and initial state carry rounding of
@@ -314,12 +322,12 @@ TEST_CASE("a noise-free maneuver replays against the truth with Theil U below 1e
     const bool lon_axis = plan[i].axis != ManeuverAxis::lateral;
     const bool lat_axis = plan[i].axis != ManeuverAxis::longitudinal;
     int checked = 0;
-    for (const auto& f : tailsim::cli::replay_fit(m, h)) {
+    for (const auto& f : tailsim::workflows::replay_fit(m, h)) {
       INFO(f.channel << " U = " << f.fit.theil_u);
-      const bool lon_channel = f.channel == "alpha" || f.channel == "q" || f.channel == "theta" ||
-                               f.channel == "az";
-      const bool lat_channel = f.channel == "beta" || f.channel == "p" || f.channel == "r" ||
-                               f.channel == "phi";
+      const bool lon_channel =
+          f.channel == "alpha" || f.channel == "q" || f.channel == "theta" || f.channel == "az";
+      const bool lat_channel =
+          f.channel == "beta" || f.channel == "p" || f.channel == "r" || f.channel == "phi";
       if ((lon_axis && lon_channel) || (lat_axis && lat_channel)) {
         CHECK(f.fit.theil_u < 1e-5);
         ++checked;
@@ -332,7 +340,7 @@ TEST_CASE("a noise-free maneuver replays against the truth with Theil U below 1e
 // The shipped estimation maneuvers (clean, split = estimation) through the per-alpha-bin
 // estimation: every configuration gets at least five fitted bins in every equation (issue
 // 7's coverage; the old two-speed plan gave two), and the totals are compared with the
-// truth's own totals (database_builder::reference_twin_otter_totals(): UIUC numbers, flaps 0
+// truth's own totals (synthetic::reference_twin_otter_totals(): UIUC numbers, flaps 0
 // and 10) over each configuration's fitted alpha range. Tolerances: CZ and Cm carry the
 // uncorrected sensor biases (az +0.05 m/s^2 is 0.002..0.005 in CZ at these speeds; the q
 // bias moves Cm by Cmq q c/2V, about 0.002), so 0.01 in CZ and Cm; the primary lateral
@@ -341,11 +349,12 @@ TEST_CASE("a noise-free maneuver replays against the truth with Theil U below 1e
 // not: compared after subtracting CT. The elevator and pitch-damping derivatives are not
 // compared: the truth's tail tables and downwash lag make its effective CZde, Cmde, Cmq
 // differ from the UIUC numbers the reference totals list (docs/campaign.md).
-TEST_CASE("the shipped estimation maneuvers cover five alpha bins and recover the truth totals", "[campaign]") {
+TEST_CASE("the shipped estimation maneuvers cover five alpha bins and recover the truth totals",
+          "[campaign]") {
   std::vector<tailsim::flight_data::Maneuver> maneuvers;
   for (const auto& m : reference_campaign_plan())
     if (!m.validation) maneuvers.push_back(read_one(kShipped / (m.id + ".csv")));
-  const auto e = tailsim::cli::estimate_campaign_totals(maneuvers);
+  const auto e = tailsim::workflows::estimate_campaign_totals(maneuvers);
   REQUIRE(e.configurations.size() == 9);
   for (const auto& c : e.configurations) {
     INFO("flap " << c.flap * 180.0 / M_PI << " CT " << c.thrust_coefficient);
@@ -357,12 +366,13 @@ TEST_CASE("the shipped estimation maneuvers cover five alpha bins and recover th
       CHECK(ok >= 5);
     }
   }
-  const auto truth = tailsim::database_builder::reference_twin_otter_totals();
+  const auto truth = tailsim::synthetic::reference_twin_otter_totals();
   int compared = 0;
   for (const auto& c : e.totals.configurations) {
     const tailsim::database_builder::TotalsConfiguration* t = nullptr;
     for (const auto& tc : truth.configurations)
-      if (std::abs(tc.flap - c.flap) < 1e-9 && std::abs(tc.thrust_coefficient - c.thrust_coefficient) < 1e-9)
+      if (std::abs(tc.flap - c.flap) < 1e-9 &&
+          std::abs(tc.thrust_coefficient - c.thrust_coefficient) < 1e-9)
         t = &tc;
     if (!t) continue;  // the truth's totals list flaps 0 and 10 only
     for (const auto& p : c.points) {
@@ -381,15 +391,14 @@ TEST_CASE("the shipped estimation maneuvers cover five alpha bins and recover th
       CHECK(std::abs(p.cx.value - c.thrust_coefficient - q->cx.value) < 0.01);
       const auto& l = p.lateral;
       const auto& lt = q->lateral;
-      for (const auto& [name, est, tru] :
-           {std::tuple{"CYbeta", l.cy_beta, lt.cy_beta.value},
-            {"CYdr", l.cy_rudder, lt.cy_rudder.value},
-            {"Clbeta", l.cl_beta, lt.cl_beta.value},
-            {"Clp", l.cl_p, lt.cl_p.value},
-            {"Clda", l.cl_aileron, lt.cl_aileron.value},
-            {"Cnbeta", l.cn_beta, lt.cn_beta.value},
-            {"Cnr", l.cn_r, lt.cn_r.value},
-            {"Cndr", l.cn_rudder, lt.cn_rudder.value}}) {
+      for (const auto& [name, est, tru] : {std::tuple{"CYbeta", l.cy_beta, lt.cy_beta.value},
+                                           {"CYdr", l.cy_rudder, lt.cy_rudder.value},
+                                           {"Clbeta", l.cl_beta, lt.cl_beta.value},
+                                           {"Clp", l.cl_p, lt.cl_p.value},
+                                           {"Clda", l.cl_aileron, lt.cl_aileron.value},
+                                           {"Cnbeta", l.cn_beta, lt.cn_beta.value},
+                                           {"Cnr", l.cn_r, lt.cn_r.value},
+                                           {"Cndr", l.cn_rudder, lt.cn_rudder.value}}) {
         INFO(name << " " << est.value << " +- " << est.std_error << " truth " << tru);
         // 10 %, or 3 standard errors where the curve fit is least sure (the fitted range's
         // end breakpoints, past the outermost bin's mean alpha).

@@ -6,11 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <utility>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "core/aero_database.h"
 #include "core/hdf5_file.h"
@@ -46,14 +46,20 @@ std::string read_text(const fs::path& p) {
 
 }  // namespace
 
-TEST_CASE("tailsim build with no campaign builds the shipped one from the repo root", "[cli][build]") {
+TEST_CASE("tailsim build with no campaign builds the shipped one from the repo root",
+          "[cli][build]") {
   const TempDir dir;
   const fs::path out = dir.path() / "candidate.h5";
   // run_tailsim runs in the test's working directory; the default campaign is relative to
   // the repository root, so run it there.
-  const std::string cmd = std::string("cd ").append(quoted(kSource)).append(" && '")
-                              .append(TAILSIM_EXE).append("' build --out ").append(quoted(out))
-                              .append(" --json > ").append(quoted(dir.path() / "out.json"));
+  const std::string cmd = std::string("cd ")
+                              .append(quoted(kSource))
+                              .append(" && '")
+                              .append(TAILSIM_EXE)
+                              .append("' build --out ")
+                              .append(quoted(out))
+                              .append(" --json > ")
+                              .append(quoted(dir.path() / "out.json"));
   REQUIRE(std::system(cmd.c_str()) == 0);
   const auto j = nlohmann::json::parse(read_text(dir.path() / "out.json"));
   CHECK(j["kind"] == "candidate");
@@ -74,33 +80,43 @@ TEST_CASE("tailsim build with no campaign builds the shipped one from the repo r
   CHECK(prov.read_string_attribute("tailsim_version").find('(') != std::string::npos);
 }
 
-TEST_CASE("tailsim build refuses an unknown campaign key, naming it, and writes nothing", "[cli][build]") {
+TEST_CASE("tailsim build refuses an unknown campaign key, naming it, and writes nothing",
+          "[cli][build]") {
   const TempDir dir;
   std::string campaign = read_text(kSource / "data/campaigns/twin_otter.toml");
   campaign.replace(campaign.find("drag_cl_min"), 11, "drag_cl_mni");
   // Inputs are relative to the campaign: point them at the shipped files.
   campaign.replace(campaign.find("\"reference_totals.csv\""), 22,
-                   std::string("\"").append((kSource / "data/campaigns/reference_totals.csv").string()).append("\""));
+                   std::string("\"")
+                       .append((kSource / "data/campaigns/reference_totals.csv").string())
+                       .append("\""));
   const fs::path file = dir.write("bad.toml", campaign);
   const fs::path out = dir.path() / "c.h5";
-  const auto r = run_tailsim(std::string("build ").append(quoted(file)).append(" --out ").append(quoted(out)));
+  const auto r =
+      run_tailsim(std::string("build ").append(quoted(file)).append(" --out ").append(quoted(out)));
   CHECK(r.exit_code == 1);
   CHECK(r.err.find("drag_cl_mni") != std::string::npos);
   CHECK(r.err.find("bad.toml") != std::string::npos);
   CHECK_FALSE(fs::exists(out));
 }
 
-TEST_CASE("tailsim build: a missing campaign is bad input, a stray option bad usage", "[cli][build]") {
+TEST_CASE("tailsim build: a missing campaign is bad input, a stray option bad usage",
+          "[cli][build]") {
   const TempDir dir;
   CHECK(run_tailsim(std::string("build ").append(quoted(dir.path() / "none.toml"))).exit_code == 1);
   CHECK(run_tailsim("build --no-such-option").exit_code == 2);
 }
 
-TEST_CASE("the shipped campaign's candidate gives back its totals through the build-up", "[cli][build]") {
+TEST_CASE("the shipped campaign's candidate gives back its totals through the build-up",
+          "[cli][build]") {
   const TempDir dir;
   const fs::path out = dir.path() / "c.h5";
-  const std::string cmd = std::string("cd ").append(quoted(kSource)).append(" && '")
-                              .append(TAILSIM_EXE).append("' build --out ").append(quoted(out))
+  const std::string cmd = std::string("cd ")
+                              .append(quoted(kSource))
+                              .append(" && '")
+                              .append(TAILSIM_EXE)
+                              .append("' build --out ")
+                              .append(quoted(out))
                               .append(" > /dev/null");
   REQUIRE(std::system(cmd.c_str()) == 0);
   const tailsim::AeroDatabase db = tailsim::read_aero_database(out);
@@ -121,7 +137,8 @@ TEST_CASE("the shipped campaign's candidate gives back its totals through the bu
       const double cx = (b.wrench.force.x() - b.thrust) / qs, cz = b.wrench.force.z() / qs;
       const double cm = b.wrench.moment.y() / (qs * db.wing().chord);
       // Relative to the total, or to 0.01 where the total is ~0 (Cm at trim).
-      for (const auto& [got, want] : {std::pair{cx, p.cx.value}, {cz, p.cz.value}, {cm, p.cm.value}})
+      for (const auto& [got, want] :
+           {std::pair{cx, p.cx.value}, {cz, p.cz.value}, {cm, p.cm.value}})
         worst = std::max(worst, std::abs(got - want) / std::max(std::abs(want), 0.01));
     }
   CHECK(worst < 1e-9);

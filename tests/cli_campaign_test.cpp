@@ -55,7 +55,8 @@ std::string maneuver_csv(unsigned seed, double alpha0_deg, const std::string& ic
        "elevator_deg,aileron_deg,rudder_deg,phat_1,qhat_1,rhat_1,CX_1,CY_1,CZ_1,Cl_1,Cm_1,Cn_1\n";
   for (int i = 0; i < 1000; ++i) {
     const double t = 0.02 * i;
-    const double a = (alpha0_deg + alpha(t)) * kDeg, b = beta(t) * kDeg, de = (elev(t) - 2.0) * kDeg;
+    const double a = (alpha0_deg + alpha(t)) * kDeg, b = beta(t) * kDeg,
+                 de = (elev(t) - 2.0) * kDeg;
     const double da = ail(t) * kDeg, dr = rud(t) * kDeg;
     const double cx = -0.05 + 0.3 * a + 0.002 * white(rng);
     const double cz = cz0(a) + kCZq * qhat(t) + kCZde * de + 0.01 * white(rng);
@@ -64,8 +65,8 @@ std::string maneuver_csv(unsigned seed, double alpha0_deg, const std::string& ic
     const double cl = -0.1 * b - 0.5 * phat(t) - 0.16 * da + 5e-4 * white(rng);
     const double cn = kCnBeta * b - 0.2 * rhat(t) - 0.11 * dr + 5e-4 * white(rng);
     s << t << ",60," << a / kDeg << "," << b / kDeg << ",0,0,0,0,0,0,0,-1," << de / kDeg << ","
-      << da / kDeg << "," << dr / kDeg << "," << phat(t) << "," << qhat(t) << "," << rhat(t)
-      << "," << cx << "," << cy << "," << cz << "," << cl << "," << cm << "," << cn << "\n";
+      << da / kDeg << "," << dr / kDeg << "," << phat(t) << "," << qhat(t) << "," << rhat(t) << ","
+      << cx << "," << cy << "," << cz << "," << cl << "," << cm << "," << cn << "\n";
   }
   return s.str();
 }
@@ -86,10 +87,10 @@ std::string campaign_with(const std::string& inputs) {
       tailsim::test::slurp(fs::path(TAILSIM_SOURCE_DIR) / "data/campaigns/twin_otter.toml");
   const auto begin = shipped.find("[inputs]"), end = shipped.find("[geometry]");
   REQUIRE(begin != std::string::npos);
-  const std::string section = (fs::path(TAILSIM_SOURCE_DIR) /
-                               "data/windtunnel/osu_twin_otter_synthetic.csv").string();
-  return cat(shipped.substr(0, begin), "[inputs]\n", inputs, "section_data = \"", section,
-             "\"\n\n", shipped.substr(end));
+  const std::string section =
+      (fs::path(TAILSIM_SOURCE_DIR) / "data/windtunnel/osu_twin_otter_synthetic.csv").string();
+  return cat(shipped.substr(0, begin), "[inputs]\n", inputs, "section_data = \"", section, "\"\n\n",
+             shipped.substr(end));
 }
 
 }  // namespace
@@ -105,8 +106,8 @@ TEST_CASE("estimate --per-alpha-bin --totals-out then build", "[cli][campaign]")
   }
   const fs::path totals = dir.path() / "t.csv";
 
-  const auto est = run_tailsim(cat("estimate", files, " --per-alpha-bin --totals-out ",
-                                   quoted(totals), " --json"));
+  const auto est = run_tailsim(
+      cat("estimate", files, " --per-alpha-bin --totals-out ", quoted(totals), " --json"));
   REQUIRE(est.exit_code == 0);
   const auto j = nlohmann::json::parse(est.out);
   CHECK(j["method"] == "swr-per-alpha-bin");
@@ -130,17 +131,18 @@ TEST_CASE("estimate --per-alpha-bin --totals-out then build", "[cli][campaign]")
   CHECK(checked >= 6);
 
   const auto campaign = dir.write("two_step.toml", campaign_with("totals = \"t.csv\"\n"));
-  const auto built = run_tailsim(cat("build ", quoted(campaign), " --out ",
-                                     quoted(dir.path() / "a.h5"), " --json"));
+  const auto built = run_tailsim(
+      cat("build ", quoted(campaign), " --out ", quoted(dir.path() / "a.h5"), " --json"));
   REQUIRE(built.exit_code == 0);
   const auto b = nlohmann::json::parse(built.out);
   CHECK(b["inputs"].contains("input_totals_sha256"));
   CHECK(fs::exists(dir.path() / "a.h5"));
 
   // One step: the campaign names the maneuvers; the same totals, so the same tables.
-  const auto direct = dir.write("one_step.toml", campaign_with(cat("maneuvers = [", toml_list, "]\n")));
-  const auto built2 = run_tailsim(cat("build ", quoted(direct), " --out ",
-                                      quoted(dir.path() / "b.h5"), " --json"));
+  const auto direct =
+      dir.write("one_step.toml", campaign_with(cat("maneuvers = [", toml_list, "]\n")));
+  const auto built2 =
+      run_tailsim(cat("build ", quoted(direct), " --out ", quoted(dir.path() / "b.h5"), " --json"));
   REQUIRE(built2.exit_code == 0);
   const auto b2 = nlohmann::json::parse(built2.out);
   CHECK(b2["inputs"].contains("input_maneuver_7_sha256"));
@@ -154,8 +156,8 @@ TEST_CASE("estimate --per-alpha-bin: usage and missing metadata", "[cli][campaig
   CHECK(run_tailsim(cat("estimate ", f, " --per-alpha-bin --model lat")).exit_code == 2);
   CHECK(run_tailsim(cat("estimate ", f, " --model lat --totals-out x.csv")).exit_code == 2);
   CHECK(run_tailsim(cat("estimate ", f)).exit_code == 2);
-  const auto r = run_tailsim(cat("estimate ", f, " --per-alpha-bin --totals-out ",
-                                 quoted(dir.path() / "x.csv")));
+  const auto r = run_tailsim(
+      cat("estimate ", f, " --per-alpha-bin --totals-out ", quoted(dir.path() / "x.csv")));
   CHECK(r.exit_code == 1);
   CHECK(r.err.find("noice.csv") != std::string::npos);
   CHECK(r.err.find("ice") != std::string::npos);

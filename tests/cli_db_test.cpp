@@ -50,8 +50,8 @@ TEST_CASE("db publish with a bad version or candidate leaves no file") {
   const fs::path reg = dir.path() / "tables";
   for (const char* bad : {"1.0", "1.0.0-rc1", "01.0.0", "x"}) {
     INFO(bad);
-    const auto r = run_tailsim("db publish " + q(c) + " --version '" + bad + "' --registry " +
-                               q(reg));
+    const auto r =
+        run_tailsim("db publish " + q(c) + " --version '" + bad + "' --registry " + q(reg));
     CHECK(r.exit_code == 1);
     CHECK(single_line(r.err));
   }
@@ -151,8 +151,8 @@ TEST_CASE("db diff reports per-table max and RMS change and where") {
       CHECK(t["rms"] == 0.0);
     }
   }
-  const auto self = run_tailsim("db diff 1.0.0 " + q(reg / "v1.0.0.h5") + " --json --registry " +
-                                q(reg));
+  const auto self =
+      run_tailsim("db diff 1.0.0 " + q(reg / "v1.0.0.h5") + " --json --registry " + q(reg));
   REQUIRE(self.exit_code == 0);
   const auto self_doc = nlohmann::json::parse(self.out);  // named: the loop must not outlive it
   for (const auto& t : self_doc["tables"]) CHECK(t["max_abs"] == 0.0);
@@ -163,9 +163,9 @@ TEST_CASE("db show prints release metadata and per-table ranges") {
   const TempDir dir;
   const fs::path reg = dir.path() / "tables";
   const fs::path c = write_candidate(dir.path() / "c.h5");
-  REQUIRE(run_tailsim("db publish " + q(c) + " --version 2.0.0 --notes 'hello' --registry " +
-                      q(reg))
-              .exit_code == 0);
+  REQUIRE(
+      run_tailsim("db publish " + q(c) + " --version 2.0.0 --notes 'hello' --registry " + q(reg))
+          .exit_code == 0);
   const auto r = run_tailsim("db show 2.0.0 --json --registry " + q(reg));
   REQUIRE(r.exit_code == 0);
   const auto doc = nlohmann::json::parse(r.out);
@@ -187,8 +187,8 @@ TEST_CASE("db export --jsbsim writes well-formed JSBSim aerodynamics XML") {
   const auto r = run_tailsim("db export --jsbsim 1.0.0 --out " + q(out) + " --registry " + q(reg));
   REQUIRE(r.exit_code == 0);
   const std::string xml = slurp(out);
-  xmlDoc* doc = xmlReadMemory(xml.data(), static_cast<int>(xml.size()), "aero.xml", nullptr,
-                              XML_PARSE_NONET);
+  xmlDoc* doc =
+      xmlReadMemory(xml.data(), static_cast<int>(xml.size()), "aero.xml", nullptr, XML_PARSE_NONET);
   REQUIRE(doc != nullptr);
   const xmlNode* root = xmlDocGetRootElement(doc);
   CHECK(std::string(reinterpret_cast<const char*>(root->name)) == "aerodynamics");

@@ -48,7 +48,9 @@ const std::map<std::string, std::map<std::string, Published>> kLateral = {
       {"aileron", {-0.21168, 3.39e-3}},
       {"rudder", {0.029943, 3.86e-3}}}},
     {"CY",
-     {{"beta", {-0.84513, 7.41e-3}}, {"rhat", {0.96311, 5.53e-2}}, {"rudder", {0.34262, 2.89e-2}}}}};
+     {{"beta", {-0.84513, 7.41e-3}},
+      {"rhat", {0.96311, 5.53e-2}},
+      {"rudder", {0.34262, 2.89e-2}}}}};
 
 }  // namespace
 
@@ -111,7 +113,8 @@ TEST_CASE("estimate --model lon on totter_demo_data reproduces SIDPAC's equation
   // README, "Longitudinal, lon_020213f1_018": value and corrected error (2 printed digits).
   const std::map<std::string, std::map<std::string, Published>> lon = {
       {"CZ", {{"alpha", {-6.6037, 0.097}}, {"elevator", {-0.19303, 0.062}}}},
-      {"Cm", {{"alpha", {-1.4762, 0.022}}, {"qhat", {-36.353, 0.69}}, {"elevator", {-1.8688, 0.020}}}}};
+      {"Cm",
+       {{"alpha", {-1.4762, 0.022}}, {"qhat", {-36.353, 0.69}}, {"elevator", {-1.8688, 0.020}}}}};
   for (const auto& [eq, published] : lon) {
     for (const auto& [name, ref] : published) {
       INFO(eq << " " << name);

@@ -38,12 +38,12 @@ TEST_CASE("tailsim estimate --method oe --model sidpac-lat reproduces SIDPAC on 
   CHECK(j["status"] == "ok");
   // README, output error with Cramér–Rao bounds.
   const Published sidpac[] = {
-      {"CY", "beta", -0.86457, 0.00283},  {"CY", "rhat", 0.93313, 0.0167},
-      {"CY", "rudder", 0.37999, 0.00807}, {"Cl", "beta", -0.11959, 6.1e-4},
-      {"Cl", "phat", -0.58590, 2.6e-3},   {"Cl", "rhat", 0.18888, 1.8e-3},
+      {"CY", "beta", -0.86457, 0.00283},   {"CY", "rhat", 0.93313, 0.0167},
+      {"CY", "rudder", 0.37999, 0.00807},  {"Cl", "beta", -0.11959, 6.1e-4},
+      {"Cl", "phat", -0.58590, 2.6e-3},    {"Cl", "rhat", 0.18888, 1.8e-3},
       {"Cl", "aileron", -0.22818, 9.2e-4}, {"Cl", "rudder", 0.042212, 7.5e-4},
-      {"Cn", "beta", 0.086376, 2.1e-4},   {"Cn", "phat", -0.064414, 9.8e-4},
-      {"Cn", "rhat", -0.19059, 6.2e-4},   {"Cn", "aileron", -0.0029796, 3.6e-4},
+      {"Cn", "beta", 0.086376, 2.1e-4},    {"Cn", "phat", -0.064414, 9.8e-4},
+      {"Cn", "rhat", -0.19059, 6.2e-4},    {"Cn", "aileron", -0.0029796, 3.6e-4},
       {"Cn", "rudder", -0.13548, 2.7e-4}};
   for (const auto& s : sidpac) {
     INFO(s.equation << " " << s.term);
@@ -81,12 +81,12 @@ TEST_CASE("tailsim estimate --method oe --model sidpac-lon reproduces SIDPAC's t
 }
 
 TEST_CASE("tailsim estimate --method oe refuses models it does not offer") {
-  const auto spec = run_tailsim("estimate " + data("totter_demo_data") +
-                                " --method oe --model nonexistent.toml");
+  const auto spec =
+      run_tailsim("estimate " + data("totter_demo_data") + " --method oe --model nonexistent.toml");
   CHECK(spec.exit_code == 1);
   CHECK(spec.err.find("sidpac-lat") != std::string::npos);
-  const auto ls = run_tailsim("estimate " + data("totter_demo_data") +
-                              " --method ls --model sidpac-lon");
+  const auto ls =
+      run_tailsim("estimate " + data("totter_demo_data") + " --method ls --model sidpac-lon");
   CHECK(ls.exit_code == 1);
   CHECK(ls.err.find("--method oe") != std::string::npos);
 }

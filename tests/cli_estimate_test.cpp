@@ -1,8 +1,8 @@
 // `tailsim estimate` on a synthetic maneuver the test writes with known derivatives: the
 // JSON layout of cli-contract.md, --range, SPEC files (strict keys), missing coefficient
 // columns, and bad usage.
-#include "tests/temp_dir.h"
 #include <catch2/catch.hpp>
+#include "tests/temp_dir.h"
 
 #include <cmath>
 #include <filesystem>
@@ -24,7 +24,6 @@ using tailsim::test::TempDir;
 std::string write_quoted(const TempDir& dir, const std::string& name, const std::string& text) {
   return std::string("'").append(dir.write(name, text).string()).append("'");
 }
-
 
 // Truth of the synthetic lateral coefficients (per rad).
 constexpr double kCnBeta = 0.09, kCnR = -0.2, kCnRudder = -0.13, kCn0 = 4e-4;
@@ -60,9 +59,7 @@ std::string maneuver_csv() {
 bool single_line(const std::string& s) { return !s.empty() && s.find('\n') == s.size() - 1; }
 
 // JSON null stands for +inf (docs/estimation.md): PSE cannot fall any more.
-double threshold(const nlohmann::json& j) {
-  return j.is_null() ? INFINITY : j.get<double>();
-}
+double threshold(const nlohmann::json& j) { return j.is_null() ? INFINITY : j.get<double>(); }
 
 }  // namespace
 
@@ -117,7 +114,8 @@ TEST_CASE("estimate --method swr logs steps with the entry threshold", "[cli]") 
   for (const auto& s : cn["steps"]) {
     CHECK(s["action"].is_string());
     CHECK(s["term"].is_string());
-    if (s["action"] == "enter") CHECK(s["partial_f"].get<double>() >= threshold(s["entry_threshold"]));
+    if (s["action"] == "enter")
+      CHECK(s["partial_f"].get<double>() >= threshold(s["entry_threshold"]));
   }
   CHECK(cn["steps"].back()["action"] == "stop");
   // The terminal table carries the same figures.
@@ -144,14 +142,13 @@ TEST_CASE("estimate --range selects samples, a bad range is bad usage or bad inp
   CHECK(single_line(beyond.err));
 }
 
-TEST_CASE("a SPEC file names other terms, unknown keys are errors naming key and file",
-          "[cli]") {
+TEST_CASE("a SPEC file names other terms, unknown keys are errors naming key and file", "[cli]") {
   const TempDir dir;
   const auto f = write_quoted(dir, "synth.csv", maneuver_csv());
   const auto spec = write_quoted(dir, "model.toml",
-                              "[swr]\nf_in = 30.0\nf_out = 25\n\n"
-                              "[equations.Cn]\nterms = [\"beta\", \"rudder\", \"bias\"]\n"
-                              "candidates = [\"rhat\", \"beta^2\"]\n");
+                                 "[swr]\nf_in = 30.0\nf_out = 25\n\n"
+                                 "[equations.Cn]\nterms = [\"beta\", \"rudder\", \"bias\"]\n"
+                                 "candidates = [\"rhat\", \"beta^2\"]\n");
   const auto r = run_tailsim("estimate " + f + " --model " + spec + " --method swr --json");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
@@ -173,7 +170,8 @@ TEST_CASE("a SPEC file names other terms, unknown keys are errors naming key and
     CHECK(e.err.find("bad.toml") != std::string::npos);
   }
   // A regressor that does not vary (q̂ is zero in this file): the fit's status, exit 1.
-  const auto flat = write_quoted(dir, "flat.toml", "[equations.Cn]\nterms = [\"qhat\", \"bias\"]\n");
+  const auto flat =
+      write_quoted(dir, "flat.toml", "[equations.Cn]\nterms = [\"qhat\", \"bias\"]\n");
   const auto c = run_tailsim("estimate " + f + " --model " + flat);
   CHECK(c.exit_code == 1);
   CHECK(single_line(c.err));

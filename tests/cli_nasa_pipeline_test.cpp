@@ -25,7 +25,8 @@ using tailsim::test::run_tailsim;
 
 namespace {
 
-const fs::path kCampaign = fs::path(TAILSIM_SOURCE_DIR) / "data" / "campaigns" / "nasa_twin_otter.toml";
+const fs::path kCampaign =
+    fs::path(TAILSIM_SOURCE_DIR) / "data" / "campaigns" / "nasa_twin_otter.toml";
 
 std::string quoted(const fs::path& p) { return std::string("'").append(p.string()).append("'"); }
 
@@ -56,7 +57,8 @@ std::map<std::string, double> totals_at_zero(const fs::path& csv) {
 
 }  // namespace
 
-TEST_CASE("the NASA Twin Otter campaign: rebuilt from real data, replayed, tuned", "[nasa][pipeline]") {
+TEST_CASE("the NASA Twin Otter campaign: rebuilt from real data, replayed, tuned",
+          "[nasa][pipeline]") {
   const tailsim::test::TempDir dir;
   const auto r = run_tailsim(std::string("pipeline ")
                                  .append(quoted(kCampaign))
@@ -169,7 +171,8 @@ TEST_CASE("the NASA Twin Otter campaign: rebuilt from real data, replayed, tuned
     const double ee = t.at(o.column);
     const double tuned = ee * lateral["params"][o.table]["value"].get<double>();
     WARN(o.table << ": equation error " << ee << " (" << (ee - o.value) / o.crb << " CRB), tuned "
-                 << tuned << " (" << (tuned - o.value) / o.crb << " CRB) from SIDPAC OE " << o.value);
+                 << tuned << " (" << (tuned - o.value) / o.crb << " CRB) from SIDPAC OE "
+                 << o.value);
     before += std::pow((ee - o.value) / o.crb, 2);
     after += std::pow((tuned - o.value) / o.crb, 2);
   }

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <limits>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -71,8 +71,7 @@ TEST_CASE("totter_f1_017: 1001 samples, 50 Hz, 20 s, V about 242 ft/s", "[nasa][
   CHECK((*v)["min"].get<double>() == Approx(231.2).margin(0.1));
 }
 
-TEST_CASE("every NASA file reads, CSV and .mat agree to the CSV's printed digits",
-          "[nasa][cli]") {
+TEST_CASE("every NASA file reads, CSV and .mat agree to the CSV's printed digits", "[nasa][cli]") {
   std::map<std::string, nlohmann::json> csv, mat;
   for (const auto& e : fs::directory_iterator(TAILSIM_NASA_DATA_DIR)) {
     const auto ext = e.path().extension();

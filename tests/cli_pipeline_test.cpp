@@ -44,8 +44,10 @@ fs::path campaign_copy(const fs::path& dir, const std::string& from, const std::
                        const std::string& after = "") {
   std::string text = slurp(kCampaign);
   const std::string base = (kSource / "data" / "campaign").string().append("/");
-  text = std::regex_replace(text, std::regex("(build|nasa_folder) = \""), std::string("$1 = \"").append(base));
-  text = std::regex_replace(text, std::regex("\nfile = \"(?!totter|oe_)"), std::string("\nfile = \"").append(base));
+  text = std::regex_replace(text, std::regex("(build|nasa_folder) = \""),
+                            std::string("$1 = \"").append(base));
+  text = std::regex_replace(text, std::regex("\nfile = \"(?!totter|oe_)"),
+                            std::string("\nfile = \"").append(base));
   if (!from.empty()) {
     const auto at = text.find(from, after.empty() ? 0 : text.find(after));
     REQUIRE(at != std::string::npos);
@@ -181,20 +183,23 @@ TEST_CASE("a bad pipeline campaign is an error naming file, line and key", "[pip
     CHECK(r.err.find("channel 'zeta', which no replay compares") != std::string::npos);
   }
   SECTION("a maneuver id given twice") {
-    const fs::path campaign = campaign_copy(dir.path(), "\nid = \"f00_ct000_clean_cmb_e3211_a211_rdbl_96kt\"",
-                                            "\nid = \"f00_ct000_clean_cmb_e3211_a211_rdbl_160kt\"");
+    const fs::path campaign =
+        campaign_copy(dir.path(), "\nid = \"f00_ct000_clean_cmb_e3211_a211_rdbl_96kt\"",
+                      "\nid = \"f00_ct000_clean_cmb_e3211_a211_rdbl_160kt\"");
     const auto r = run_tailsim(pipeline(campaign, dir.path() / "out", dir.path() / "tables"));
     CHECK(r.exit_code == 1);
     CHECK(r.err.find("is listed twice") != std::string::npos);
   }
   SECTION("an unknown replay start") {
-    const fs::path campaign = campaign_copy(dir.path(), "[pipeline]\n", "[pipeline]\nreplay_start = \"trim\"\n");
+    const fs::path campaign =
+        campaign_copy(dir.path(), "[pipeline]\n", "[pipeline]\nreplay_start = \"trim\"\n");
     const auto r = run_tailsim(pipeline(campaign, dir.path() / "out", dir.path() / "tables"));
     CHECK(r.exit_code == 1);
     CHECK(r.err.find("unknown replay start 'trim'") != std::string::npos);
   }
   SECTION("a flap setting the record contradicts") {
-    const fs::path campaign = campaign_copy(dir.path(), "flap_deg = 0\n", "flap_deg = 20\n", "[[maneuver]]");
+    const fs::path campaign =
+        campaign_copy(dir.path(), "flap_deg = 0\n", "flap_deg = 20\n", "[[maneuver]]");
     const auto r = run_tailsim(pipeline(campaign, dir.path() / "out", dir.path() / "tables"));
     CHECK(r.exit_code == 1);
     CHECK(r.err.find("the record says flap 0.00 deg, the campaign 20 deg") != std::string::npos);
@@ -202,8 +207,8 @@ TEST_CASE("a bad pipeline campaign is an error naming file, line and key", "[pip
   SECTION("a record held out and estimated from") {
     // The first validation maneuver's file replaced by the first estimation maneuver's.
     const std::string estimation = "f00_ct000_clean_cmb_e3211_a211_rdbl_160kt.csv";
-    const fs::path campaign = campaign_copy(dir.path(), "f00_ct000_clean_lon_e3211_105kt.csv\"",
-                                            estimation + "\"");
+    const fs::path campaign =
+        campaign_copy(dir.path(), "f00_ct000_clean_lon_e3211_105kt.csv\"", estimation + "\"");
     const auto r = run_tailsim(pipeline(campaign, dir.path() / "out", dir.path() / "tables"));
     CHECK(r.exit_code == 1);
     CHECK(r.err.find("holds the same samples as estimation maneuver") != std::string::npos);

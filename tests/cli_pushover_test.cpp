@@ -6,9 +6,9 @@
 #include <string>
 
 #include "core/units.h"
-#include "database_builder/reference_twin_otter.h"
 #include "simulator/pushover_assessment.h"
 #include "simulator/pushover_run.h"
+#include "synthetic/reference_twin_otter.h"
 #include "tests/run_command.h"
 #include "tests/temp_dir.h"
 
@@ -32,18 +32,20 @@ TEST_CASE("tailsim pushover --json has the contract's keys and the library's val
   q.ice = IceState::iced;
   q.calibrated_airspeed = 100.0 * units::kKnot;
   q.command = simulator::PushoverCommandMode::stick;
-  const AeroDatabase db = database_builder::reference_twin_otter();
+  const AeroDatabase db = synthetic::reference_twin_otter();
   const simulator::PushoverAssessment a = simulator::assess_pushover(
       db, simulator::run_pushover(db, q), simulator::tail_limit_schedule(db.tail(IceState::iced)));
   // JSON numbers are printed with 17 significant digits: equal to rounding.
-  CHECK(j["min_alpha_tail_deg"].get<double>() == Approx(units::rad_to_deg(a.min_alpha_tail)).epsilon(1e-12));
+  CHECK(j["min_alpha_tail_deg"].get<double>() ==
+        Approx(units::rad_to_deg(a.min_alpha_tail)).epsilon(1e-12));
   CHECK(j["min_nz"].get<double>() == Approx(a.min_nz).epsilon(1e-12));
   CHECK(j["q_at_min_alpha_tail_deg_s"].get<double>() ==
         Approx(units::rad_to_deg(a.q_at_min_alpha_tail)).epsilon(1e-12));
   CHECK(j["flags"]["divergent"].get<bool>() == a.divergent);
 }
 
-TEST_CASE("tailsim pushover --battery prints one run per combination, progress on stderr", "[cli]") {
+TEST_CASE("tailsim pushover --battery prints one run per combination, progress on stderr",
+          "[cli]") {
   const auto r = run_tailsim(
       "pushover --db reference --battery --flaps 0,20 --kcas-list 100 --command pilot --json");
   INFO(r.err);
@@ -58,11 +60,12 @@ TEST_CASE("tailsim pushover --battery prints one run per combination, progress o
 TEST_CASE("tailsim pushover --out writes the histories, bad input and usage fail", "[cli]") {
   const TempDir dir;
   const auto csv = dir.path() / "po.csv";
-  const auto r = run_tailsim(std::string("pushover --db reference --kcas 100 --out '")
-                                 .append(csv.string()).append("'"));
+  const auto r = run_tailsim(
+      std::string("pushover --db reference --kcas 100 --out '").append(csv.string()).append("'"));
   REQUIRE(r.exit_code == 0);
   const std::string text = tailsim::test::slurp(csv);
-  CHECK(text.find("t_s,V_cas_kt,nz_g,q_deg/s,theta_deg,alpha_deg,alpha_tail_deg") != std::string::npos);
+  CHECK(text.find("t_s,V_cas_kt,nz_g,q_deg/s,theta_deg,alpha_deg,alpha_tail_deg") !=
+        std::string::npos);
   // 10 KCAS cannot be trimmed: exit 1 with the reason.
   const auto slow = run_tailsim("pushover --db reference --kcas 10 --json");
   CHECK(slow.exit_code == 1);

@@ -11,14 +11,14 @@
 #include <string>
 #include <vector>
 
-#include "app/maneuver_replay.h"
 #include "core/aero_database.h"
 #include "core/atomic_file.h"
 #include "core/units.h"
-#include "database_builder/reference_twin_otter.h"
 #include "simulator/linear_database.h"
+#include "synthetic/reference_twin_otter.h"
 #include "tests/run_command.h"
 #include "tests/temp_dir.h"
+#include "workflows/maneuver_replay.h"
 
 namespace fs = std::filesystem;
 using tailsim::test::run_tailsim;
@@ -37,8 +37,10 @@ struct Fixture {
         tailsim::Publish::replace);
   }
   std::string args(const std::string& case_name, const std::string& text) const {
-    return std::string("sim --db ").append(quoted(db)).append(" --case ").append(
-        quoted(dir.write(case_name, text)));
+    return std::string("sim --db ")
+        .append(quoted(db))
+        .append(" --case ")
+        .append(quoted(dir.write(case_name, text)));
   }
 };
 
@@ -74,7 +76,8 @@ std::vector<std::string> split(const std::string& line) {
 TEST_CASE("tailsim sim writes the contract's CSV columns", "[cli][sim]") {
   const Fixture f;
   const fs::path out = f.dir.path() / "run.csv";
-  const auto r = run_tailsim(f.args("doublet.toml", kDoubletToml) + " --out " + quoted(out) + " --json");
+  const auto r =
+      run_tailsim(f.args("doublet.toml", kDoubletToml) + " --out " + quoted(out) + " --json");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
@@ -105,11 +108,14 @@ TEST_CASE("tailsim sim writes the contract's CSV columns", "[cli][sim]") {
   // and the calibrated airspeed the case asked for. The case's 100 KCAS became a TAS
   // through core/airspeed.h; the CSV's V_cas comes back through the simulator's own
   // formula (simulation.h), so this closes the loop between two implementations (1e-6 kt).
-  CHECK(std::stod(row0[index("alpha_deg")]) == Approx(j["trim"]["alpha_deg"].get<double>()).epsilon(1e-8));
-  CHECK(std::stod(row0[index("elevator_deg")]) == Approx(j["trim"]["elevator_deg"].get<double>()).epsilon(1e-8));
+  CHECK(std::stod(row0[index("alpha_deg")]) ==
+        Approx(j["trim"]["alpha_deg"].get<double>()).epsilon(1e-8));
+  CHECK(std::stod(row0[index("elevator_deg")]) ==
+        Approx(j["trim"]["elevator_deg"].get<double>()).epsilon(1e-8));
   CHECK(std::stod(row0[index("V_cas_kt")]) == Approx(100.0).epsilon(1e-8));
   CHECK(std::stod(row0[index("alt_ft")]) == Approx(7000.0).epsilon(1e-10));
-  CHECK(std::stod(row0[index("nz_g")]) == Approx(std::cos(std::stod(row0[index("alpha_deg")]) * M_PI / 180)).epsilon(1e-6));
+  CHECK(std::stod(row0[index("nz_g")]) ==
+        Approx(std::cos(std::stod(row0[index("alpha_deg")]) * M_PI / 180)).epsilon(1e-6));
   CHECK(std::stod(last[index("t_s")]) == Approx(6.0));
   // The doublet at 1.5 s: the elevator history of the case on top of the trim (row 75).
   const std::vector<std::string> row75 = split(lines[75]);
@@ -128,7 +134,8 @@ TEST_CASE("tailsim sim runs the stick-force and load-factor inputs", "[cli][sim]
   const Fixture f;
   const std::string trim = "duration_s = 4.0\n[trim]\nktas = 110.0\nalt_ft = 5000.0\n";
   const auto pull = run_tailsim(
-      f.args("pull.toml", trim + "[inputs]\nstick_force_lbf = [[0.0, 0.0], [0.5, 0.0], [0.6, 10.0]]\n") +
+      f.args("pull.toml",
+             trim + "[inputs]\nstick_force_lbf = [[0.0, 0.0], [0.5, 0.0], [0.6, 10.0]]\n") +
       " --json");
   INFO(pull.err);
   REQUIRE(pull.exit_code == 0);
@@ -147,25 +154,28 @@ TEST_CASE("tailsim sim runs the stick-force and load-factor inputs", "[cli][sim]
 
 TEST_CASE("tailsim sim parses case files strictly", "[cli][sim]") {
   const Fixture f;
-  const auto unknown = run_tailsim(f.args("bad.toml", std::string(kDoubletToml) + "extra_key = 1\n"));
+  const auto unknown =
+      run_tailsim(f.args("bad.toml", std::string(kDoubletToml) + "extra_key = 1\n"));
   CHECK(unknown.exit_code == 1);
   CHECK(unknown.err.find("extra_key") != std::string::npos);
   CHECK(unknown.err.find("bad.toml") != std::string::npos);
-  const auto nested = run_tailsim(f.args("bad2.json",
-      R"({"duration_s": 1, "trim": {"kcas": 100, "alt_ft": 7000, "mach": 0.2}})"));
+  const auto nested = run_tailsim(f.args(
+      "bad2.json", R"({"duration_s": 1, "trim": {"kcas": 100, "alt_ft": 7000, "mach": 0.2}})"));
   CHECK(nested.exit_code == 1);
   CHECK(nested.err.find("mach") != std::string::npos);
   CHECK(nested.err.find("bad2.json") != std::string::npos);
-  const auto two = run_tailsim(f.args("two.toml",
-      "duration_s = 1.0\n[trim]\nkcas = 100.0\nalt_ft = 7000.0\n[inputs]\n"
-      "elevator_deg = [[0.0, 1.0]]\nload_factor = [[0.0, 1.0]]\n"));
+  const auto two =
+      run_tailsim(f.args("two.toml",
+                         "duration_s = 1.0\n[trim]\nkcas = 100.0\nalt_ft = 7000.0\n[inputs]\n"
+                         "elevator_deg = [[0.0, 1.0]]\nload_factor = [[0.0, 1.0]]\n"));
   CHECK(two.exit_code == 1);
-  const auto speeds = run_tailsim(f.args("speeds.toml",
-      "duration_s = 1.0\n[trim]\nkcas = 100.0\nktas = 110.0\nalt_ft = 7000.0\n"));
+  const auto speeds = run_tailsim(f.args(
+      "speeds.toml", "duration_s = 1.0\n[trim]\nkcas = 100.0\nktas = 110.0\nalt_ft = 7000.0\n"));
   CHECK(speeds.exit_code == 1);
-  const auto order = run_tailsim(f.args("order.toml",
-      "duration_s = 1.0\n[trim]\nkcas = 100.0\nalt_ft = 7000.0\n[inputs]\n"
-      "aileron_deg = [[1.0, 0.0], [0.5, 1.0]]\n"));
+  const auto order =
+      run_tailsim(f.args("order.toml",
+                         "duration_s = 1.0\n[trim]\nkcas = 100.0\nalt_ft = 7000.0\n[inputs]\n"
+                         "aileron_deg = [[1.0, 0.0], [0.5, 1.0]]\n"));
   CHECK(order.exit_code == 1);
   CHECK(order.err.find("aileron_deg") != std::string::npos);
   const auto usage = run_tailsim(std::string("sim --db ").append(quoted(f.db)));
@@ -180,7 +190,11 @@ TEST_CASE("tailsim replay of a simulated run matches it", "[cli][replay]") {
   const auto s = run_tailsim(f.args("doublet.toml", kDoubletToml) + " --out " + quoted(run));
   INFO(s.err);
   REQUIRE(s.exit_code == 0);
-  const auto r = run_tailsim(std::string("replay --db ").append(quoted(f.db)).append(" ").append(quoted(run)).append(" --json"));
+  const auto r = run_tailsim(std::string("replay --db ")
+                                 .append(quoted(f.db))
+                                 .append(" ")
+                                 .append(quoted(run))
+                                 .append(" --json"));
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
@@ -199,14 +213,23 @@ TEST_CASE("tailsim replay of a simulated run matches it", "[cli][replay]") {
   CHECK(m["channels"]["alpha"]["corr"].get<double>() == Approx(1.0).epsilon(1e-9));
   // --trim-start: the trim at the first sample's V, altitude and gamma is the case's own
   // trim (to its 1e-10 residual), so the run is the same again.
-  const auto t = run_tailsim(std::string("replay --trim-start --db ").append(quoted(f.db)).append(" ").append(quoted(run)).append(" --json"));
+  const auto t = run_tailsim(std::string("replay --trim-start --db ")
+                                 .append(quoted(f.db))
+                                 .append(" ")
+                                 .append(quoted(run))
+                                 .append(" --json"));
   INFO(t.err);
   REQUIRE(t.exit_code == 0);
-  CHECK(nlohmann::json::parse(t.out)["maneuvers"][0]["channels"]["q"]["theil_u"].get<double>() < 1e-6);
+  CHECK(nlohmann::json::parse(t.out)["maneuvers"][0]["channels"]["q"]["theil_u"].get<double>() <
+        1e-6);
   // --start-window: the run is in trim until its doublet at 1 s on the very model it is
   // replayed with, so the window is 1 s, its trim biases vanish (to the record's rounding)
   // and the replay is the run again.
-  const auto w = run_tailsim(std::string("replay --start-window 1.0 --db ").append(quoted(f.db)).append(" ").append(quoted(run)).append(" --json"));
+  const auto w = run_tailsim(std::string("replay --start-window 1.0 --db ")
+                                 .append(quoted(f.db))
+                                 .append(" ")
+                                 .append(quoted(run))
+                                 .append(" --json"));
   INFO(w.err);
   REQUIRE(w.exit_code == 0);
   const auto wm = nlohmann::json::parse(w.out)["maneuvers"][0];
@@ -217,8 +240,15 @@ TEST_CASE("tailsim replay of a simulated run matches it", "[cli][replay]") {
     CHECK(std::abs(b.get<double>()) < 1e-9);
   }
   CHECK(wm["channels"]["q"]["theil_u"].get<double>() < 1e-6);
-  CHECK(run_tailsim(std::string("replay --start-window 1.0 --trim-start --db ").append(quoted(f.db)).append(" ").append(quoted(run))).exit_code == 2);
-  const auto missing = run_tailsim(std::string("replay --db ").append(quoted(f.db)).append(" ").append(quoted(f.dir.path() / "none.csv")));
+  CHECK(run_tailsim(std::string("replay --start-window 1.0 --trim-start --db ")
+                        .append(quoted(f.db))
+                        .append(" ")
+                        .append(quoted(run)))
+            .exit_code == 2);
+  const auto missing = run_tailsim(std::string("replay --db ")
+                                       .append(quoted(f.db))
+                                       .append(" ")
+                                       .append(quoted(f.dir.path() / "none.csv")));
   CHECK(missing.exit_code == 1);
 }
 
@@ -239,9 +269,9 @@ TEST_CASE("replay records take CT from thrust and qbar", "[cli][replay]") {
                                 {"thrust2", si("N"), {500.0, 500.0, 0.0}},
                                 {"qbar", si("Pa"), {2000.0, 2000.0, 1000.0}}};
   const tailsim::flight_data::Maneuver m(md, ch);
-  const tailsim::AeroDatabase db = tailsim::database_builder::reference_twin_otter();
+  const tailsim::AeroDatabase db = tailsim::synthetic::reference_twin_otter();
   const double s = db.wing().area;
-  const tailsim::cli::ManeuverReplay r = tailsim::cli::replay_record(m, db);
+  const tailsim::workflows::ManeuverReplay r = tailsim::workflows::replay_record(m, db);
   REQUIRE(r.record.thrust_coefficient.size() == 3);
   CHECK(r.record.thrust_coefficient[0] == Approx(1500.0 / (2000.0 * s)).epsilon(1e-15));
   CHECK(r.record.thrust_coefficient[2] == Approx(2000.0 / (1000.0 * s)).epsilon(1e-15));

@@ -1,7 +1,7 @@
 // The command-line contract (../shared/docs/cli-contract.md) on small files the test writes:
 // exit codes, one-line errors naming file and line, --json purity, nothing left behind.
-#include "tests/temp_dir.h"
 #include <catch2/catch.hpp>
+#include "tests/temp_dir.h"
 
 #include <filesystem>
 #include <fstream>
@@ -17,7 +17,6 @@ using tailsim::test::run_tailsim;
 namespace {
 
 using tailsim::test::TempDir;
-
 
 // A valid 5-sample, 50 Hz maneuver with every required channel. V is in ft/s so the
 // JSON ranges can be checked in the file's own unit.
@@ -35,16 +34,15 @@ std::string good_csv(const std::string& v_row3 = "250") {
   return s;
 }
 
-bool single_line(const std::string& s) {
-  return !s.empty() && s.find('\n') == s.size() - 1;
-}
+bool single_line(const std::string& s) { return !s.empty() && s.find('\n') == s.size() - 1; }
 
 }  // namespace
 
 TEST_CASE("the version flag names the version and the git hash", "[cli]") {
   const auto r = run_tailsim("--version");
   CHECK(r.exit_code == 0);
-  CHECK(std::regex_search(r.out, std::regex(R"(^tailsim \d+\.\d+\.\d+ \(([0-9a-f]+(-dirty)?|unknown)\)\n$)")));
+  CHECK(std::regex_search(
+      r.out, std::regex(R"(^tailsim \d+\.\d+\.\d+ \(([0-9a-f]+(-dirty)?|unknown)\)\n$)")));
 }
 
 TEST_CASE("the help flag works on the program and on each data command", "[cli]") {

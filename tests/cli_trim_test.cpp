@@ -1,16 +1,16 @@
 // `tailsim trim` and `tailsim linear` on a database file made from the linear fixture
 // (simulator/linear_database.h): the JSON keys of cli-contract.md, the edge units (KCAS,
 // ft, deg, lbf) against the library called in SI, no-trim exit codes and bad usage.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "core/aero_database.h"
 #include "core/units.h"
-#include "simulator/linearization.h"
 #include "simulator/linear_database.h"
+#include "simulator/linearization.h"
 #include "simulator/trim.h"
 #include "simulator/twin_otter_mass.h"
 #include "tests/run_command.h"
@@ -54,8 +54,8 @@ TEST_CASE("tailsim trim --json: contract keys and edge units", "[cli_trim]") {
   INFO(r.err << r.out);
   REQUIRE(r.exit_code == 0);
   const Json j = Json::parse(r.out);
-  for (const char* key : {"converged", "alpha_deg", "elevator_deg", "theta_deg", "gamma_deg",
-                          "ct", "alpha_tail_deg", "max_residual", "status"})
+  for (const char* key : {"converged", "alpha_deg", "elevator_deg", "theta_deg", "gamma_deg", "ct",
+                          "alpha_tail_deg", "max_residual", "status"})
     CHECK(j.contains(key));
   CHECK(j["converged"] == true);
   CHECK(j["status"] == "converged");
@@ -68,7 +68,8 @@ TEST_CASE("tailsim trim --json: contract keys and edge units", "[cli_trim]") {
   CHECK(j["elevator_deg"].get<double>() == Approx(units::rad_to_deg(t.elevator)).epsilon(1e-12));
   CHECK(j["ct"].get<double>() == Approx(t.thrust_coefficient).epsilon(1e-12));
   CHECK(j["theta_deg"].get<double>() == Approx(j["alpha_deg"].get<double>()).epsilon(1e-12));
-  CHECK(j["alpha_tail_deg"].get<double>() == Approx(units::rad_to_deg(t.alpha_tail)).epsilon(1e-12));
+  CHECK(j["alpha_tail_deg"].get<double>() ==
+        Approx(units::rad_to_deg(t.alpha_tail)).epsilon(1e-12));
 
   // CT fixed, gamma free: the CT of the level trim gives gamma = 0 back.
   const auto c = run_tailsim("trim " + arg + " --kcas 100 --alt-ft 7000 --flap-deg 0 --ct " +
@@ -78,8 +79,8 @@ TEST_CASE("tailsim trim --json: contract keys and edge units", "[cli_trim]") {
   CHECK(std::abs(Json::parse(c.out)["gamma_deg"].get<double>()) < 1e-3);
 
   // A coordinated turn: n = 1/cos(bank).
-  const auto b = run_tailsim("trim " + arg +
-                             " --kcas 100 --alt-ft 7000 --flap-deg 0 --bank-deg 30 --json");
+  const auto b =
+      run_tailsim("trim " + arg + " --kcas 100 --alt-ft 7000 --flap-deg 0 --bank-deg 30 --json");
   REQUIRE(b.exit_code == 0);
   CHECK(Json::parse(b.out)["load_factor"].get<double>() ==
         Approx(1.0 / std::cos(30.0 * units::kDegree)).epsilon(1e-9));
@@ -144,8 +145,8 @@ TEST_CASE("tailsim linear --json: short period and eigenvalues", "[cli_trim]") {
   // An eigenvalue of the list is the short-period pair (|lambda| = wn_lin).
   bool found = false;
   for (const Json& e : j["eigenvalues"])
-    found = found || std::abs(std::hypot(e[0].get<double>(), e[1].get<double>()) - wn_lin) <
-                         1e-9 * wn_lin;
+    found = found ||
+            std::abs(std::hypot(e[0].get<double>(), e[1].get<double>()) - wn_lin) < 1e-9 * wn_lin;
   CHECK(found);
   // A trailing-edge-down step pitches the nose down.
   CHECK(j["short_period"]["step_elevator_1deg"]["alpha_ss_deg"].get<double>() < 0.0);
@@ -153,17 +154,18 @@ TEST_CASE("tailsim linear --json: short period and eigenvalues", "[cli_trim]") {
   // computation; 17-digit JSON), and the two-state peak equals the short_period block's.
   const Json& step = j["step_response"];
   for (const char* model : {"two_state", "linearized", "nonlinear"})
-    for (const char* key : {"alpha_peak_deg", "alpha_peak_time_s", "q_peak_deg_s",
-                            "q_peak_time_s", "alpha_tail_peak_deg", "alpha_tail_peak_time_s"})
+    for (const char* key : {"alpha_peak_deg", "alpha_peak_time_s", "q_peak_deg_s", "q_peak_time_s",
+                            "alpha_tail_peak_deg", "alpha_tail_peak_time_s"})
       CHECK(step[model].contains(key));
-  CHECK(step["two_state"]["q_peak_deg_s"].get<double>() ==
-        Approx(j["short_period"]["step_elevator_1deg"]["q_peak_deg_s"].get<double>())
-            .epsilon(1e-12));
+  CHECK(
+      step["two_state"]["q_peak_deg_s"].get<double>() ==
+      Approx(j["short_period"]["step_elevator_1deg"]["q_peak_deg_s"].get<double>()).epsilon(1e-12));
   // Linearised vs nonlinear q peak of the 1-deg step: second order in the step (bar 3 %).
   CHECK(step["linearized"]["q_peak_deg_s"].get<double>() ==
         Approx(step["nonlinear"]["q_peak_deg_s"].get<double>()).epsilon(0.03));
   CHECK(step["nonlinear"]["q_peak_deg_s"].get<double>() < 0.0);
-  const auto text = run_tailsim("linear " + arg + " --kcas 100 --alt-ft 7000 --flap-deg 0 --ct 0.05");
+  const auto text =
+      run_tailsim("linear " + arg + " --kcas 100 --alt-ft 7000 --flap-deg 0 --ct 0.05");
   CHECK(text.exit_code == 0);
   INFO(text.out);
   CHECK(text.out.find("short period") != std::string::npos);

@@ -1,7 +1,7 @@
 // `tailsim tune` on CSV doublets simulated from a known database (the reference Twin Otter
 // with Cmq_wb x 1.3 and CL_t x 0.92): the contract's JSON, the estimates within 3 CRB of
 // the truth, the candidate file equal to the starting database with the estimated changes
-// (cli::tuned_database), its /provenance (parameters, bounds, maneuver SHA-256s checked
+// (workflows::tuned_database), its /provenance (parameters, bounds, maneuver SHA-256s checked
 // against coreutils' sha256sum) and bad usage (unknown table, not a breakpoint).
 #include <catch2/catch.hpp>
 
@@ -10,12 +10,12 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "app/tuning_parameters.h"
 #include "core/hdf5_file.h"
-#include "database_builder/reference_twin_otter.h"
+#include "synthetic/reference_twin_otter.h"
 #include "tests/run_command.h"
 #include "tests/synthetic_doublets.h"
 #include "tests/temp_dir.h"
+#include "workflows/tuning_parameters.h"
 
 namespace fs = std::filesystem;
 using namespace tailsim;
@@ -36,12 +36,13 @@ std::string sha256sum(const fs::path& p) {
 
 }  // namespace
 
-TEST_CASE("tailsim tune recovers scale factors and writes a candidate with provenance", "[cli][tune]") {
+TEST_CASE("tailsim tune recovers scale factors and writes a candidate with provenance",
+          "[cli][tune]") {
   const test::TempDir dir;
-  const AeroDatabase ref = database_builder::reference_twin_otter();
-  const auto params = cli::parse_tuning_parameters(ref, "Cmq_wb,CL_t", IceState::clean);
+  const AeroDatabase ref = synthetic::reference_twin_otter();
+  const auto params = workflows::parse_tuning_parameters(ref, "Cmq_wb,CL_t", IceState::clean);
   const std::vector<double> truth{1.3, 0.92};
-  const AeroDatabase truth_db = cli::tuned_database(ref, params, truth, IceState::clean);
+  const AeroDatabase truth_db = workflows::tuned_database(ref, params, truth, IceState::clean);
   std::mt19937_64 rng(5);
   std::vector<fs::path> files;
   std::string args = "tune --db reference --params Cmq_wb,CL_t --json --out ";
@@ -70,7 +71,7 @@ TEST_CASE("tailsim tune recovers scale factors and writes a candidate with prove
   }
   // The candidate is the starting database with the estimated changes, nothing else.
   const AeroDatabase tuned = read_aero_database(out);
-  const AeroDatabase expect = cli::tuned_database(ref, params, values, IceState::clean);
+  const AeroDatabase expect = workflows::tuned_database(ref, params, values, IceState::clean);
   CHECK(tuned.identity().kind == DatabaseKind::candidate);
   CHECK(tuned.wing_body().cm_q.values() == expect.wing_body().cm_q.values());
   CHECK(tuned.tail(IceState::clean).lift.values() == expect.tail(IceState::clean).lift.values());
@@ -96,10 +97,10 @@ TEST_CASE("tailsim tune recovers scale factors and writes a candidate with prove
 
 TEST_CASE("tailsim tune tunes lateral-directional tables against lateral doublets", "[cli][tune]") {
   const test::TempDir dir;
-  const AeroDatabase ref = database_builder::reference_twin_otter();
-  const auto params = cli::parse_tuning_parameters(ref, "Cl_p,Cn_r", IceState::clean);
+  const AeroDatabase ref = synthetic::reference_twin_otter();
+  const auto params = workflows::parse_tuning_parameters(ref, "Cl_p,Cn_r", IceState::clean);
   const std::vector<double> truth{0.85, 1.2};
-  const AeroDatabase truth_db = cli::tuned_database(ref, params, truth, IceState::clean);
+  const AeroDatabase truth_db = workflows::tuned_database(ref, params, truth, IceState::clean);
   std::mt19937_64 rng(8);
   const fs::path out = dir.path() / "tuned.h5";
   std::string args = std::string("tune --db reference --params Cl_p,Cn_r --json --out ")
@@ -107,7 +108,8 @@ TEST_CASE("tailsim tune tunes lateral-directional tables against lateral doublet
                          .append(" --maneuvers");
   for (const auto& d : test::lateral_doublet_campaign(4, 6.0)) {
     const fs::path f = dir.path() / (d.id + ".csv");
-    test::write_maneuver_csv(f.string(), test::synthetic_doublet(truth_db, d, test::lateral_noise(), rng));
+    test::write_maneuver_csv(f.string(),
+                             test::synthetic_doublet(truth_db, d, test::lateral_noise(), rng));
     args.append(" ").append(quoted(f));
   }
   const auto r = run_tailsim(args);
@@ -122,7 +124,7 @@ TEST_CASE("tailsim tune tunes lateral-directional tables against lateral doublet
     values.push_back(p["value"].get<double>());
   }
   const AeroDatabase tuned = read_aero_database(out);
-  const AeroDatabase expect = cli::tuned_database(ref, params, values, IceState::clean);
+  const AeroDatabase expect = workflows::tuned_database(ref, params, values, IceState::clean);
   CHECK(tuned.lateral().cl_p.values() == expect.lateral().cl_p.values());
   CHECK(tuned.lateral().cn_r.values() == expect.lateral().cn_r.values());
   CHECK(tuned.lateral().cn_beta.values() == ref.lateral().cn_beta.values());
@@ -135,9 +137,13 @@ TEST_CASE("tailsim tune names a bad parameter and writes nothing", "[cli][tune]"
   test::DoubletSpec d;
   d.duration = 2.0;
   const fs::path csv = dir.path() / "m.csv";
-  test::write_maneuver_csv(csv.string(), test::synthetic_doublet(database_builder::reference_twin_otter(), d, {}, rng));
+  test::write_maneuver_csv(csv.string(),
+                           test::synthetic_doublet(synthetic::reference_twin_otter(), d, {}, rng));
   const fs::path out = dir.path() / "t.h5";
-  const std::string base = std::string("tune --db reference --maneuvers ").append(quoted(csv)).append(" --out ").append(quoted(out));
+  const std::string base = std::string("tune --db reference --maneuvers ")
+                               .append(quoted(csv))
+                               .append(" --out ")
+                               .append(quoted(out));
   const auto unknown = run_tailsim(base + " --params Cmq_xx");
   CHECK(unknown.exit_code == 1);
   CHECK(unknown.err.find("Cmq_xx") != std::string::npos);

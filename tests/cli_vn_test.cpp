@@ -7,9 +7,9 @@
 #include <string>
 
 #include "core/units.h"
-#include "database_builder/reference_twin_otter.h"
 #include "simulator/twin_otter_mass.h"
 #include "simulator/vn_diagram.h"
+#include "synthetic/reference_twin_otter.h"
 #include "tests/run_command.h"
 #include "tests/temp_dir.h"
 
@@ -35,16 +35,17 @@ TEST_CASE("tailsim vn --json: contract keys, values equal the library's", "[cli_
   o.mass = simulator::twin_otter_mass(10000.0);
   o.ice = IceState::iced;
   o.altitude = 7000.0 * units::kFoot;
-  const AeroDatabase db = database_builder::reference_twin_otter();
+  const AeroDatabase db = synthetic::reference_twin_otter();
   for (int k = 0; k < 3; ++k) {
     const Json& p = j["points"][k];
     for (const char* key : {"kcas", "nz_tail_stall", "nz_hinge_break"}) CHECK(p.contains(key));
     CHECK(p["kcas"].get<double>() == Approx(70.0 + 30.0 * k).epsilon(1e-12));
-    const simulator::VnPoint lib = simulator::vn_point(
-        db,
-        {.flap = 20.0 * units::kDegree, .thrust_coefficient = 0.07,
-         .calibrated_airspeed = (70.0 + 30.0 * k) * units::kKnot},
-        o);
+    const simulator::VnPoint lib =
+        simulator::vn_point(db,
+                            {.flap = 20.0 * units::kDegree,
+                             .thrust_coefficient = 0.07,
+                             .calibrated_airspeed = (70.0 + 30.0 * k) * units::kKnot},
+                            o);
     // Same computation, printed with 17 digits: equal to rounding of the unit conversions.
     CHECK(p["nz_tail_stall"].get<double>() == Approx(lib.stall.nz).epsilon(1e-12));
     CHECK(p["nz_hinge_break"].get<double>() == Approx(lib.hinge_break.nz).epsilon(1e-12));

@@ -2,7 +2,7 @@
 // independent references: the analytic two-state short period for the record's inertia,
 // injected trim biases recovered by the start window, the day's density, and the c.g.
 // transfer in the build-up against the cross product by hand.
-#include "app/maneuver_replay.h"
+#include "workflows/maneuver_replay.h"
 
 #include <catch2/catch.hpp>
 
@@ -30,8 +30,8 @@ using units::kDegree;
 
 namespace {
 
-constexpr double kSpeed = 55.0;                      // m/s TAS
-constexpr double kAltitude = 7000.0 * units::kFoot;  // m
+constexpr double kSpeed = 55.0;                                          // m/s TAS
+constexpr double kAltitude = 7000.0 * units::kFoot;                      // m
 constexpr double kSlugFt2 = units::kSlug * units::kFoot * units::kFoot;  // kg m^2
 
 TrimResult level_trim(const AeroDatabase& db, const AircraftSetup& s) {
@@ -47,8 +47,8 @@ struct Flown {
 Flown steady(const TrimResult& t, std::size_t n) {
   const double theta = t.body[rb::kTheta];
   const auto same = [n](double x) { return std::vector<double>(n, x); };
-  return {same(t.true_airspeed), same(t.alpha), same(0.0), same(theta), same(kAltitude),
-          same(std::sin(theta)), same(0.0), same(-std::cos(theta))};
+  return {same(t.true_airspeed), same(t.alpha),         same(0.0), same(theta),
+          same(kAltitude),       same(std::sin(theta)), same(0.0), same(-std::cos(theta))};
 }
 
 Flown flown(const SimulationHistory<double>& h) {
@@ -90,10 +90,9 @@ std::filesystem::path write_record(const std::filesystem::path& dir, const std::
   out.precision(17);
   for (std::size_t k = 0; k < time.size(); ++k) {
     out << time[k] << "," << f.v[k] / units::kFoot << "," << f.alpha[k] / kDegree << ",0,0,"
-        << f.q[k] / kDegree << ",0,0," << f.theta[k] / kDegree << ",0,"
-        << f.alt[k] / units::kFoot << "," << f.ax[k] << "," << f.ay[k] << "," << f.az[k] << ","
-        << elevator[k] / kDegree << ",0,0,"
-        << mass.mass / units::kSlug << "," << mass.ixx / kSlugFt2 << ","
+        << f.q[k] / kDegree << ",0,0," << f.theta[k] / kDegree << ",0," << f.alt[k] / units::kFoot
+        << "," << f.ax[k] << "," << f.ay[k] << "," << f.az[k] << "," << elevator[k] / kDegree
+        << ",0,0," << mass.mass / units::kSlug << "," << mass.ixx / kSlugFt2 << ","
         << mass.iyy / kSlugFt2 << "," << mass.izz / kSlugFt2 << "," << mass.ixz / kSlugFt2;
     for (const Column& c : extra) out << "," << c.values[k];
     out << "\n";
@@ -142,24 +141,26 @@ TEST_CASE("a replay takes the record's inertia: doubled Iyy, the analytic short 
     setup.mass.iyy *= factor;
     const TrimResult t = level_trim(db, setup);
     const std::vector<double> time = time_base(6.0);
-    const auto m = read_one(write_record(dir.path(), "iyy" + std::to_string(factor),
-                                         steady(t, time.size()), setup.mass, time,
-                                         doublet(time, t.elevator, 0.25 * kDegree)));
-    const cli::ManeuverReplay r = cli::replay_record(m, db);
+    const auto m =
+        read_one(write_record(dir.path(), "iyy" + std::to_string(factor), steady(t, time.size()),
+                              setup.mass, time, doublet(time, t.elevator, 0.25 * kDegree)));
+    const workflows::ManeuverReplay r = workflows::replay_record(m, db);
     CHECK(r.setup.mass.iyy == Approx(setup.mass.iyy).epsilon(1e-12));
     CHECK(r.setup.mass.mass == Approx(setup.mass.mass).epsilon(1e-12));
     CHECK(r.setup.density_ratio == 1.0);  // no density channel: the standard day
-    const SimulationHistory<double> h = cli::run_replay(db, r);
+    const SimulationHistory<double> h = workflows::run_replay(db, r);
     std::vector<double> tau, ys;
     for (std::size_t k = 0; k < h.time.size(); ++k)
       if (h.time[k] >= 1.6 - 1e-9) {
         tau.push_back(h.time[k] - 1.6);
         ys.push_back(h.outputs[k].alpha - t.alpha);
       }
-    const Eigen::VectorXd y = Eigen::Map<Eigen::VectorXd>(ys.data(), static_cast<Eigen::Index>(ys.size()));
+    const Eigen::VectorXd y =
+        Eigen::Map<Eigen::VectorXd>(ys.data(), static_cast<Eigen::Index>(ys.size()));
     const simulator::test::Fit fit = simulator::test::fit_damped_sinusoid(tau, y);
     const double w = std::hypot(fit.sigma, fit.omega_d), zeta = -fit.sigma / w;
-    const simulator::test::Hand hand = simulator::test::hand_short_period(in, setup, kSpeed, kAltitude);
+    const simulator::test::Hand hand =
+        simulator::test::hand_short_period(in, setup, kSpeed, kAltitude);
     INFO("Iyy x" << factor << ": fit omega_n " << w << ", zeta " << zeta << "; hand " << hand.omega
                  << ", " << hand.zeta);
     CHECK(w == Approx(hand.omega).epsilon(0.02));
@@ -190,12 +191,12 @@ TEST_CASE("the start window recovers trim biases a record was flown with", "[rep
   const SimulationHistory<double> h =
       simulate(run, run.steady_state(t.body, t.elevator), std::span<const double>(time));
   const tailsim::test::TempDir dir;
-  const std::filesystem::path p = write_record(
-      dir.path(), "biased", flown(h), flown_setup.mass, time, de);
+  const std::filesystem::path p =
+      write_record(dir.path(), "biased", flown(h), flown_setup.mass, time, de);
   const auto m = read_one(p);
-  cli::ReplayStart start;
-  start.window = cli::StartWindowOptions{};
-  const cli::ManeuverReplay r = cli::replay_record(m, db, start);
+  workflows::ReplayStart start;
+  start.window = workflows::StartWindowOptions{};
+  const workflows::ManeuverReplay r = workflows::replay_record(m, db, start);
   REQUIRE(r.start);
   // The doublet starts at 1.5 s: the window is its longest, 1 s.
   CHECK(r.start->duration == Approx(1.0).margin(0.021));
@@ -211,8 +212,9 @@ TEST_CASE("the start window recovers trim biases a record was flown with", "[rep
     CHECK(std::abs(b) < 1e-9);
   // Replayed from the window, the record is followed; from the measured first sample on
   // the unbiased database it drifts.
-  const auto window_fit = cli::replay_fit(m, cli::run_replay(db, r));
-  const auto measured_fit = cli::replay_fit(m, cli::run_replay(db, cli::replay_record(m, db)));
+  const auto window_fit = workflows::replay_fit(m, workflows::run_replay(db, r));
+  const auto measured_fit =
+      workflows::replay_fit(m, workflows::run_replay(db, workflows::replay_record(m, db)));
   for (std::size_t i = 0; i < window_fit.size(); ++i)
     if (window_fit[i].channel == "alpha" || window_fit[i].channel == "theta") {
       INFO(window_fit[i].channel << ": U " << window_fit[i].fit.theil_u << " from the window, "
@@ -232,16 +234,18 @@ TEST_CASE("a replay flies in the day's air: the record's density over the standa
   const double rho = standard_atmosphere(kAltitude).density_kg_m3 * 1.04;
   const double slug_ft3 = units::kSlug / (units::kFoot * units::kFoot * units::kFoot);
   const tailsim::test::TempDir dir;
-  const auto with_rho = read_one(write_record(dir.path(), "rho", steady(t, time.size()), setup.mass, time,
-                                              std::vector<double>(time.size(), t.elevator),
-                                              {{"rho_slug/ft3", std::vector<double>(time.size(), rho / slug_ft3)}}));
-  CHECK(cli::replay_record(with_rho, db).setup.density_ratio == Approx(1.04).epsilon(1e-9));
+  const auto with_rho =
+      read_one(write_record(dir.path(), "rho", steady(t, time.size()), setup.mass, time,
+                            std::vector<double>(time.size(), t.elevator),
+                            {{"rho_slug/ft3", std::vector<double>(time.size(), rho / slug_ft3)}}));
+  CHECK(workflows::replay_record(with_rho, db).setup.density_ratio == Approx(1.04).epsilon(1e-9));
   // Without rho, 2 qbar / V^2: qbar 3 % below the standard day's.
   const double qbar = 0.5 * standard_atmosphere(kAltitude).density_kg_m3 * 0.97 * kSpeed * kSpeed;
-  const auto with_qbar = read_one(write_record(dir.path(), "qbar", steady(t, time.size()), setup.mass, time,
-                                               std::vector<double>(time.size(), t.elevator),
-                                               {{"qbar_Pa", std::vector<double>(time.size(), qbar)}}));
-  CHECK(cli::replay_record(with_qbar, db).setup.density_ratio ==
+  const auto with_qbar =
+      read_one(write_record(dir.path(), "qbar", steady(t, time.size()), setup.mass, time,
+                            std::vector<double>(time.size(), t.elevator),
+                            {{"qbar_Pa", std::vector<double>(time.size(), qbar)}}));
+  CHECK(workflows::replay_record(with_qbar, db).setup.density_ratio ==
         Approx(0.97).epsilon(1e-6));  // V and alt go through the CSV's 17 digits in ft
 }
 
@@ -289,8 +293,8 @@ TEST_CASE("a replay moves the moments from the database's reference to the recor
   flight_data::Metadata md;
   md.source_file = "cg.csv";
   md.maneuver_id = "cg";
-  md.mass_properties = flight_data::MassProperties{4500.0, 26000.0, 33000.0, 48000.0, 1500.0,
-                                                   std::array<double, 3>{5.25, 0.01, 0.28}};
+  md.mass_properties = flight_data::MassProperties{
+      4500.0, 26000.0, 33000.0, 48000.0, 1500.0, std::array<double, 3>{5.25, 0.01, 0.28}};
   const auto si = [](const char* u) { return units::parse(u); };
   const flight_data::Maneuver m(md, {{"t", si("s"), {0.0, 0.02}},
                                      {"V", si("m/s"), {55.0, 55.0}},
@@ -298,12 +302,12 @@ TEST_CASE("a replay moves the moments from the database's reference to the recor
                                      {"theta", si("rad"), {0.05, 0.05}},
                                      {"alt", si("m"), {2000.0, 2000.0}},
                                      {"elevator", si("rad"), {0.0, 0.0}}});
-  const cli::ManeuverReplay r = cli::replay_record(m, db);
+  const workflows::ManeuverReplay r = workflows::replay_record(m, db);
   CHECK(r.cg_transferred);
   CHECK(r.setup.corrections.transfer_x == Approx(0.05).epsilon(1e-12));
   CHECK(r.setup.corrections.transfer_y == Approx(-0.01).epsilon(1e-12));
   CHECK(r.setup.corrections.transfer_z == Approx(-0.02).epsilon(1e-12));
   // Without a moment reference in the database the record's c.g. is taken for it.
-  CHECK_FALSE(cli::replay_record(m, plain).cg_transferred);
-  CHECK_FALSE(cli::replay_record(m, plain).setup.corrections.any());
+  CHECK_FALSE(workflows::replay_record(m, plain).cg_transferred);
+  CHECK_FALSE(workflows::replay_record(m, plain).setup.corrections.any());
 }

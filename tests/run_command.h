@@ -4,12 +4,12 @@
 
 #include <sys/wait.h>
 
+#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 namespace tailsim::test {
 
@@ -28,8 +28,8 @@ inline std::string slurp(const std::filesystem::path& p) {
 
 /// Runs `TAILSIM_EXE <args>`; `args` is passed to /bin/sh as written (quote paths yourself).
 inline CommandResult run_tailsim(const std::string& args) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("tailsim_cli_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("tailsim_cli_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto out = dir / "stdout", err = dir / "stderr";
   const std::string cmd = std::string("'") + TAILSIM_EXE + "' " + args + " >'" + out.string() +

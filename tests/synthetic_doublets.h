@@ -2,9 +2,10 @@
 // Synthetic doublets for the tuning tests and benchmark: a known ("truth") database trimmed
 // in straight level flight, an elevator doublet on the trim elevator and optionally an
 // aileron doublet followed by a rudder doublet (sampled at the output rate, so the replay's
-// linearly interpolated measured inputs are the truth's exactly), simulated by the full nonlinear model, with white Gaussian
-// noise of the given standard deviations on the measured outputs. Mass, CT, flap and ice
-// go into the maneuver's metadata so the replay (app/maneuver_replay.h) uses the truth's.
+// linearly interpolated measured inputs are the truth's exactly), simulated by the full nonlinear
+// model, with white Gaussian noise of the given standard deviations on the measured outputs. Mass,
+// CT, flap and ice go into the maneuver's metadata so the replay (app/maneuver_replay.h) uses the
+// truth's.
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -24,15 +25,15 @@ namespace tailsim::test {
 
 struct DoubletSpec {
   std::string id = "doublet";
-  double airspeed = 55.0;   // m/s TAS
-  double altitude = 2000.0;  // m
+  double airspeed = 55.0;                   // m/s TAS
+  double altitude = 2000.0;                 // m
   double amplitude = 2.0 * units::kDegree;  // rad, first pulse trailing edge down
-  double start = 1.0, pulse = 1.0;  // s
+  double start = 1.0, pulse = 1.0;          // s
   // Lateral: an aileron doublet from `start`, then a rudder doublet two pulses after it
   // ends (rad; 0 = none, the default: symmetric flight).
   double aileron_amplitude = 0.0, rudder_amplitude = 0.0;
-  double duration = 10.0;           // s
-  double dt = 0.02;                 // s
+  double duration = 10.0;  // s
+  double dt = 0.02;        // s
 };
 
 // Standard deviations (SI). Defaults: typical of a research aircraft's air-data and
@@ -112,10 +113,10 @@ inline flight_data::Maneuver synthetic_doublet(const AeroDatabase& truth, const 
   const std::vector<double> de = doublet(trim.elevator, d.amplitude, d.start);
   const std::vector<double> da = doublet(0.0, d.aileron_amplitude, d.start);
   const std::vector<double> dr = doublet(0.0, d.rudder_amplitude, d.start + 4.0 * d.pulse);
-  sim::AircraftInputs in{sim::PitchInputMode::elevator, sim::time_table("elevator", "rad", t, de),
-                         sim::time_table("aileron", "rad", t, da),
-                         sim::time_table("rudder", "rad", t, dr),
-                         sim::time_table("thrust_coefficient", "1", {0.0}, {trim.thrust_coefficient})};
+  sim::AircraftInputs in{
+      sim::PitchInputMode::elevator, sim::time_table("elevator", "rad", t, de),
+      sim::time_table("aileron", "rad", t, da), sim::time_table("rudder", "rad", t, dr),
+      sim::time_table("thrust_coefficient", "1", {0.0}, {trim.thrust_coefficient})};
   const sim::AircraftModel model(truth, setup, std::move(in));
   const sim::AircraftState<double> x0 = model.steady_state(trim.body, trim.elevator);
   const sim::SimulationHistory<double> h = sim::simulate(model, x0, std::span<const double>(t));
@@ -132,16 +133,17 @@ inline flight_data::Maneuver synthetic_doublet(const AeroDatabase& truth, const 
   md.maneuver_id = d.id;
   md.configuration.flap_rad = 0.0;
   md.configuration.thrust_coefficient = trim.thrust_coefficient;
-  md.configuration.ice = flight_data::IceState::clean;
+  md.configuration.ice = IceState::clean;
   md.mass_properties = flight_data::MassProperties{setup.mass.mass, setup.mass.ixx, setup.mass.iyy,
-                                                   setup.mass.izz, setup.mass.ixz, std::nullopt};
+                                                   setup.mass.izz,  setup.mass.ixz, std::nullopt};
   std::vector<flight_data::Channel> channels;
   channels.push_back(ch("t", "s", t));
   channels.push_back(ch("V", "m/s", noisy(sim::OutputChannel::airspeed, noise.airspeed)));
   channels.push_back(ch("alpha", "rad", noisy(sim::OutputChannel::alpha, noise.alpha)));
   channels.push_back(ch("q", "rad/s", noisy(sim::OutputChannel::q, noise.q)));
   channels.push_back(ch("theta", "rad", noisy(sim::OutputChannel::theta, noise.theta)));
-  channels.push_back(ch("az", "m/s2", noisy(sim::OutputChannel::nz, noise.az, -units::kStandardGravity)));
+  channels.push_back(
+      ch("az", "m/s2", noisy(sim::OutputChannel::nz, noise.az, -units::kStandardGravity)));
   channels.push_back(ch("elevator", "rad", de));
   channels.push_back(ch("alt", "m", h.channel(sim::OutputChannel::altitude)));
   // The lateral channels (noise-free unless NoiseSpec gives them) and ax.
@@ -165,16 +167,20 @@ inline void write_maneuver_csv(const std::string& path, const flight_data::Maneu
   std::ofstream f(path);
   const auto& md = m.metadata();
   f << "# maneuver: " << md.maneuver_id << "\n";
-  f << fmt::format("# CT_1: {:.17g}\n# te_flap_rad: 0\n# ice: clean\n", *md.configuration.thrust_coefficient);
+  f << fmt::format("# CT_1: {:.17g}\n# te_flap_rad: 0\n# ice: clean\n",
+                   *md.configuration.thrust_coefficient);
   const auto& mp = *md.mass_properties;
-  f << fmt::format("# mass_kg: {:.17g}\n# Ixx_kg-m2: {:.17g}\n# Iyy_kg-m2: {:.17g}\n# Izz_kg-m2: {:.17g}\n# Ixz_kg-m2: {:.17g}\n",
-                   mp.mass_kg, mp.ixx_kg_m2, mp.iyy_kg_m2, mp.izz_kg_m2, mp.ixz_kg_m2);
+  f << fmt::format(
+      "# mass_kg: {:.17g}\n# Ixx_kg-m2: {:.17g}\n# Iyy_kg-m2: {:.17g}\n# Izz_kg-m2: {:.17g}\n# "
+      "Ixz_kg-m2: {:.17g}\n",
+      mp.mass_kg, mp.ixx_kg_m2, mp.iyy_kg_m2, mp.izz_kg_m2, mp.ixz_kg_m2);
   const auto& chs = m.channels();
   for (std::size_t i = 0; i < chs.size(); ++i)
     f << (i ? "," : "") << chs[i].name << "_" << chs[i].unit.si_text();
   f << "\n";
   for (std::size_t k = 0; k < m.samples(); ++k) {
-    for (std::size_t i = 0; i < chs.size(); ++i) f << (i ? "," : "") << fmt::format("{:.17g}", chs[i].si[k]);
+    for (std::size_t i = 0; i < chs.size(); ++i)
+      f << (i ? "," : "") << fmt::format("{:.17g}", chs[i].si[k]);
     f << "\n";
   }
 }

@@ -19,8 +19,7 @@ namespace tailsim::test {
 class TempDir {
  public:
   TempDir() {
-    std::string pattern =
-        (std::filesystem::temp_directory_path() / "tailsim-test-XXXXXX").string();
+    std::string pattern = (std::filesystem::temp_directory_path() / "tailsim-test-XXXXXX").string();
     if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
     path_ = pattern;
   }

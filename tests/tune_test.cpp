@@ -3,8 +3,8 @@
 // Jacobian against central differences, and a synthetic truth (seeded random scale factors
 // and an increment on the reference Twin Otter) recovered from noisy doublets within
 // 3 Cramér–Rao bounds. The 30-seed scatter check is the hidden test [.montecarlo].
-#include <catch2/catch.hpp>
 #include <ceres/cost_function.h>
+#include <catch2/catch.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -12,19 +12,19 @@
 #include <random>
 #include <string>
 
-#include "app/tuning_model.h"
-#include "app/tuning_parameters.h"
-#include "database_builder/reference_twin_otter.h"
 #include "estimation/output_error.h"
+#include "synthetic/reference_twin_otter.h"
 #include "tests/synthetic_doublets.h"
+#include "workflows/tuning_model.h"
+#include "workflows/tuning_parameters.h"
 
 using namespace tailsim;
-using cli::TuningModel;
+using workflows::TuningModel;
 
 namespace {
 
 const AeroDatabase& reference() {
-  static const AeroDatabase db = database_builder::reference_twin_otter();
+  static const AeroDatabase db = synthetic::reference_twin_otter();
   return db;
 }
 
@@ -32,7 +32,7 @@ const char* kParams = "Cmq_wb,CL_t,Cm_wb,CZ_wb@4";
 const char* kLateralParams = "Cl_beta,Cl_p,Cn_beta,Cn_r,Cl_da";
 
 // Seeded truth: scale factors 1 + 0.1 N(0,1), the increment 0.05 N(0,1).
-std::vector<double> truth_values(const std::vector<cli::TuningParameter>& p, unsigned seed) {
+std::vector<double> truth_values(const std::vector<workflows::TuningParameter>& p, unsigned seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> n;
   std::vector<double> v;
@@ -66,8 +66,10 @@ void check_jacobian(const TuningModel& model, const estimation::OeRecord& rec,
                     const std::vector<double>& shared, const std::vector<double>& local) {
   const auto outputs = static_cast<Eigen::Index>(model.output_names().size());
   auto w = std::make_shared<Eigen::VectorXd>(Eigen::VectorXd::Ones(outputs));
-  std::unique_ptr<ceres::CostFunction> ad(model.cost_function(rec, w, estimation::Differentiation::automatic));
-  std::unique_ptr<ceres::CostFunction> nd(model.cost_function(rec, w, estimation::Differentiation::numeric_central));
+  std::unique_ptr<ceres::CostFunction> ad(
+      model.cost_function(rec, w, estimation::Differentiation::automatic));
+  std::unique_ptr<ceres::CostFunction> nd(
+      model.cost_function(rec, w, estimation::Differentiation::numeric_central));
   const double* p[2] = {shared.data(), local.data()};
   const int nr = ad->num_residuals();
   const int ns = static_cast<int>(shared.size()), nl = static_cast<int>(local.size());
@@ -86,9 +88,11 @@ void check_jacobian(const TuningModel& model, const estimation::OeRecord& rec,
 TEST_CASE("the adjusted simulation equals the simulation of the tuned database", "[tune]") {
   // The candidate written by the tuning must be the model the tuning fitted: adjustments
   // in the build-up (T) and edits of the table values (double) are two implementations.
-  const auto params = cli::parse_tuning_parameters(reference(), "Cmq_wb,CL_t,CZ_wb@4,Cm_wb@2", IceState::clean);
+  const auto params = workflows::parse_tuning_parameters(reference(), "Cmq_wb,CL_t,CZ_wb@4,Cm_wb@2",
+                                                         IceState::clean);
   const std::vector<double> values{1.2, 0.9, 0.03, -0.01};
-  const AeroDatabase tuned = cli::tuned_database(reference(), params, values, IceState::clean);
+  const AeroDatabase tuned =
+      workflows::tuned_database(reference(), params, values, IceState::clean);
   std::mt19937_64 rng(1);
   test::DoubletSpec d;
   d.duration = 6.0;
@@ -96,7 +100,7 @@ TEST_CASE("the adjusted simulation equals the simulation of the tuned database",
   const flight_data::Maneuver m = test::synthetic_doublet(tuned, d, {}, rng);
   TuningModel model(reference(), params);
   const estimation::OeRecord rec = model.prepare(m);
-  TuningModel plain(tuned, cli::parse_tuning_parameters(tuned, "Cmq_wb", IceState::clean));
+  TuningModel plain(tuned, workflows::parse_tuning_parameters(tuned, "Cmq_wb", IceState::clean));
   const estimation::OeRecord rec2 = plain.prepare(m);
   Eigen::VectorXd shared(4);
   shared << 1.2, 0.9, 0.03, -0.01;
@@ -110,7 +114,7 @@ TEST_CASE("the adjusted simulation equals the simulation of the tuned database",
 }
 
 TEST_CASE("the Jet Jacobian of the tuning matches central differences", "[tune]") {
-  const auto params = cli::parse_tuning_parameters(reference(), kParams, IceState::clean);
+  const auto params = workflows::parse_tuning_parameters(reference(), kParams, IceState::clean);
   std::mt19937_64 rng(2);
   test::DoubletSpec d;
   d.duration = 3.0;
@@ -132,14 +136,16 @@ struct Recovery {
 
 Recovery recover(const char* list, unsigned truth_seed, unsigned noise_seed,
                  const std::vector<test::DoubletSpec>& specs, const test::NoiseSpec& noise = {}) {
-  const auto params = cli::parse_tuning_parameters(reference(), list, IceState::clean);
+  const auto params = workflows::parse_tuning_parameters(reference(), list, IceState::clean);
   Recovery out;
   out.truth = truth_values(params, truth_seed);
-  const AeroDatabase truth = cli::tuned_database(reference(), params, out.truth, IceState::clean);
+  const AeroDatabase truth =
+      workflows::tuned_database(reference(), params, out.truth, IceState::clean);
   std::mt19937_64 rng(noise_seed);
   TuningModel model(reference(), params);
   std::vector<estimation::OeRecord> records;
-  for (const auto& d : specs) records.push_back(model.prepare(test::synthetic_doublet(truth, d, noise, rng)));
+  for (const auto& d : specs)
+    records.push_back(model.prepare(test::synthetic_doublet(truth, d, noise, rng)));
   estimation::OeOptions o;
   o.threads = 2;
   out.result = estimation::output_error(model, records, model.shared_start({}), o);
@@ -176,17 +182,19 @@ TEST_CASE("tuning recovers a seeded truth within 3 bounds", "[tune]") {
     INFO(r.result.outputs[j].name);
     CHECK(r.result.outputs[j].residual_std == Approx(sd[j]).epsilon(0.05));
   }
-  WARN("20 doublets x 6 s: " << r.result.iterations << " iterations, "
+  WARN("20 doublets x 6 s: "
+       << r.result.iterations << " iterations, "
        << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s");
 }
 
 TEST_CASE("the lateral tuning's Jet Jacobian matches central differences", "[tune]") {
-  const auto params = cli::parse_tuning_parameters(reference(), kLateralParams, IceState::clean);
+  const auto params =
+      workflows::parse_tuning_parameters(reference(), kLateralParams, IceState::clean);
   std::mt19937_64 rng(3);
   test::DoubletSpec d = test::lateral_doublet_campaign(1, 4.0).front();
   d.pulse = 0.8;
   TuningModel model(reference(), params);
-  REQUIRE(model.axes() == cli::TuningAxes::both);
+  REQUIRE(model.axes() == workflows::TuningAxes::both);
   REQUIRE(model.output_names().size() == 10);
   const estimation::OeRecord rec =
       model.prepare(test::synthetic_doublet(reference(), d, test::lateral_noise(), rng));
@@ -202,7 +210,8 @@ TEST_CASE("lateral tuning recovers a seeded truth within 3 bounds", "[tune]") {
   // (1 + 0.1 N(0,1)); 12 aileron-then-rudder doublets x 8 s with sensor noise on every
   // output. Started from the reference (scales 1); all ten outputs are fitted.
   const auto t0 = std::chrono::steady_clock::now();
-  const Recovery r = recover(kLateralParams, 5, 13, test::lateral_doublet_campaign(12, 8.0), test::lateral_noise());
+  const Recovery r = recover(kLateralParams, 5, 13, test::lateral_doublet_campaign(12, 8.0),
+                             test::lateral_noise());
   require_within_3_bounds(r);
   const test::NoiseSpec n = test::lateral_noise();
   const double sd[10] = {n.alpha, n.q, n.theta, n.airspeed, n.az, n.beta, n.p, n.r, n.phi, n.ay};
@@ -213,19 +222,22 @@ TEST_CASE("lateral tuning recovers a seeded truth within 3 bounds", "[tune]") {
   }
   double worst = 0.0;
   for (std::size_t i = 0; i < r.truth.size(); ++i)
-    worst = std::max(worst, std::abs(r.result.parameters[i].value - r.truth[i]) / r.result.parameters[i].crb);
-  WARN("12 lateral doublets x 8 s: worst |estimate - truth| " << worst << " CRB, "
-       << r.result.iterations << " iterations, "
+    worst = std::max(
+        worst, std::abs(r.result.parameters[i].value - r.truth[i]) / r.result.parameters[i].crb);
+  WARN("12 lateral doublets x 8 s: worst |estimate - truth| "
+       << worst << " CRB, " << r.result.iterations << " iterations, "
        << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s");
 }
 
 TEST_CASE("a tuning of longitudinal tables fits the longitudinal outputs only", "[tune]") {
-  const TuningModel lon(reference(), cli::parse_tuning_parameters(reference(), "Cmq_wb,CZ_wb@4", IceState::clean));
-  CHECK(lon.axes() == cli::TuningAxes::longitudinal);
+  const TuningModel lon(reference(), workflows::parse_tuning_parameters(
+                                         reference(), "Cmq_wb,CZ_wb@4", IceState::clean));
+  CHECK(lon.axes() == workflows::TuningAxes::longitudinal);
   CHECK(lon.output_names() == std::vector<std::string>{"alpha", "q", "theta", "V", "az"});
   CHECK(lon.local_names().size() == 6);
-  const TuningModel mixed(reference(), cli::parse_tuning_parameters(reference(), "Cmq_wb,Cl_p", IceState::clean));
-  CHECK(mixed.axes() == cli::TuningAxes::both);
+  const TuningModel mixed(
+      reference(), workflows::parse_tuning_parameters(reference(), "Cmq_wb,Cl_p", IceState::clean));
+  CHECK(mixed.axes() == workflows::TuningAxes::both);
   CHECK(mixed.output_names().size() == 10);
   CHECK(mixed.local_names().size() == 12);
 }
@@ -258,8 +270,8 @@ void check_scatter_against_bounds(const std::function<Recovery(unsigned)>& recov
     for (const auto& e : est) mean += e[i] / seeds;
     for (const auto& e : est) var += (e[i] - mean) * (e[i] - mean) / (seeds - 1);
     const double sd = std::sqrt(var);
-    WARN(names[i] << ": truth " << truth[i] << " mean " << mean << " scatter " << sd
-                  << " mean crb " << crb_mean[i] << " ratio " << sd / crb_mean[i]);
+    WARN(names[i] << ": truth " << truth[i] << " mean " << mean << " scatter " << sd << " mean crb "
+                  << crb_mean[i] << " ratio " << sd / crb_mean[i]);
     CHECK(sd / crb_mean[i] < 2.0);
     CHECK(sd / crb_mean[i] > 0.5);
   }

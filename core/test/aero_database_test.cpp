@@ -1,5 +1,5 @@
-#include "tests/temp_dir.h"
 #include "core/aero_database.h"
+#include "tests/temp_dir.h"
 
 #include <unistd.h>
 
@@ -19,7 +19,6 @@ using Catch::Matchers::Contains;
 namespace {
 
 using tailsim::test::TempDir;
-
 
 Axis axis(const char* name, const char* unit, std::vector<double> b) {
   return Axis{name, unit, std::move(b), OutOfRange::clamp};

@@ -1,4 +1,5 @@
 #include "core/airspeed.h"
+#include "core/numerical_error.h"
 
 #include <catch2/catch.hpp>
 
@@ -48,8 +49,8 @@ TEST_CASE("CAS -> TAS -> CAS and TAS -> EAS -> TAS round trip") {
       const double cas = tailsim::cas_from_tas(tas, air);
       // A chain of about ten correctly rounded operations, none badly conditioned: 1e-12.
       CHECK(relative_close(tailsim::tas_from_cas(cas, air), tas, 1e-12));
-      CHECK(relative_close(tailsim::cas_from_tas(tailsim::tas_from_cas(cas, air), air), cas,
-                           1e-12));
+      CHECK(
+          relative_close(tailsim::cas_from_tas(tailsim::tas_from_cas(cas, air), air), cas, 1e-12));
       CHECK(relative_close(tailsim::mach_from_tas(tas, air), mach, 4 * kEps));
       CHECK(relative_close(tailsim::tas_from_eas(tailsim::eas_from_tas(tas, air), air), tas,
                            4 * kEps));
@@ -66,8 +67,8 @@ TEST_CASE("EAS equals M a0 sqrt(p/p0), the pressure form of its definition") {
     const double mach = 0.6;
     const double want =
         mach * sea.speed_of_sound_m_s * std::sqrt(air.pressure_Pa / sea.pressure_Pa);
-    CHECK(relative_close(tailsim::eas_from_tas(mach * air.speed_of_sound_m_s, air), want,
-                         16 * kEps));
+    CHECK(
+        relative_close(tailsim::eas_from_tas(mach * air.speed_of_sound_m_s, air), want, 16 * kEps));
   }
 }
 
@@ -87,10 +88,8 @@ TEST_CASE("Mach from qc/p matches the NACA 1135 isentropic table") {
   // A 5-figure p/pt (6e-6 relative) moves M by 6e-6 / (1.4 M^2 / (1 + 0.2 M^2)): at most
   // 1.8e-5 at M = 0.5, so 3e-5.
   const double p = 30000.0;
-  CHECK(relative_close(tailsim::mach_from_impact_pressure(p * (1 / 0.84302 - 1), p), 0.5,
-                       3e-5));
-  CHECK(relative_close(tailsim::mach_from_impact_pressure(p * (1 / 0.65602 - 1), p), 0.8,
-                       3e-5));
+  CHECK(relative_close(tailsim::mach_from_impact_pressure(p * (1 / 0.84302 - 1), p), 0.5, 3e-5));
+  CHECK(relative_close(tailsim::mach_from_impact_pressure(p * (1 / 0.65602 - 1), p), 0.8, 3e-5));
 }
 
 TEST_CASE("at low speed EAS/CAS - 1 tends to (Mc0^2 - M^2)/8") {
@@ -128,23 +127,25 @@ TEST_CASE("published worked examples") {
 
 TEST_CASE("supersonic, negative and non-finite inputs are refused") {
   const AtmosphereState air = at(10000.0);
-  CHECK_THROWS_AS(tailsim::mach_from_tas(air.speed_of_sound_m_s, air), std::out_of_range);
-  CHECK_THROWS_AS(tailsim::cas_from_tas(1.2 * air.speed_of_sound_m_s, air), std::out_of_range);
+  CHECK_THROWS_AS(tailsim::mach_from_tas(air.speed_of_sound_m_s, air), tailsim::NumericalError);
+  CHECK_THROWS_AS(tailsim::cas_from_tas(1.2 * air.speed_of_sound_m_s, air),
+                  tailsim::NumericalError);
   // 300 m/s CAS at 10 km is about Mach 1.5 (qc/p = 2.5, above the sonic 0.893).
-  CHECK_THROWS_AS(tailsim::tas_from_cas(300.0, air), std::out_of_range);
+  CHECK_THROWS_AS(tailsim::tas_from_cas(300.0, air), tailsim::NumericalError);
   CHECK_THROWS_AS(tailsim::impact_pressure_from_cas(at(0.0).speed_of_sound_m_s),
-                  std::out_of_range);
+                  tailsim::NumericalError);
   // Mach 0.99 at -2000 m has a CAS above a0, outside the subsonic CAS relation.
   const AtmosphereState low = at(-2000.0);
-  CHECK_THROWS_AS(tailsim::cas_from_tas(0.99 * low.speed_of_sound_m_s, low), std::out_of_range);
-  CHECK_THROWS_AS(tailsim::impact_pressure_from_mach(1.0, 1e4), std::out_of_range);
-  CHECK_THROWS_AS(tailsim::mach_from_impact_pressure(1e4, 0.0), std::out_of_range);
-  CHECK_THROWS_AS(tailsim::tas_from_cas(-1.0, air), std::out_of_range);
-  CHECK_THROWS_AS(tailsim::eas_from_tas(NAN, air), std::out_of_range);
+  CHECK_THROWS_AS(tailsim::cas_from_tas(0.99 * low.speed_of_sound_m_s, low),
+                  tailsim::NumericalError);
+  CHECK_THROWS_AS(tailsim::impact_pressure_from_mach(1.0, 1e4), tailsim::NumericalError);
+  CHECK_THROWS_AS(tailsim::mach_from_impact_pressure(1e4, 0.0), tailsim::NumericalError);
+  CHECK_THROWS_AS(tailsim::tas_from_cas(-1.0, air), tailsim::NumericalError);
+  CHECK_THROWS_AS(tailsim::eas_from_tas(NAN, air), tailsim::NumericalError);
   try {
     tailsim::mach_from_tas(400.0, air);
     FAIL("no throw");
-  } catch (const std::out_of_range& e) {
+  } catch (const tailsim::NumericalError& e) {
     CHECK_THAT(std::string(e.what()), Catch::Contains("Mach 1.33"));
   }
 }

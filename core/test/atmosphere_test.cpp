@@ -1,4 +1,5 @@
 #include "core/atmosphere.h"
+#include "core/numerical_error.h"
 
 #include <catch2/catch.hpp>
 
@@ -54,7 +55,7 @@ std::string out_of_range_message(double altitude, bool geometric) {
     } else {
       tailsim::standard_atmosphere_geopotential(altitude);
     }
-  } catch (const std::out_of_range& e) {
+  } catch (const tailsim::NumericalError& e) {
     return e.what();
   }
   FAIL("altitude " << altitude << " did not throw");
@@ -121,8 +122,7 @@ TEST_CASE("troposphere pressure is p0 theta^n to within 1.5 units in the last pl
   const auto check = [&](double h, double got) {
     const long double want =
         kSeaLevelPressure * std::pow(1.0L + lapse_over_t0 * static_cast<long double>(h), n);
-    const double ulp =
-        std::nextafter(static_cast<double>(want), 1e300) - static_cast<double>(want);
+    const double ulp = std::nextafter(static_cast<double>(want), 1e300) - static_cast<double>(want);
     const double error = static_cast<double>(std::abs(got - want)) / ulp;
     if (error > worst) {
       worst = error;
@@ -193,14 +193,14 @@ TEST_CASE("standard_static_air gives the standard atmosphere's properties bit fo
   // Every 7.3 m over the whole range, both layers and the tropopause itself.
   for (double z = -5000.0; z <= 20000.0; z += 7.3) REQUIRE(same(z));
   CHECK(same(tailsim::geometric_altitude(11000.0)));
-  CHECK_THROWS_AS(tailsim::standard_static_air(20000.5), std::out_of_range);
-  CHECK_THROWS_AS(tailsim::standard_static_air(std::nan("")), std::out_of_range);
+  CHECK_THROWS_AS(tailsim::standard_static_air(20000.5), tailsim::NumericalError);
+  CHECK_THROWS_AS(tailsim::standard_static_air(std::nan("")), tailsim::NumericalError);
 }
 
 TEST_CASE("air_state refuses non-physical pressure or temperature") {
-  CHECK_THROWS_AS(tailsim::air_state(0.0, 288.15), std::out_of_range);
-  CHECK_THROWS_AS(tailsim::air_state(101325.0, -1.0), std::out_of_range);
-  CHECK_THROWS_AS(tailsim::air_state(INFINITY, 288.15), std::out_of_range);
+  CHECK_THROWS_AS(tailsim::air_state(0.0, 288.15), tailsim::NumericalError);
+  CHECK_THROWS_AS(tailsim::air_state(101325.0, -1.0), tailsim::NumericalError);
+  CHECK_THROWS_AS(tailsim::air_state(INFINITY, 288.15), tailsim::NumericalError);
   // A hot day at sea-level pressure: density scales by T_std / T from the printed
   // sea-level density 1.2250 kg/m3 (5 figures).
   const AtmosphereState hot = tailsim::air_state(101325.0, 308.15);

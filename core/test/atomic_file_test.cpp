@@ -1,8 +1,8 @@
-#include "tests/temp_dir.h"
 #include "core/atomic_file.h"
+#include "tests/temp_dir.h"
 
-#include <catch2/catch.hpp>
 #include <unistd.h>
+#include <catch2/catch.hpp>
 
 #include <fstream>
 #include <sstream>
@@ -13,19 +13,16 @@
 #include "core/input_error.h"
 
 namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
 using tailsim::InputError;
 using tailsim::Publish;
 using tailsim::write_file_atomically;
-using Catch::Matchers::Contains;
 
 namespace {
 
 using tailsim::test::TempDir;
 
-
-void put(const fs::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
-}
+void put(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
 std::string get(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -42,7 +39,7 @@ TEST_CASE("atomic_file: replace publishes new and existing targets", "[atomic_fi
   fs::path seen;
   write_file_atomically(target, Publish::replace, [&](const fs::path& temp) {
     seen = temp;
-    CHECK(fs::exists(temp));  // reserved before the writer runs
+    CHECK(fs::exists(temp));                  // reserved before the writer runs
     CHECK(temp.parent_path() == dir.path());  // same folder, so rename is atomic
     CHECK_FALSE(fs::exists(target));
     put(temp, "first");
@@ -55,8 +52,7 @@ TEST_CASE("atomic_file: replace publishes new and existing targets", "[atomic_fi
   CHECK(dir.entries() == std::vector<fs::path>{"out.txt"});
 }
 
-TEST_CASE("atomic_file: a throwing writer leaves no temporary and no target",
-          "[atomic_file]") {
+TEST_CASE("atomic_file: a throwing writer leaves no temporary and no target", "[atomic_file]") {
   const TempDir dir;
   const fs::path target = dir.path() / "out.h5";
   for (const Publish mode : {Publish::replace, Publish::no_clobber}) {
@@ -95,8 +91,7 @@ TEST_CASE("atomic_file: no_clobber refuses an existing target", "[atomic_file]")
   CHECK(dir.entries() == std::vector<fs::path>{"release.h5"});
 }
 
-TEST_CASE("atomic_file: no_clobber loses cleanly to a concurrent publisher",
-          "[atomic_file]") {
+TEST_CASE("atomic_file: no_clobber loses cleanly to a concurrent publisher", "[atomic_file]") {
   const TempDir dir;
   const fs::path target = dir.path() / "release.h5";
   // The other publisher's file appears while this one is still writing.
@@ -110,8 +105,7 @@ TEST_CASE("atomic_file: no_clobber loses cleanly to a concurrent publisher",
   CHECK(dir.entries() == std::vector<fs::path>{"release.h5"});
 }
 
-TEST_CASE("atomic_file: a missing output folder is an InputError naming it",
-          "[atomic_file]") {
+TEST_CASE("atomic_file: a missing output folder is an InputError naming it", "[atomic_file]") {
   const TempDir dir;
   const fs::path target = dir.path() / "no_such_folder" / "out.h5";
   CHECK_THROWS_WITH(write_file_atomically(target, Publish::replace, [](const fs::path&) {}),

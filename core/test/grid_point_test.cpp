@@ -4,8 +4,8 @@
 // must be equal bit for bit, values and Jet derivatives, for every policy, inside and
 // outside the grids, on axes of one breakpoint too.
 
-#include <catch2/catch.hpp>
 #include <ceres/jet.h>
+#include <catch2/catch.hpp>
 
 #include <array>
 #include <cstring>
@@ -16,6 +16,7 @@
 
 #include "core/gridded_table.h"
 #include "core/input_error.h"
+#include "core/numerical_error.h"
 #include "core/shared_grid_query.h"
 
 using namespace tailsim;
@@ -169,16 +170,17 @@ TEST_CASE("shared grid query: errors name the first table, fallback looks up eac
   try {
     const SharedGridQuery<double, 2> query(a, outside, true);
     FAIL("an out-of-range query was accepted");
-  } catch (const InputError& e) {
-    CHECK(e.where().channel == "first");
+  } catch (const NumericalError& e) {
+    CHECK(e.subject() == "table 'first'");
+    CHECK(e.failure() == NumericalFailure::left_table_range);
   }
   // Not shared: nothing is located up front, and each table reports itself.
   const SharedGridQuery<double, 2> per_table(a, outside, false);
   try {
     (void)per_table(b);
     FAIL("an out-of-range query was accepted");
-  } catch (const InputError& e) {
-    CHECK(e.where().channel == "second");
+  } catch (const NumericalError& e) {
+    CHECK(e.subject() == "table 'second'");
   }
   const std::array<double, 2> inside{axes[0].breakpoints[1] + 0.01, axes[1].breakpoints[1]};
   const SharedGridQuery<double, 2> shared(a, inside, true), single(a, inside, false);

@@ -1,7 +1,8 @@
 #include "core/gridded_table.h"
+#include "core/numerical_error.h"
 
-#include <catch2/catch.hpp>
 #include <ceres/jet.h>
+#include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <bit>
@@ -14,12 +15,13 @@
 
 #include "core/input_error.h"
 
+using Catch::Matchers::Contains;
 using tailsim::Axis;
 using tailsim::GriddedTable;
 using tailsim::InputError;
+using tailsim::NumericalError;
 using tailsim::OutOfRange;
 using tailsim::TableGrid;
-using Catch::Matchers::Contains;
 
 namespace {
 
@@ -85,8 +87,7 @@ GriddedTable tabulate(const std::string& name, std::vector<Axis> axes, const Mul
   for (std::size_t k = 0; k < grid.size(); ++k) {
     const std::vector<std::size_t> index = unflatten(grid, k);
     std::vector<double> x;
-    for (std::size_t d = 0; d < grid.rank(); ++d)
-      x.push_back(grid.axis(d).breakpoints[index[d]]);
+    for (std::size_t d = 0; d < grid.rank(); ++d) x.push_back(grid.axis(d).breakpoints[index[d]]);
     values.push_back(f(x));
   }
   return GriddedTable(name, "1", "test table", std::move(axes), std::move(values));
@@ -114,8 +115,7 @@ TEST_CASE("gridded_table: every grid value is reproduced bit for bit", "[gridded
     for (std::size_t k = 0; k < grid.size(); ++k) {
       const std::vector<std::size_t> index = unflatten(grid, k);
       std::vector<double> x;
-      for (std::size_t d = 0; d < grid.rank(); ++d)
-        x.push_back(grid.axis(d).breakpoints[index[d]]);
+      for (std::size_t d = 0; d < grid.rank(); ++d) x.push_back(grid.axis(d).breakpoints[index[d]]);
       CHECK(std::bit_cast<std::uint64_t>(lookup(table, x)) ==
             std::bit_cast<std::uint64_t>(values[k]));
       std::vector<ceres::Jet<double, 6>> xj;
@@ -137,7 +137,8 @@ TEST_CASE("gridded_table: multilinear functions are reproduced on non-uniform gr
     const GriddedTable table = tabulate("f", random_axes(rng, shape, OutOfRange::extrapolate), f);
     std::vector<double> radius;
     for (const Axis& a : table.grid().axes())
-      radius.push_back(std::max(std::abs(a.breakpoints.front()), std::abs(a.breakpoints.back())) + 0.05);
+      radius.push_back(std::max(std::abs(a.breakpoints.front()), std::abs(a.breakpoints.back())) +
+                       0.05);
     // Grid values and the reference f(x) each carry <= (n + 2^n) eps * scale from
     // evaluating f; each of the n blend levels adds <= 5 eps (t, 1-t, two products, a sum).
     // Queries reach 0.05 beyond the ends, under half the narrowest cell (0.1), so |t| <= 1.5
@@ -214,7 +215,8 @@ TEST_CASE("gridded_table: locate's buckets agree with a linear scan on any spaci
     }
     std::uniform_real_distribution<double> u(b.front() - 1.0, b.back() + 1.0);
     for (int i = 0; i < 2000; ++i) queries.push_back(u(rng));
-    std::uniform_real_distribution<double> first_cells(b.front(), b[std::min<std::size_t>(b.size() - 1, 10)]);
+    std::uniform_real_distribution<double> first_cells(b.front(),
+                                                       b[std::min<std::size_t>(b.size() - 1, 10)]);
     for (int i = 0; i < 500; ++i) queries.push_back(first_cells(rng));
     for (const double x : queries) {
       CHECK(grid.locate(0, x) == scanned_cell(b, x));
@@ -227,7 +229,8 @@ TEST_CASE("gridded_table: Jet derivative w.r.t. the query matches finite differe
   using J = ceres::Jet<double, 4>;
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> value(-1.0, 1.0), fraction(0.1, 0.9);
-  for (const auto& shape : std::vector<std::vector<std::size_t>>{{6}, {5, 4}, {4, 3, 5}, {3, 4, 2, 3}}) {
+  for (const auto& shape :
+       std::vector<std::vector<std::size_t>>{{6}, {5, 4}, {4, 3, 5}, {3, 4, 2, 3}}) {
     const TableGrid grid(random_axes(rng, shape));
     std::vector<double> values(grid.size());
     for (double& v : values) v = value(rng);
@@ -296,9 +299,10 @@ TEST_CASE("gridded_table: Jet derivative w.r.t. the table values matches finite 
   for (const std::vector<double>& x : std::vector<std::vector<double>>{
            {0.4 * b0[1] + 0.6 * b0[2], 0.3 * b1[0] + 0.7 * b1[1]},  // inside
            {b0.back() + 0.5, b1.front() - 0.25}}) {                 // extrapolated
-    const J result = tailsim::interpolate(grid, std::span<const J>(jets), std::span<const double>(x));
-    CHECK(result.a == tailsim::interpolate(grid, std::span<const double>(values),
-                                           std::span<const double>(x)));
+    const J result =
+        tailsim::interpolate(grid, std::span<const J>(jets), std::span<const double>(x));
+    CHECK(result.a ==
+          tailsim::interpolate(grid, std::span<const double>(values), std::span<const double>(x)));
     // The result is linear in the values, so central differences carry only rounding:
     // each lookup rounds by <= 8 eps * S, S = sum of |corner weights| (max|value| = 1;
     // S > 1 when extrapolating), so |error| <= 2 * 8 eps S / (2h) with h = 1e-3.
@@ -310,9 +314,10 @@ TEST_CASE("gridded_table: Jet derivative w.r.t. the table values matches finite 
       std::vector<double> up = values, down = values;
       up[k] += h;
       down[k] -= h;
-      const double fd = (tailsim::interpolate(grid, std::span<const double>(up), std::span<const double>(x)) -
-                         tailsim::interpolate(grid, std::span<const double>(down), std::span<const double>(x))) /
-                        (2.0 * h);
+      const double fd =
+          (tailsim::interpolate(grid, std::span<const double>(up), std::span<const double>(x)) -
+           tailsim::interpolate(grid, std::span<const double>(down), std::span<const double>(x))) /
+          (2.0 * h);
       CHECK(std::abs(result.v[static_cast<int>(k)] - fd) <= 8.0 * kEps * weights / h);
       sum += result.v[static_cast<int>(k)];
     }
@@ -365,19 +370,19 @@ TEST_CASE("gridded_table: out-of-range policies on each side", "[gridded_table]"
     const GriddedTable t = table(OutOfRange::error);
     CHECK(t(0.0) == 1.0);  // the ends are inside
     CHECK(t(3.0) == -1.0);
-    CHECK_THROWS_WITH(t(-0.5), Contains("CL") && Contains("alpha") && Contains("-0.5") &&
-                                   Contains("[0, 3] rad"));
-    CHECK_THROWS_WITH(t(3.25), Contains("CL") && Contains("alpha") && Contains("3.25") &&
-                                   Contains("[0, 3] rad"));
-    CHECK_THROWS_AS(t(J(3.25, 0)), InputError);
+    CHECK_THROWS_WITH(
+        t(-0.5), Contains("CL") && Contains("alpha") && Contains("-0.5") && Contains("[0, 3] rad"));
+    CHECK_THROWS_WITH(
+        t(3.25), Contains("CL") && Contains("alpha") && Contains("3.25") && Contains("[0, 3] rad"));
+    CHECK_THROWS_AS(t(J(3.25, 0)), NumericalError);
   }
   SECTION("policies are per axis") {
     const GriddedTable t("Cm", "1", "",
                          {{"a", "rad", {0.0, 1.0}, OutOfRange::clamp},
                           {"b", "rad", {0.0, 1.0}, OutOfRange::extrapolate}},
                          {0.0, 1.0, 2.0, 3.0});  // = 2a + b on the grid
-    CHECK(t(2.0, 2.0) == 4.0);    // a clamped to 1, b extrapolated to 2
-    CHECK(t(-1.0, -1.0) == -1.0); // a clamped to 0, b extrapolated to -1
+    CHECK(t(2.0, 2.0) == 4.0);                   // a clamped to 1, b extrapolated to 2
+    CHECK(t(-1.0, -1.0) == -1.0);                // a clamped to 0, b extrapolated to -1
   }
 }
 
@@ -396,18 +401,16 @@ TEST_CASE("gridded_table: an axis of one breakpoint is constant along it", "[gri
   CHECK_THROWS_WITH(t(2.5), Contains("'m'") && Contains("2.5"));
 }
 
-TEST_CASE("gridded_table: non-finite queries are refused under every policy",
-          "[gridded_table]") {
+TEST_CASE("gridded_table: non-finite queries are refused under every policy", "[gridded_table]") {
   for (const OutOfRange p : {OutOfRange::clamp, OutOfRange::extrapolate, OutOfRange::error}) {
     const GriddedTable t("T", "1", "", {{"x", "m", {0.0, 1.0}, p}}, {0.0, 1.0});
-    CHECK_THROWS_AS(t(std::nan("")), InputError);
-    CHECK_THROWS_AS(t(std::numeric_limits<double>::infinity()), InputError);
+    CHECK_THROWS_AS(t(std::nan("")), NumericalError);
+    CHECK_THROWS_AS(t(std::numeric_limits<double>::infinity()), NumericalError);
     CHECK_THROWS_WITH(t(std::nan("")), Contains("nan"));
   }
 }
 
-TEST_CASE("gridded_table: invalid grids and values are refused with a reason",
-          "[gridded_table]") {
+TEST_CASE("gridded_table: invalid grids and values are refused with a reason", "[gridded_table]") {
   const auto axis = [](std::string name, std::vector<double> b) {
     return Axis{std::move(name), "1", std::move(b), OutOfRange::error};
   };

@@ -1,10 +1,10 @@
-#include "tests/temp_dir.h"
 #include "core/hdf5_file.h"
+#include "tests/temp_dir.h"
 
-#include <catch2/catch.hpp>
 #include <fcntl.h>
 #include <hdf5.h>
 #include <unistd.h>
+#include <catch2/catch.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -16,14 +16,13 @@
 
 namespace fs = std::filesystem;
 namespace h5 = tailsim::hdf5;
+using Catch::Matchers::Contains;
 using tailsim::InputError;
 using tailsim::Publish;
-using Catch::Matchers::Contains;
 
 namespace {
 
 using tailsim::test::TempDir;
-
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -57,8 +56,7 @@ std::string stderr_of(const fs::path& scratch, F&& f) {
   ::close(fd);
   try {
     f();
-  } catch (...) {
-  }
+  } catch (...) {}
   std::fflush(stderr);
   ::dup2(saved, 2);
   ::close(saved);
@@ -171,8 +169,7 @@ TEST_CASE("hdf5_file: failures are InputErrors naming file and object", "[hdf5_f
   CHECK_THROWS_WITH(h5::File::open(text), Contains("text.h5") && Contains("not an HDF5 file"));
 }
 
-TEST_CASE("hdf5_file: HDF5 prints nothing and its error handler is restored",
-          "[hdf5_file]") {
+TEST_CASE("hdf5_file: HDF5 prints nothing and its error handler is restored", "[hdf5_file]") {
   const TempDir dir;
   const fs::path file = dir.path() / "sample.h5";
   write_sample(file);
@@ -208,8 +205,7 @@ TEST_CASE("hdf5_file: a failed write leaves no file", "[hdf5_file]") {
   CHECK(h5::File::open(file).root().exists("flight/maneuver_01/matrix"));
 }
 
-TEST_CASE("hdf5_file: fixed-length strings written by other tools are read",
-          "[hdf5_file]") {
+TEST_CASE("hdf5_file: fixed-length strings written by other tools are read", "[hdf5_file]") {
   // h5py writes numpy bytes (fixed-length, null-padded) attributes; build one with the C API.
   const TempDir dir;
   const fs::path file = dir.path() / "fixed.h5";

@@ -1,8 +1,8 @@
-#include "tests/temp_dir.h"
 #include "core/table_hdf5.h"
+#include "tests/temp_dir.h"
 
-#include <catch2/catch.hpp>
 #include <unistd.h>
+#include <catch2/catch.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -16,26 +16,25 @@
 
 namespace fs = std::filesystem;
 namespace h5 = tailsim::hdf5;
+using Catch::Matchers::Contains;
 using tailsim::Axis;
 using tailsim::GriddedTable;
 using tailsim::InputError;
 using tailsim::OutOfRange;
 using tailsim::Publish;
-using Catch::Matchers::Contains;
 
 namespace {
 
 using tailsim::test::TempDir;
-
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
 // Doubles that a text or float32 detour would change: denormals, -0.0, 1/3, extremes.
-const std::vector<double> kAwkward{5e-324,  -0.0, 1.0 / 3.0,  1.7976931348623157e308,
-                                   -2.2250738585072014e-308 / 3,  -1e-300, 0.1,
-                                   -7.0 / 3.0, 6.02214076e23, 1.0 - 1e-16};
+const std::vector<double> kAwkward{
+    5e-324,  -0.0, 1.0 / 3.0,  1.7976931348623157e308, -2.2250738585072014e-308 / 3,
+    -1e-300, 0.1,  -7.0 / 3.0, 6.02214076e23,          1.0 - 1e-16};
 
 GriddedTable awkward_table(const std::string& name, const std::vector<std::size_t>& shape) {
   const OutOfRange policies[] = {OutOfRange::clamp, OutOfRange::extrapolate, OutOfRange::error};
@@ -90,8 +89,7 @@ fs::path write_spoiled(const fs::path& dir, const std::string& tag, Spoil spoil)
   const fs::path file = dir / (tag + ".h5");
   h5::write_file(file, Publish::replace, [&](const h5::Group& root) {
     const std::size_t dims[] = {2, 3};
-    const h5::Dataset ds =
-        root.write_dataset("T", dims, std::vector<double>{1, 2, 3, 4, 5, 6});
+    const h5::Dataset ds = root.write_dataset("T", dims, std::vector<double>{1, 2, 3, 4, 5, 6});
     spoil(ds);
   });
   return file;
@@ -137,16 +135,14 @@ TEST_CASE("table_hdf5: h5dump shows the layout and attributes", "[table_hdf5]") 
     WARN("h5dump not available, skipping: " << header);
     return;
   }
-  CHECK_THAT(header, Contains("DATASET \"CD\"") && Contains("H5T_IEEE_F64LE") &&
-                         Contains("SIMPLE { ( 4, 3 ) / ( 4, 3 ) }") &&
-                         Contains("ATTRIBUTE \"tailsim_table_schema\"") &&
-                         Contains("ATTRIBUTE \"unit\"") &&
-                         Contains("ATTRIBUTE \"description\"") &&
-                         Contains("ATTRIBUTE \"axis_names\"") &&
-                         Contains("ATTRIBUTE \"axis_units\"") &&
-                         Contains("ATTRIBUTE \"axis_out_of_range\"") &&
-                         Contains("ATTRIBUTE \"breakpoints_0\"") &&
-                         Contains("ATTRIBUTE \"breakpoints_1\""));
+  CHECK_THAT(
+      header,
+      Contains("DATASET \"CD\"") && Contains("H5T_IEEE_F64LE") &&
+          Contains("SIMPLE { ( 4, 3 ) / ( 4, 3 ) }") &&
+          Contains("ATTRIBUTE \"tailsim_table_schema\"") && Contains("ATTRIBUTE \"unit\"") &&
+          Contains("ATTRIBUTE \"description\"") && Contains("ATTRIBUTE \"axis_names\"") &&
+          Contains("ATTRIBUTE \"axis_units\"") && Contains("ATTRIBUTE \"axis_out_of_range\"") &&
+          Contains("ATTRIBUTE \"breakpoints_0\"") && Contains("ATTRIBUTE \"breakpoints_1\""));
   const std::string attributes = shell("h5dump -A '" + file.string() + "'", ok);
   CHECK_THAT(attributes, Contains("\"axis0\", \"axis1\"") && Contains("\"m/s\", \"rad\"") &&
                              Contains("\"clamp\", \"extrapolate\"") && Contains("\"N*m\""));
@@ -166,36 +162,34 @@ TEST_CASE("table_hdf5: malformed table datasets are InputErrors naming file and 
   };
 
   CHECK_THAT(error_of(write_spoiled(dir.path(), "no_schema", [](const h5::Dataset&) {})),
-                    Contains("no_schema.h5") && Contains("/T") && Contains("not a tailsim table"));
+             Contains("no_schema.h5") && Contains("/T") && Contains("not a tailsim table"));
   CHECK_THAT(error_of(write_spoiled(dir.path(), "no_units",
-                                       [](const h5::Dataset& ds) {
-                                         full_attributes(ds, true);
-                                         ds.write_strings_attribute(
-                                             "axis_out_of_range",
-                                             std::vector<std::string>{"clamp", "clamp"});
-                                       })),
-                    Contains("no_units.h5") && Contains("/T") && Contains("axis_units"));
+                                    [](const h5::Dataset& ds) {
+                                      full_attributes(ds, true);
+                                      ds.write_strings_attribute(
+                                          "axis_out_of_range",
+                                          std::vector<std::string>{"clamp", "clamp"});
+                                    })),
+             Contains("no_units.h5") && Contains("/T") && Contains("axis_units"));
   CHECK_THAT(error_of(write_spoiled(dir.path(), "bad_policy",
-                                       [](const h5::Dataset& ds) {
-                                         full_attributes(ds);
-                                         ds.write_strings_attribute(
-                                             "axis_out_of_range",
-                                             std::vector<std::string>{"clamp", "wrap"});
-                                       })),
-                    Contains("bad_policy.h5") && Contains("/T") && Contains("'wrap'") && Contains("'b'"));
+                                    [](const h5::Dataset& ds) {
+                                      full_attributes(ds);
+                                      ds.write_strings_attribute(
+                                          "axis_out_of_range",
+                                          std::vector<std::string>{"clamp", "wrap"});
+                                    })),
+             Contains("bad_policy.h5") && Contains("/T") && Contains("'wrap'") && Contains("'b'"));
   CHECK_THAT(error_of(write_spoiled(dir.path(), "short_list",
-                                       [](const h5::Dataset& ds) {
-                                         full_attributes(ds);
-                                         ds.write_strings_attribute(
-                                             "axis_out_of_range",
-                                             std::vector<std::string>{"clamp"});
-                                       })),
-                    Contains("short_list.h5") && Contains("/T") && Contains("1 entries for 2 axes"));
-  CHECK_THAT(error_of(write_spoiled(dir.path(), "schema_2",
-                                       [](const h5::Dataset& ds) {
-                                         ds.write_int_attribute("tailsim_table_schema", 2);
-                                       })),
-                    Contains("schema_2.h5") && Contains("/T") && Contains("version 2"));
+                                    [](const h5::Dataset& ds) {
+                                      full_attributes(ds);
+                                      ds.write_strings_attribute("axis_out_of_range",
+                                                                 std::vector<std::string>{"clamp"});
+                                    })),
+             Contains("short_list.h5") && Contains("/T") && Contains("1 entries for 2 axes"));
+  CHECK_THAT(error_of(write_spoiled(
+                 dir.path(), "schema_2",
+                 [](const h5::Dataset& ds) { ds.write_int_attribute("tailsim_table_schema", 2); })),
+             Contains("schema_2.h5") && Contains("/T") && Contains("version 2"));
 
   // Breakpoints that disagree with the dataset shape, or do not increase.
   const auto with_breakpoints = [](std::vector<double> b1) {
@@ -211,10 +205,12 @@ TEST_CASE("table_hdf5: malformed table datasets are InputErrors naming file and 
     };
   };
   CHECK_THAT(error_of(write_spoiled(dir.path(), "short_axis", with_breakpoints({0, 1}))),
-                    Contains("short_axis.h5") && Contains("/T") && Contains("2 breakpoints") && Contains("3 points"));
+             Contains("short_axis.h5") && Contains("/T") && Contains("2 breakpoints") &&
+                 Contains("3 points"));
   CHECK_THAT(error_of(write_spoiled(dir.path(), "unsorted", with_breakpoints({0, 2, 1}))),
-                    Contains("unsorted.h5") && Contains("/T") && Contains("increase strictly"));
-  CHECK_NOTHROW(tailsim::read_tables(write_spoiled(dir.path(), "good", with_breakpoints({0, 1, 2}))));
+             Contains("unsorted.h5") && Contains("/T") && Contains("increase strictly"));
+  CHECK_NOTHROW(
+      tailsim::read_tables(write_spoiled(dir.path(), "good", with_breakpoints({0, 1, 2}))));
 
   // A dataset of rank 0 cannot be a table.
   const fs::path scalar = dir.path() / "scalar.h5";
@@ -222,7 +218,8 @@ TEST_CASE("table_hdf5: malformed table datasets are InputErrors naming file and 
     const h5::Dataset ds = root.write_dataset("T", {}, std::vector<double>{1.0});
     ds.write_int_attribute("tailsim_table_schema", 1);
   });
-  CHECK_THAT(error_of(scalar), Contains("scalar.h5") && Contains("/T") && Contains("1 to 6 dimensions"));
+  CHECK_THAT(error_of(scalar),
+             Contains("scalar.h5") && Contains("/T") && Contains("1 to 6 dimensions"));
 }
 
 TEST_CASE("table_hdf5: a truncated file is an InputError", "[table_hdf5]") {

@@ -3,8 +3,8 @@
 // and Jet derivatives) and a table linear in every axis, whose slice is known in closed
 // form.
 
-#include <catch2/catch.hpp>
 #include <ceres/jet.h>
+#include <catch2/catch.hpp>
 
 #include <array>
 #include <cmath>
@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/input_error.h"
+#include "core/numerical_error.h"
 #include "core/table_slice.h"
 
 using namespace tailsim;
@@ -104,8 +105,8 @@ TEST_CASE("table_slice: the slice answers only at its value, and bad values are 
   const GriddedTable t = wing_like(OutOfRange::error);
   const GriddedTable s = *exact_slice(t, "flap", 0.17);
   REQUIRE(s(0.0, 0.17, 0.0) == t(0.0, 0.17, 0.0));
-  REQUIRE_THROWS_AS(s(0.0, 0.18, 0.0), InputError);
-  REQUIRE_THROWS_AS(exact_slice(t, "flap", 0.4), InputError);  // outside an error axis
-  REQUIRE_THROWS_AS(exact_slice(t, "flap", std::nan("")), InputError);
+  REQUIRE_THROWS_AS(s(0.0, 0.18, 0.0), NumericalError);
+  REQUIRE_THROWS_AS(exact_slice(t, "flap", 0.4), NumericalError);  // outside an error axis
+  REQUIRE_THROWS_AS(exact_slice(t, "flap", std::nan("")), NumericalError);
   REQUIRE_FALSE(exact_slice(t, "airspeed", 50.0));  // no such axis
 }

@@ -173,12 +173,26 @@ TEST_CASE("si_text spells SI units that parse back to the same dimension with sc
   CHECK(u::si_text(u::Dimension{0, 0, -1, 0, 0}) == "1/s");
   CHECK(u::parse("slug-ft2").si_text() == "kg-m2");
 
-  const std::vector<u::Dimension> dims{
-      dim::kNone, dim::kLength, dim::kMass, dim::kTime, dim::kAngle, dim::kTemperature,
-      dim::kSpeed, dim::kAcceleration, dim::kAngularRate, dim::kAngularAcceleration,
-      dim::kForce, dim::kPressure, dim::kDensity, dim::kInertia, dim::kArea, dim::kMoment,
-      u::Dimension{-1, 0, 0, 0, 0}, u::Dimension{0, 0, 0, -1, 1}, u::Dimension{2, 1, -3, 0, 0},
-      u::Dimension{-2, -1, 3, -2, -1}};
+  const std::vector<u::Dimension> dims{dim::kNone,
+                                       dim::kLength,
+                                       dim::kMass,
+                                       dim::kTime,
+                                       dim::kAngle,
+                                       dim::kTemperature,
+                                       dim::kSpeed,
+                                       dim::kAcceleration,
+                                       dim::kAngularRate,
+                                       dim::kAngularAcceleration,
+                                       dim::kForce,
+                                       dim::kPressure,
+                                       dim::kDensity,
+                                       dim::kInertia,
+                                       dim::kArea,
+                                       dim::kMoment,
+                                       u::Dimension{-1, 0, 0, 0, 0},
+                                       u::Dimension{0, 0, 0, -1, 1},
+                                       u::Dimension{2, 1, -3, 0, 0},
+                                       u::Dimension{-2, -1, 3, -2, -1}};
   for (const u::Dimension& d : dims) {
     INFO("dimension " << d.to_string() << " spelled " << u::si_text(d));
     const u::Unit back = u::parse(u::si_text(d));
@@ -217,9 +231,9 @@ TEST_CASE("unknown symbols are named and the known symbols listed") {
 
 TEST_CASE("malformed unit strings throw UnknownUnit naming the unit") {
   for (const char* text :
-       {"", "ft//s", "ft^", "m/s/s", "/s", "m/", "ft-", "-ft", "ft--s", "ft s", " ft", "ft ",
-        "ft^0", "ft0", "ft10", "ft^+2", "ft^-", "m/1", "1-m", "2", "ft2^2", "fps2", "kt^2",
-        "dps3", "m_s", "m\xc2\xb2"}) {
+       {"",     "ft//s", "ft^",   "m/s/s", "/s",   "m/",   "ft-",   "-ft",      "ft--s",
+        "ft s", " ft",   "ft ",   "ft^0",  "ft0",  "ft10", "ft^+2", "ft^-",     "m/1",
+        "1-m",  "2",     "ft2^2", "fps2",  "kt^2", "dps3", "m_s",   "m\xc2\xb2"}) {
     const std::string what = message_of(text);
     CHECK_THAT(what, Catch::StartsWith("unit '" + std::string(text) + "': "));
   }

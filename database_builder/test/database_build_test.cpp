@@ -3,8 +3,8 @@
 // database against trim and its built-in stall, and the extension and polar by hand.
 #include "database_builder/database_build.h"
 
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 
@@ -12,14 +12,15 @@
 #include "core/units.h"
 #include "database_builder/drag_polar.h"
 #include "database_builder/lift_extension.h"
-#include "database_builder/reference_twin_otter.h"
 #include "simulator/aero_buildup.h"
 #include "simulator/linear_database.h"
 #include "simulator/trim.h"
+#include "synthetic/reference_twin_otter.h"
 #include "tests/temp_dir.h"
 
 using namespace tailsim;
 using namespace tailsim::database_builder;
+using namespace tailsim::synthetic;
 using units::kDegree;
 
 namespace {
@@ -42,7 +43,8 @@ Coefficients buildup(const AeroDatabase& db, double alpha, double de, double fla
   const double eps = db.downwash().epsilon(alpha, flap, ct, kSpeed) + lag_offset;
   const auto out = simulator::aero_buildup(db, f, c, k, eps);
   const double qs = qbar * db.wing().area;
-  const double wb_cx = db.wing_body().cx(alpha, flap, ct), wb_cz = db.wing_body().cz(alpha, flap, ct);
+  const double wb_cx = db.wing_body().cx(alpha, flap, ct),
+               wb_cz = db.wing_body().cz(alpha, flap, ct);
   const double wb_cm = db.wing_body().cm(alpha, flap, ct);
   const double cx = (out.wrench.force.x() - out.thrust) / qs;
   const double cz = out.wrench.force.z() / qs;
@@ -54,8 +56,8 @@ Coefficients buildup(const AeroDatabase& db, double alpha, double de, double fla
 simulator::AircraftSetup twin_otter(double flap = 0.0) {
   simulator::AircraftSetup s;
   s.flap = flap;
-  s.mass = simulator::MassProperties<double>{10000.0 * units::kPoundMass, 26189.0, 33459.0,
-                                              47918.0, 1490.0};
+  s.mass = simulator::MassProperties<double>{10000.0 * units::kPoundMass, 26189.0, 33459.0, 47918.0,
+                                             1490.0};
   return s;
 }
 
@@ -86,7 +88,8 @@ TEST_CASE("wing-body + tail gives back the totals at every fitted breakpoint", "
         const Coefficients b = buildup(db, p.alpha, p.elevator, c.flap, c.thrust_coefficient);
         // Relative to the larger of the total and the tail's share (the totals' Cm is zero
         // at trim; the sum's rounding scales with its terms). 1e-9: the issue's bar.
-        for (const auto& [got, want] : {std::pair{b.cx, p.cx.value}, {b.cz, p.cz.value}, {b.cm, p.cm.value}}) {
+        for (const auto& [got, want] :
+             {std::pair{b.cx, p.cx.value}, {b.cz, p.cz.value}, {b.cm, p.cm.value}}) {
           const double rel = std::abs(got - want) / std::max(std::abs(want), b.tail_scale);
           worst = std::max(worst, rel);
           CHECK(rel < 1e-9);
@@ -119,7 +122,8 @@ TEST_CASE("eta_t matches Cmde on average and iced eta is 1.2 x clean", "[build]"
     // The build-up's elevator power, divided into the estimates and averaged, is 1.
     CHECK(sum / weights == Approx(1.0).epsilon(1e-12));
     const double clean = db.tail(IceState::clean).eta(c.flap, c.thrust_coefficient);
-    CHECK(db.tail(IceState::iced).eta(c.flap, c.thrust_coefficient) == Approx(1.2 * clean).epsilon(1e-15));
+    CHECK(db.tail(IceState::iced).eta(c.flap, c.thrust_coefficient) ==
+          Approx(1.2 * clean).epsilon(1e-15));
     CHECK(clean > 0.7);
     CHECK(clean < 1.3);
   }
@@ -129,16 +133,19 @@ TEST_CASE("rate derivatives: wing-body + tail q and lag effects give back CZq an
   const BuildInputs in = reference_twin_otter_inputs();
   const AeroDatabase db = build_database(in).database;
   const auto& c = in.totals.configurations.front();  // lowest CT: the rate tables' source
-  const double dq = 1e-4;                             // rad/s, inside one tail-table cell
+  const double dq = 1e-4;                            // rad/s, inside one tail-table cell
   const double qhat_per_q = db.wing().chord / (2 * kSpeed);
   const double lag_time = db.tail_geometry().downwash_lag_length / kSpeed;
   for (const auto& p : c.points) {
     // A pitch rate q with alpha-dot = q: the lagged downwash trails the current one by
     // deps/dalpha alpha-dot tau (tau = l_lag / V, simulator/downwash_lag.h).
-    const double deps = db.downwash().depsilon_dalpha(p.alpha, c.flap, c.thrust_coefficient, kSpeed) *
-                        dq * lag_time;
-    const auto up = buildup(db, p.alpha, p.elevator, c.flap, c.thrust_coefficient, dq, IceState::clean, -deps);
-    const auto down = buildup(db, p.alpha, p.elevator, c.flap, c.thrust_coefficient, -dq, IceState::clean, deps);
+    const double deps =
+        db.downwash().depsilon_dalpha(p.alpha, c.flap, c.thrust_coefficient, kSpeed) * dq *
+        lag_time;
+    const auto up =
+        buildup(db, p.alpha, p.elevator, c.flap, c.thrust_coefficient, dq, IceState::clean, -deps);
+    const auto down =
+        buildup(db, p.alpha, p.elevator, c.flap, c.thrust_coefficient, -dq, IceState::clean, deps);
     const double czq = (up.cz - down.cz) / (2 * dq * qhat_per_q);
     const double cmq = (up.cm - down.cm) / (2 * dq * qhat_per_q);
     // The builder removes the tail's slope over +-0.5 deg (seed); the build-up adds the
@@ -159,10 +166,11 @@ TEST_CASE("the reference database trims with plausible alpha and elevator", "[re
     const auto l = simulator::trim_straight(linear, twin_otter(), ktas * units::kKnot, altitude);
     REQUIRE(t.converged);
     REQUIRE(l.converged);
-    std::printf("reference trim %g KTAS 7000 ft flaps 0: alpha %.3f deg, elevator %.3f deg, CT %.4f "
-                "(UIUC linear: %.3f, %.3f, %.4f)\n",
-                ktas, t.alpha / kDegree, t.elevator / kDegree, t.thrust_coefficient,
-                l.alpha / kDegree, l.elevator / kDegree, l.thrust_coefficient);
+    std::printf(
+        "reference trim %g KTAS 7000 ft flaps 0: alpha %.3f deg, elevator %.3f deg, CT %.4f "
+        "(UIUC linear: %.3f, %.3f, %.4f)\n",
+        ktas, t.alpha / kDegree, t.elevator / kDegree, t.thrust_coefficient, l.alpha / kDegree,
+        l.elevator / kDegree, l.thrust_coefficient);
     CHECK(t.residual < 1e-10);
     // Same totals as the UIUC linear model inside the flight-test range: the trims agree to
     // what the separated nonlinear tail (CZde from the tail, not the estimate) changes.
@@ -212,8 +220,8 @@ TEST_CASE("the reference lift stalls at the CLmax built in, for every flap", "[r
       const double cl = -b.cz * std::cos(a) + b.cx * std::sin(a);
       if (cl > best) best = cl, best_alpha = a;
     }
-    std::printf("flap %g deg: CLmax %.4f at %.2f deg (built in %.3f at %.2f deg)\n", c.flap / kDegree,
-                best, best_alpha / kDegree, c.cl_max, c.stall_alpha / kDegree);
+    std::printf("flap %g deg: CLmax %.4f at %.2f deg (built in %.3f at %.2f deg)\n",
+                c.flap / kDegree, best, best_alpha / kDegree, c.cl_max, c.stall_alpha / kDegree);
     // 1-deg breakpoints clip the parabolic top by at most a_e/(2D) (0.5 deg)^2 < 0.01; the
     // elevator here differs from the reference one by a few degrees (CZde ~ 0.6/rad).
     CHECK(best == Approx(c.cl_max).margin(0.01));
@@ -224,7 +232,8 @@ TEST_CASE("the reference lift stalls at the CLmax built in, for every flap", "[r
   }
 }
 
-TEST_CASE("the iced reference tail stalls at a smaller |alpha_t| than the clean one", "[reference]") {
+TEST_CASE("the iced reference tail stalls at a smaller |alpha_t| than the clean one",
+          "[reference]") {
   const AeroDatabase db = reference_twin_otter();
   const auto stall = [&](IceState ice) {
     double lowest = 1e9, at = 0.0;
@@ -246,7 +255,8 @@ TEST_CASE("the reference build is deterministic", "[reference]") {
   const AeroDatabase a = reference_twin_otter(), b = reference_twin_otter();
   CHECK(a.wing_body().cx.values() == b.wing_body().cx.values());
   CHECK(a.wing_body().cm.values() == b.wing_body().cm.values());
-  CHECK(a.tail(IceState::iced).hinge_moment.values() == b.tail(IceState::iced).hinge_moment.values());
+  CHECK(a.tail(IceState::iced).hinge_moment.values() ==
+        b.tail(IceState::iced).hinge_moment.values());
   CHECK(a.downwash().epsilon.values() == b.downwash().epsilon.values());
 }
 
@@ -273,7 +283,8 @@ TEST_CASE("lift extension by hand: stall parabola, post-stall line, mirror", "[e
   CHECK(lift(knee + 1.0) == Approx(0.7 * 1.5).epsilon(1e-14));
   // Mirror about -2 deg: CL(-2 - x) = -CL(-2 + x).
   for (const double x : {1.0, 5.0, 15.0, 20.0})
-    CHECK(lift(-2 * kDegree - x * kDegree) == Approx(-lift(-2 * kDegree + x * kDegree)).epsilon(1e-13));
+    CHECK(lift(-2 * kDegree - x * kDegree) ==
+          Approx(-lift(-2 * kDegree + x * kDegree)).epsilon(1e-13));
   CHECK(lift.shifted(0.3)(20 * kDegree) == Approx(lift(20 * kDegree) + 0.3).epsilon(1e-14));
   CHECK_THROWS_AS(ExtendedLift(a, cl, 1.0), InputError);
 }
@@ -329,12 +340,14 @@ TEST_CASE("the reference trims iced and with full flap", "[reference]") {
   // balance, but the wing carries the same weight: alpha within 0.3 deg.
   CHECK(std::abs(i.alpha - c.alpha) < 0.3 * kDegree);
   CHECK(i.elevator != c.elevator);
-  const auto f = simulator::trim_straight(db, twin_otter(40 * kDegree), 80 * units::kKnot, altitude);
+  const auto f =
+      simulator::trim_straight(db, twin_otter(40 * kDegree), 80 * units::kKnot, altitude);
   REQUIRE(f.converged);
-  std::printf("reference trim 100 KTAS iced: alpha %.3f deg, elevator %.3f deg; 80 KTAS flaps 40: "
-              "alpha %.3f deg, elevator %.3f deg, CT %.4f\n",
-              i.alpha / kDegree, i.elevator / kDegree, f.alpha / kDegree, f.elevator / kDegree,
-              f.thrust_coefficient);
+  std::printf(
+      "reference trim 100 KTAS iced: alpha %.3f deg, elevator %.3f deg; 80 KTAS flaps 40: "
+      "alpha %.3f deg, elevator %.3f deg, CT %.4f\n",
+      i.alpha / kDegree, i.elevator / kDegree, f.alpha / kDegree, f.elevator / kDegree,
+      f.thrust_coefficient);
   // Flaps 40 adds about 1.0 of CL at the same alpha: 80 KTAS trims well below the clean
   // trim's 10.3 deg.
   CHECK(f.alpha < 5.0 * kDegree);

@@ -1,7 +1,7 @@
 #include "database_builder/downwash.h"
 
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -80,15 +80,13 @@ TEST_CASE("the point-tail factor matches DATCOM Fig. 4.4.1-68B", "[downwash]") {
   g.dihedral = 0.0;
   const double ev = downwash_gradient_vortex_plane(g);
   for (const auto& [r, figure] :
-       std::vector<std::pair<double, double>>{{0.0, 1.0}, {0.2, 0.96}, {0.6, 0.74},
-                                              {1.0, 0.50}}) {
+       std::vector<std::pair<double, double>>{{0.0, 1.0}, {0.2, 0.96}, {0.6, 0.74}, {1.0, 0.50}}) {
     g.tail_height = r * g.span / 2;
     CHECK(downwash_gradient_at_tail(g, 0.0, 0.0) / ev == Approx(figure).margin(0.005));
   }
 }
 
-TEST_CASE("epsilon tables: zero at zero lift, de/da against finite differences",
-          "[downwash]") {
+TEST_CASE("epsilon tables: zero at zero lift, de/da against finite differences", "[downwash]") {
   // Triples alpha - h, alpha, alpha + h with h = 0.01 deg: the central difference of
   // epsilon has truncation error h^2/6 e''' < 1e-9 and rounding ~1e-13, far inside 1e-7.
   const double h = 0.01 * kDeg;
@@ -103,12 +101,14 @@ TEST_CASE("epsilon tables: zero at zero lift, de/da against finite differences",
   CHECK(eps(t, -2.5 * kDeg, 0.0, 0.0, v) == Approx(0.0).margin(1e-15));
   for (const double a : {-12.0, -2.5, 6.0, 14.0})
     for (const double f : {0.0, 5.0, 10.0, 20.0}) {
-      const double fd = (eps(t, a * kDeg + h, f * kDeg, 0.0, v) -
-                         eps(t, a * kDeg - h, f * kDeg, 0.0, v)) / (2 * h);
+      const double fd =
+          (eps(t, a * kDeg + h, f * kDeg, 0.0, v) - eps(t, a * kDeg - h, f * kDeg, 0.0, v)) /
+          (2 * h);
       CHECK(t.gradient(a * kDeg, f * kDeg, 0.0, v) == Approx(fd).margin(1e-7));
       // With power the slipstream term grows with the power-off downwash, so with alpha.
-      const double fd_power = (eps(t, a * kDeg + h, f * kDeg, 0.14, v) -
-                               eps(t, a * kDeg - h, f * kDeg, 0.14, v)) / (2 * h);
+      const double fd_power =
+          (eps(t, a * kDeg + h, f * kDeg, 0.14, v) - eps(t, a * kDeg - h, f * kDeg, 0.14, v)) /
+          (2 * h);
       CHECK(t.gradient(a * kDeg, f * kDeg, 0.14, v) == Approx(fd_power).margin(1e-6));
     }
   // The power term's share of the gradient is real (above at 6 deg, clean: +20 % or more).
@@ -120,14 +120,11 @@ TEST_CASE("epsilon tables: zero at zero lift, de/da against finite differences",
 // DATCOM Fig. 4.6.3-15A as printed in Digital DATCOM (PRPWEF): rows e_off = 1, 2, 3, 4, 5,
 // 6, 8, 10 deg, columns x = 0, 0.2, ..., 1.4; typed here again as the tests' reference.
 constexpr double kChartE[8] = {1, 2, 3, 4, 5, 6, 8, 10};
-constexpr double kChart[8][8] = {{0.0, 0.28, 0.43, 0.52, 0.6, 0.61, 0.62, 0.62},
-                                 {0.0, 0.5, 0.78, 0.92, 1.05, 1.13, 1.2, 1.25},
-                                 {0.0, 0.7, 1.05, 1.28, 1.48, 1.6, 1.7, 1.78},
-                                 {0.0, 0.9, 1.32, 1.6, 1.82, 2.0, 2.13, 2.25},
-                                 {0.0, 1.08, 1.6, 1.95, 2.2, 2.4, 2.54, 2.66},
-                                 {0.0, 1.17, 1.8, 2.2, 2.47, 2.68, 2.87, 3.01},
-                                 {0.0, 1.4, 2.1, 2.57, 2.87, 3.12, 3.31, 3.48},
-                                 {0.0, 1.5, 2.25, 2.77, 3.1, 3.37, 3.6, 3.8}};
+constexpr double kChart[8][8] = {
+    {0.0, 0.28, 0.43, 0.52, 0.6, 0.61, 0.62, 0.62}, {0.0, 0.5, 0.78, 0.92, 1.05, 1.13, 1.2, 1.25},
+    {0.0, 0.7, 1.05, 1.28, 1.48, 1.6, 1.7, 1.78},   {0.0, 0.9, 1.32, 1.6, 1.82, 2.0, 2.13, 2.25},
+    {0.0, 1.08, 1.6, 1.95, 2.2, 2.4, 2.54, 2.66},   {0.0, 1.17, 1.8, 2.2, 2.47, 2.68, 2.87, 3.01},
+    {0.0, 1.4, 2.1, 2.57, 2.87, 3.12, 3.31, 3.48},  {0.0, 1.5, 2.25, 2.77, 3.1, 3.37, 3.6, 3.8}};
 
 // The chart's value by hand inside it: the bilinear blend of the four points around
 // (e_deg, x).
@@ -202,7 +199,6 @@ TEST_CASE("the SEDPWR table is DATCOM's chart over 4: 0 without thrust, rising w
 }
 
 TEST_CASE("downwash refuses alpha past 16 deg and non-positive speeds", "[downwash]") {
-  CHECK_THROWS_AS(build_downwash(wing_lift(), {}, {}, {{17 * kDeg}, {0.0}, {50.0}}),
-                  InputError);
+  CHECK_THROWS_AS(build_downwash(wing_lift(), {}, {}, {{17 * kDeg}, {0.0}, {50.0}}), InputError);
   CHECK_THROWS_AS(build_downwash(wing_lift(), {}, {}, {{0.0}, {0.0}, {0.0}}), InputError);
 }

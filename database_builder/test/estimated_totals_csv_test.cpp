@@ -8,17 +8,20 @@
 #include <string>
 
 #include "core/input_error.h"
-#include "database_builder/reference_twin_otter.h"
+#include "synthetic/reference_twin_otter.h"
 #include "tests/temp_dir.h"
 
 using namespace tailsim;
 using namespace tailsim::database_builder;
+using namespace tailsim::synthetic;
 
 namespace {
 
 // Degrees are written with 17 digits and converted back: 1 ulp of rounding in each
 // conversion, so compare to 4 ulp relative.
-void same(double a, double b) { CHECK(std::abs(a - b) <= 4e-16 * std::max(std::abs(a), std::abs(b))); }
+void same(double a, double b) {
+  CHECK(std::abs(a - b) <= 4e-16 * std::max(std::abs(a), std::abs(b)));
+}
 
 void same(const EstimatedTotals& a, const EstimatedTotals& b) {
   REQUIRE(a.configurations.size() == b.configurations.size());
@@ -36,9 +39,9 @@ void same(const EstimatedTotals& a, const EstimatedTotals& b) {
       const auto& q = y.points[k];
       same(p.alpha, q.alpha);
       same(p.elevator, q.elevator);
-      for (const auto m : {&TotalsAtAlpha::cx, &TotalsAtAlpha::cz, &TotalsAtAlpha::cm,
-                           &TotalsAtAlpha::cz_q, &TotalsAtAlpha::cm_q, &TotalsAtAlpha::cz_elevator,
-                           &TotalsAtAlpha::cm_elevator}) {
+      for (const auto m :
+           {&TotalsAtAlpha::cx, &TotalsAtAlpha::cz, &TotalsAtAlpha::cm, &TotalsAtAlpha::cz_q,
+            &TotalsAtAlpha::cm_q, &TotalsAtAlpha::cz_elevator, &TotalsAtAlpha::cm_elevator}) {
         CHECK((p.*m).value == (q.*m).value);  // written with 17 digits: exact
         CHECK((p.*m).std_error == (q.*m).std_error);
       }
@@ -48,7 +51,9 @@ void same(const EstimatedTotals& a, const EstimatedTotals& b) {
   }
 }
 
-std::string shipped() { return std::string(TAILSIM_SOURCE_DIR) + "/data/campaigns/reference_totals.csv"; }
+std::string shipped() {
+  return std::string(TAILSIM_SOURCE_DIR) + "/data/campaigns/reference_totals.csv";
+}
 
 std::string text_of(const std::string& path) {
   std::ifstream in(path);

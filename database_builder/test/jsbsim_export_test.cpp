@@ -14,16 +14,16 @@
 #include <cmath>
 #include <functional>
 #include <map>
-#include <set>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/units.h"
-#include "simulator/linear_database.h"
 #include "simulator/aero_buildup.h"
+#include "simulator/linear_database.h"
 
 namespace {
 
@@ -262,7 +262,9 @@ const AeroDatabase& reference() {
     const Axis v = axis("airspeed", "m/s", {30.0, 50.0, 70.0});
     const Axis at = axis("alpha_tail", "rad", {-20 * d, -8 * d, 0.0, 8 * d, 20 * d});
     const Axis de = axis("elevator", "rad", {-20 * d, 0.0, 20 * d});
-    const auto config = [&](const char* n, const char* u) { return make_table(n, u, {alpha, flap, ct}); };
+    const auto config = [&](const char* n, const char* u) {
+      return make_table(n, u, {alpha, flap, ct});
+    };
     const auto af = [&](const char* n) { return make_table(n, "1/rad", {alpha, flap}); };
     const auto tail = [&](const std::string& ice) {
       return TailTables{make_table("CL_t", "1", {at, de}), make_table("CD_t", "1", {at, de}),
@@ -351,7 +353,8 @@ TEST_CASE("every table reads back exactly at its breakpoints and multilinearly b
     }
     Evaluator e(doc.root(), inputs_for(t, query));
     // Rounding only: the two evaluate the same blend in another order.
-    CHECK(e.property(name) == Approx(t(std::span<const double>(query))).epsilon(1e-12).margin(1e-15));
+    CHECK(e.property(name) ==
+          Approx(t(std::span<const double>(query))).epsilon(1e-12).margin(1e-15));
   }
   CHECK(four_d >= 1);  // the downwash table exercises the hat-function decomposition
 }
@@ -400,8 +403,7 @@ TEST_CASE("forces and moments equal the simulator's build-up with quasi-steady d
     // JSBSim's X excludes thrust (its propulsion model adds it).
     const double scale = 1e-9;  // relative: unit conversions and summation order only
     const double force = kLbf, moment = kLbf * kFt;
-    CHECK(e.axis("X") * force ==
-          Approx(sim.wrench.force.x() - sim.thrust).epsilon(scale));
+    CHECK(e.axis("X") * force == Approx(sim.wrench.force.x() - sim.thrust).epsilon(scale));
     CHECK(e.axis("Y") * force == Approx(sim.wrench.force.y()).epsilon(scale).margin(1e-9));
     CHECK(e.axis("Z") * force == Approx(sim.wrench.force.z()).epsilon(scale));
     CHECK(e.axis("ROLL") * moment == Approx(sim.wrench.moment.x()).epsilon(scale).margin(1e-9));

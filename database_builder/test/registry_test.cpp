@@ -280,8 +280,7 @@ pid_t spawn_publish(const fs::path& candidate, const fs::path& folder, const std
       code = 0;
     } catch (const InputError&) {
       code = 1;
-    } catch (...) {
-    }
+    } catch (...) {}
     ::_exit(code);
   }
   return pid;
@@ -332,8 +331,8 @@ TEST_CASE("a publisher killed at any instant leaves no version or a whole one") 
   // Time one publication to spread the kills over it.
   const auto t0 = std::chrono::steady_clock::now();
   CHECK(wait_exit(spawn_publish(candidate, registry.folder(), "0.0.1")) == 0);
-  const auto span = std::chrono::duration_cast<std::chrono::microseconds>(
-      std::chrono::steady_clock::now() - t0);
+  const auto span =
+      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - t0);
   std::mt19937 random(42);  // fixed seed: the same kill instants every run
   std::uniform_int_distribution<long> delay(0, span.count() + span.count() / 4);
   constexpr int kKills = 30;

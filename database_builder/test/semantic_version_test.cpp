@@ -20,9 +20,9 @@ TEST_CASE("semantic versions X.Y.Z parse and order numerically") {
 }
 
 TEST_CASE("anything but X.Y.Z is refused") {
-  for (const char* bad : {"", "1", "1.2", "1.2.3.4", "01.2.3", "1.02.3", "1.2.03", "v1.2.3",
-                          "1.2.3-rc1", "1.2.3 ", " 1.2.3", "1..3", "1.2.x", "99999999999.0.0",
-                          "../1.2.3", "1.2.3/x"}) {
+  for (const char* bad :
+       {"", "1", "1.2", "1.2.3.4", "01.2.3", "1.02.3", "1.2.03", "v1.2.3", "1.2.3-rc1", "1.2.3 ",
+        " 1.2.3", "1..3", "1.2.x", "99999999999.0.0", "../1.2.3", "1.2.3/x"}) {
     INFO(bad);
     CHECK_FALSE(parse_semantic_version(bad));
   }

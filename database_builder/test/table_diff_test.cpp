@@ -42,7 +42,8 @@ TEST_CASE("diff across grids resamples B at A's breakpoints, clamped") {
 }
 
 TEST_CASE("diff in 2-D names every coordinate of the maximum") {
-  const std::vector<Axis> axes = {Axis{"alpha", "rad", {0, 1}}, Axis{"elevator", "rad", {-1, 0, 1}}};
+  const std::vector<Axis> axes = {Axis{"alpha", "rad", {0, 1}},
+                                  Axis{"elevator", "rad", {-1, 0, 1}}};
   const GriddedTable a("T", "1", "", axes, {0, 0, 0, 0, 0, 0});
   const GriddedTable b("T", "1", "", axes, {0, 0, 0, 0.1, -0.3, 0.2});  // max at (1, 0)
   const TableDifference d = diff_tables("/T", a, b);
@@ -67,9 +68,8 @@ TEST_CASE("a point filter limits the diff to the points it accepts") {
   // RMS sqrt(0.25 / 2); accepting nothing compares no point.
   const GriddedTable a = t1({0, 1, 2, 3}, {1, 1, 1, 1});
   const GriddedTable b = t1({0, 1, 2, 3}, {1, 1.5, -1, 2});
-  const TableDifference d = diff_tables("/x/T", a, b, [](std::span<const AxisCoordinate> p) {
-    return p[0].value <= 1.0;
-  });
+  const TableDifference d = diff_tables(
+      "/x/T", a, b, [](std::span<const AxisCoordinate> p) { return p[0].value <= 1.0; });
   CHECK(d.points == 2);
   CHECK(d.max_abs == 0.5);
   CHECK(d.where[0].value == 1.0);

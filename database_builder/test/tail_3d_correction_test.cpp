@@ -188,8 +188,8 @@ TEST_CASE("as A grows the aspect-ratio corrections vanish", "[tail3d]") {
 TEST_CASE("physical sanity over the Appendix D constants", "[tail3d]") {
   // Every Appendix D section slope: the 3-D slope with the largest small-chord factor
   // (1.10) stays below the 2-D slope, and |CLmax| shrinks by 0.9 *CLmax.
-  for (const double cla_deg : {0.0527, 0.0547, 0.0621, 0.0797, 0.0960, 0.0917, 0.0618,
-                               0.0673, 0.0767, 0.0831, 0.0916, 0.0877}) {
+  for (const double cla_deg : {0.0527, 0.0547, 0.0621, 0.0797, 0.0960, 0.0917, 0.0618, 0.0673,
+                               0.0767, 0.0831, 0.0916, 0.0877}) {
     const double cla = cla_deg / kDeg;
     CHECK(1.10 * helmbold_lift_slope(4.35, cla) < cla);
   }

@@ -7,12 +7,13 @@
 #include <cmath>
 
 #include "core/units.h"
-#include "database_builder/reference_twin_otter.h"
+#include "synthetic/reference_twin_otter.h"
 
 namespace {
 
 using namespace tailsim;
 using namespace tailsim::database_builder;
+using namespace tailsim::synthetic;
 
 // `t` with `edit(alpha, value)` applied at every grid point (alpha the first axis).
 template <class Edit>

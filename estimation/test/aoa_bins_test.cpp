@@ -45,7 +45,8 @@ Record synthetic() {
   for (Eigen::Index i = 0; i < n; ++i) {
     const double t = static_cast<double>(i % per) / static_cast<double>(per);
     const double start = i < per ? -3.0 : 5.0;
-    const double a = units::deg_to_rad(start + 8.0 * t + 0.8 * std::sin(0.05 * static_cast<double>(i)));
+    const double a =
+        units::deg_to_rad(start + 8.0 * t + 0.8 * std::sin(0.05 * static_cast<double>(i)));
     if (i % 10 == 0) {
       beta = units::deg_to_rad(2.0 * step(rng));
       rudder = units::deg_to_rad(3.0 * step(rng));
@@ -65,8 +66,8 @@ TEST_CASE("per-bin least squares recovers alpha-dependent derivatives at the bin
   const auto r = synthetic();
   AlphaBinOptions options;
   // Without rudder: the top bin's constant rudder would fail it (checked below).
-  const RegressorMatrix x{{"beta", "bias"}, r.x.columns(Eigen::all, std::vector<int>{0, 2}),
-                          r.x.segments};
+  const RegressorMatrix x{
+      {"beta", "bias"}, r.x.columns(Eigen::all, std::vector<int>{0, 2}), r.x.segments};
   const auto bins = estimate_alpha_bins(x, r.z, r.alpha, options);
   REQUIRE(bins.size() == 8);
   for (const auto& bin : bins) {
@@ -116,11 +117,10 @@ TEST_CASE("bins with too few samples or a singular fit get a status, not estimat
   // Every sample in [-8°, 20°) is in exactly one bin.
   Eigen::Index total = 0;
   for (const auto& b : bins) total += b.samples;
-  CHECK(total == (r.alpha.array() >= options.edges[0] && r.alpha.array() < options.edges[5])
-                     .count());
+  CHECK(total ==
+        (r.alpha.array() >= options.edges[0] && r.alpha.array() < options.edges[5]).count());
   options.min_samples = 10000;
-  CHECK(estimate_alpha_bins(r.x, r.z, r.alpha, options)[2].status ==
-        FitStatus::too_few_samples);
+  CHECK(estimate_alpha_bins(r.x, r.z, r.alpha, options)[2].status == FitStatus::too_few_samples);
 }
 
 TEST_CASE("per-bin stepwise keeps beta and the log") {

@@ -2,10 +2,10 @@
 // Morelli's SIDPAC V2.0 examples): force and moment coefficients against the files' own
 // CX..Cn columns. Figures are printed so a run documents them (docs/conditioning.md).
 
+#include "core/units.h"
 #include "estimation/data_compatibility.h"
 #include "estimation/force_moment_coefficients.h"
 #include "estimation/smoothing.h"
-#include "core/units.h"
 #include "flight_data/read_maneuver.h"
 
 #include <catch2/catch.hpp>
@@ -46,8 +46,7 @@ Difference difference(const std::vector<double>& mine, std::span<const double> f
 const char* const kNames[] = {"CX", "CY", "CZ", "Cl", "Cm", "Cn"};
 
 std::map<std::string, Difference> compare(const flight_data::Maneuver& m,
-                                          const ForceMomentCoefficients& c,
-                                          const char* label) {
+                                          const ForceMomentCoefficients& c, const char* label) {
   const std::vector<double>* mine[] = {&c.CX, &c.CY, &c.CZ, &c.Cl, &c.Cm, &c.Cn};
   std::map<std::string, Difference> out;
   std::printf("%s, %s:\n", m.metadata().source_file.c_str(), label);
@@ -105,8 +104,9 @@ TEST_CASE("Force and moment coefficients reproduce the NASA files' columns",
     for (const auto& [rate, dot] : {std::pair{"p", "pdot"}, {"q", "qdot"}, {"r", "rdot"}}) {
       const auto s = fourier_smooth(m.values(rate), m.sample_interval_s(), rate);
       const Difference dd = difference(s.signal.derivative, m.values(dot));
-      std::printf("  %s vs smoothed d%s/dt: rms diff %.3g rad/s2 (file rms %.3g), cut-off %.2f Hz\n",
-                  dot, rate, dd.rms, dd.file_rms, s.cutoff_hz);
+      std::printf(
+          "  %s vs smoothed d%s/dt: rms diff %.3g rad/s2 (file rms %.3g), cut-off %.2f Hz\n", dot,
+          rate, dd.rms, dd.file_rms, s.cutoff_hz);
     }
     compare(m, force_moment_coefficients(m, {.differentiate_rates = true}),
             "with tailsim's own smoothed rate derivatives");

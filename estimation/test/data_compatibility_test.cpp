@@ -43,18 +43,25 @@ Truth truth(double t, bool manoeuvre) {
   const double p = dphi - dpsi * sth;
   const double q = dtheta * cphi + dpsi * cth * sphi;
   const double r = -dtheta * sphi + dpsi * cth * cphi;
-  return {u, v, w, phi, theta, psi,
+  return {u,
+          v,
+          w,
+          phi,
+          theta,
+          psi,
           du - r * v + q * w + g * sth,
           dv - p * w + r * u - g * cth * sphi,
           dw - q * u + p * v - g * cth * cphi,
-          p, q, r};
+          p,
+          q,
+          r};
 }
 
 // Injected sensor errors (SI), and white noise levels typical of flight-test sensors.
 const std::map<std::string, double> kInjected = {
-    {"ax_bias", 0.1},      {"ay_bias", -0.05},   {"az_bias", 0.15},   {"p_bias", 0.005},
-    {"q_bias", -0.003},    {"r_bias", 0.004},    {"alpha_scale", 0.05}, {"beta_scale", -0.04},
-    {"phi_scale", 0.02},   {"theta_scale", -0.03}};
+    {"ax_bias", 0.1},    {"ay_bias", -0.05},    {"az_bias", 0.15},     {"p_bias", 0.005},
+    {"q_bias", -0.003},  {"r_bias", 0.004},     {"alpha_scale", 0.05}, {"beta_scale", -0.04},
+    {"phi_scale", 0.02}, {"theta_scale", -0.03}};
 constexpr double kSigmaV = 0.3, kSigmaFlow = 0.002, kSigmaAttitude = 0.003;
 constexpr double kSigmaAccel = 0.01, kSigmaRate = 0.0005;
 
@@ -73,8 +80,7 @@ flight_data::Maneuver synthetic(unsigned seed, bool manoeuvre, std::size_t sampl
     ch["beta"].push_back((1 + kInjected.at("beta_scale")) * std::asin(x.v / airspeed) +
                          kSigmaFlow * unit(rng));
     ch["phi"].push_back((1 + kInjected.at("phi_scale")) * x.phi + kSigmaAttitude * unit(rng));
-    ch["theta"].push_back((1 + kInjected.at("theta_scale")) * x.theta +
-                          kSigmaAttitude * unit(rng));
+    ch["theta"].push_back((1 + kInjected.at("theta_scale")) * x.theta + kSigmaAttitude * unit(rng));
     ch["psi"].push_back(x.psi + kSigmaAttitude * unit(rng));
     ch["ax"].push_back(x.ax + kInjected.at("ax_bias") + kSigmaAccel * unit(rng));
     ch["ay"].push_back(x.ay + kInjected.at("ay_bias") + kSigmaAccel * unit(rng));
@@ -84,9 +90,9 @@ flight_data::Maneuver synthetic(unsigned seed, bool manoeuvre, std::size_t sampl
     ch["r"].push_back(x.r + kInjected.at("r_bias") + kSigmaRate * unit(rng));
   }
   const std::map<std::string, const char*> unit_of = {
-      {"t", "s"},      {"V", "m/s"},    {"alpha", "rad"}, {"beta", "rad"},  {"phi", "rad"},
-      {"theta", "rad"}, {"psi", "rad"}, {"ax", "m/s2"},  {"ay", "m/s2"},   {"az", "m/s2"},
-      {"p", "rad/s"},  {"q", "rad/s"},  {"r", "rad/s"}};
+      {"t", "s"},       {"V", "m/s"},   {"alpha", "rad"}, {"beta", "rad"}, {"phi", "rad"},
+      {"theta", "rad"}, {"psi", "rad"}, {"ax", "m/s2"},   {"ay", "m/s2"},  {"az", "m/s2"},
+      {"p", "rad/s"},   {"q", "rad/s"}, {"r", "rad/s"}};
   std::vector<flight_data::Channel> channels;
   for (auto& [name, values] : ch) {
     channels.push_back({name, units::parse(unit_of.at(name)), std::move(values)});
@@ -102,8 +108,8 @@ flight_data::Maneuver synthetic(unsigned seed, bool manoeuvre, std::size_t sampl
 TEST_CASE("Flight-path reconstruction recovers injected biases and scale factors",
           "[compatibility]") {
   const Truth x0 = truth(0.0, true);
-  const std::map<std::string, double> initial = {{"u0", x0.u},     {"v0", x0.v},
-                                                 {"w0", x0.w},     {"phi0", x0.phi},
+  const std::map<std::string, double> initial = {{"u0", x0.u},         {"v0", x0.v},
+                                                 {"w0", x0.w},         {"phi0", x0.phi},
                                                  {"theta0", x0.theta}, {"psi0", x0.psi}};
   for (unsigned seed : {1u, 2u, 3u, 4u, 5u}) {
     const CompatibilityResult r = reconstruct_flight_path(synthetic(seed, true));
@@ -120,15 +126,17 @@ TEST_CASE("Flight-path reconstruction recovers injected biases and scale factors
       // against the output noise.)
       const bool rate = e.name == "p_bias" || e.name == "q_bias" || e.name == "r_bias";
       const bool accel = e.name == "ax_bias" || e.name == "ay_bias" || e.name == "az_bias";
-      const double input =
-          (rate ? kSigmaRate : accel ? kSigmaAccel : 0.0) / std::sqrt(static_cast<double>(kN));
+      const double input = (rate    ? kSigmaRate
+                            : accel ? kSigmaAccel
+                                    : 0.0) /
+                           std::sqrt(static_cast<double>(kN));
       CHECK(std::abs(e.value - expected) < 3 * std::hypot(e.std_error, input));
     }
     // Residual RMS is the injected noise: ~1000 samples give a 2 % standard error of an
     // RMS; 10 % allows for the fitted parameters and the integrated input noise.
-    const std::map<std::string, double> noise = {{"V", kSigmaV},         {"alpha", kSigmaFlow},
-                                                 {"beta", kSigmaFlow},   {"phi", kSigmaAttitude},
-                                                 {"theta", kSigmaAttitude}, {"psi", kSigmaAttitude}};
+    const std::map<std::string, double> noise = {
+        {"V", kSigmaV},          {"alpha", kSigmaFlow},     {"beta", kSigmaFlow},
+        {"phi", kSigmaAttitude}, {"theta", kSigmaAttitude}, {"psi", kSigmaAttitude}};
     REQUIRE(r.residuals.size() == 6);
     for (const auto& fit : r.residuals) {
       INFO(fit.channel);
@@ -144,8 +152,7 @@ TEST_CASE("Flight-path reconstruction recovers injected biases and scale factors
   }
 }
 
-TEST_CASE("Flight-path reconstruction without excitation is unidentifiable",
-          "[compatibility]") {
+TEST_CASE("Flight-path reconstruction without excitation is unidentifiable", "[compatibility]") {
   // Straight and level: phi stays zero, so its scale factor cannot be estimated.
   const CompatibilityResult r = reconstruct_flight_path(synthetic(1, false));
   CHECK(r.status == CompatibilityStatus::unidentifiable);

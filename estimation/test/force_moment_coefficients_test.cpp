@@ -34,9 +34,8 @@ flight_data::Metadata metadata() {
 }
 
 std::vector<Channel> motion() {
-  return {ramp("t", "s", 0.0, 1.0),         constant("ax", "m/s2", 1.0),
-          constant("ay", "m/s2", -2.0),     constant("az", "m/s2", -9.0),
-          ramp("p", "rad/s", 0.1, 1.0),     ramp("q", "rad/s", 0.2, 2.0),
+  return {ramp("t", "s", 0.0, 1.0),     constant("ax", "m/s2", 1.0),  constant("ay", "m/s2", -2.0),
+          constant("az", "m/s2", -9.0), ramp("p", "rad/s", 0.1, 1.0), ramp("q", "rad/s", 0.2, 2.0),
           ramp("r", "rad/s", 0.3, 3.0)};
 }
 
@@ -59,12 +58,12 @@ void check_sample0(const ForceMomentCoefficients& c, double eps) {
 
 TEST_CASE("Coefficients from channels match a hand-worked case", "[coefficients]") {
   auto channels = motion();
-  for (auto c : {constant("pdot", "rad/s2", 1.0), constant("qdot", "rad/s2", 2.0),
-                 constant("rdot", "rad/s2", 3.0), constant("mass", "kg", 2.0),
-                 constant("Ixx", "kg-m2", 3.0), constant("Iyy", "kg-m2", 5.0),
-                 constant("Izz", "kg-m2", 7.0), constant("Ixz", "kg-m2", 0.5),
-                 constant("qbar", "Pa", 10.0), constant("S", "m2", 2.0),
-                 constant("b", "m", 4.0), constant("cbar", "m", 0.5)}) {
+  for (auto c :
+       {constant("pdot", "rad/s2", 1.0), constant("qdot", "rad/s2", 2.0),
+        constant("rdot", "rad/s2", 3.0), constant("mass", "kg", 2.0), constant("Ixx", "kg-m2", 3.0),
+        constant("Iyy", "kg-m2", 5.0), constant("Izz", "kg-m2", 7.0), constant("Ixz", "kg-m2", 0.5),
+        constant("qbar", "Pa", 10.0), constant("S", "m2", 2.0), constant("b", "m", 4.0),
+        constant("cbar", "m", 0.5)}) {
     channels.push_back(std::move(c));
   }
   const flight_data::Maneuver m(metadata(), std::move(channels));

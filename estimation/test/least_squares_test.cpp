@@ -13,8 +13,8 @@ using namespace tailsim::estimation;
 namespace {
 
 // A flight-test-like regressor matrix: bias and three independent multi-step inputs
-// (random levels held 25 samples, switching at different times, 0.5 s at 50 Hz, like doublets and 2-1-1 steps), scaled
-// like alpha, qhat and elevator in rad.
+// (random levels held 25 samples, switching at different times, 0.5 s at 50 Hz, like doublets and
+// 2-1-1 steps), scaled like alpha, qhat and elevator in rad.
 RegressorMatrix maneuver_like(Eigen::Index n) {
   RegressorMatrix m;
   m.names = {"bias", "alpha", "qhat", "elevator"};
@@ -82,8 +82,8 @@ TEST_CASE("least squares agrees with the normal equations and the definitions") 
     CHECK(fit.terms[j].std_error == Approx(std::sqrt(cov(j, j))).epsilon(1e-9));
   }
   CHECK(fit.s2 == Approx(s2).epsilon(1e-9));
-  CHECK(fit.r2 == Approx(1.0 - v.squaredNorm() / (z.array() - z.mean()).square().sum())
-                      .epsilon(1e-9));
+  CHECK(fit.r2 ==
+        Approx(1.0 - v.squaredNorm() / (z.array() - z.mean()).square().sum()).epsilon(1e-9));
 
   // Partial F by its definition: the rise in SSE when term j alone is dropped, over s².
   for (int j = 0; j < 4; ++j) {
@@ -204,8 +204,8 @@ TEST_CASE("AR(1) noise: the corrected sigma matches the scatter, the conventiona
   }
   for (int j = 0; j < 4; ++j) {
     const double scatter = sample_std(estimates[j]);
-    INFO("term " << m.names[j] << ": scatter " << scatter << ", conventional "
-                 << mean_sigma[j] << ", corrected " << mean_corrected[j]);
+    INFO("term " << m.names[j] << ": scatter " << scatter << ", conventional " << mean_sigma[j]
+                 << ", corrected " << mean_corrected[j]);
     // φ = 0.9 inflates the variance by up to (1+φ)/(1−φ) = 19 for slow regressors: the
     // conventional sigma is far below the scatter (measured 0.22-0.30 of it).
     CHECK(mean_sigma[j] < 0.5 * scatter);
@@ -226,8 +226,8 @@ TEST_CASE("least squares reports problems as a status, never as NaN estimates") 
     m.columns.col(2) = 2.0 * m.columns.col(1) - 0.5 * m.columns.col(3);
     const auto fit = least_squares(m, z);
     CHECK(fit.status == FitStatus::collinear);
-    CHECK_THAT(fit.message, Catch::Contains("alpha") && Catch::Contains("qhat") &&
-                                Catch::Contains("elevator"));
+    CHECK_THAT(fit.message,
+               Catch::Contains("alpha") && Catch::Contains("qhat") && Catch::Contains("elevator"));
     CHECK(fit.terms.empty());
   }
   SECTION("nearly dependent columns") {

@@ -44,30 +44,32 @@ TEST_CASE("output error, lateral totter_f1_017 reproduces SIDPAC example 6.1") {
   REQUIRE(result.ok());
   // README "Lateral, f1_017, time-domain output error", with Cramér–Rao bounds.
   const std::vector<Published> sidpac = {
-      {"CY.beta", -0.86457, 0.00283},  {"CY.rhat", 0.93313, 0.0167},
-      {"CY.rudder", 0.37999, 0.00807}, {"Cl.beta", -0.11959, 6.1e-4},
-      {"Cl.phat", -0.58590, 2.6e-3},   {"Cl.rhat", 0.18888, 1.8e-3},
+      {"CY.beta", -0.86457, 0.00283},   {"CY.rhat", 0.93313, 0.0167},
+      {"CY.rudder", 0.37999, 0.00807},  {"Cl.beta", -0.11959, 6.1e-4},
+      {"Cl.phat", -0.58590, 2.6e-3},    {"Cl.rhat", 0.18888, 1.8e-3},
       {"Cl.aileron", -0.22818, 9.2e-4}, {"Cl.rudder", 0.042212, 7.5e-4},
-      {"Cn.beta", 0.086376, 2.1e-4},   {"Cn.phat", -0.064414, 9.8e-4},
-      {"Cn.rhat", -0.19059, 6.2e-4},   {"Cn.aileron", -0.0029796, 3.6e-4},
+      {"Cn.beta", 0.086376, 2.1e-4},    {"Cn.phat", -0.064414, 9.8e-4},
+      {"Cn.rhat", -0.19059, 6.2e-4},    {"Cn.aileron", -0.0029796, 3.6e-4},
       {"Cn.rudder", -0.13548, 2.7e-4}};
   std::printf("f1_017 OE: %d relaxations, %d iterations, %.3f s\n", result.relaxations,
               result.iterations, result.solve_seconds);
-  std::printf("%-11s %12s %10s %10s %12s %10s %8s %8s\n", "term", "value", "crb", "corr",
-              "sidpac", "sidpac crb", "d/crb", "crb rat");
+  std::printf("%-11s %12s %10s %10s %12s %10s %8s %8s\n", "term", "value", "crb", "corr", "sidpac",
+              "sidpac crb", "d/crb", "crb rat");
   for (const auto& s : sidpac) {
     const auto& p = result.parameter(s.name);
     const double d = (p.value - s.value) / s.sigma;
-    std::printf("%-11s %12.6g %10.3g %10.3g %12.6g %10.3g %8.2f %8.3f\n", s.name, p.value,
-                p.crb, p.stderr_corrected, s.value, s.sigma, d, p.crb / s.sigma);
+    std::printf("%-11s %12.6g %10.3g %10.3g %12.6g %10.3g %8.2f %8.3f\n", s.name, p.value, p.crb,
+                p.stderr_corrected, s.value, s.sigma, d, p.crb / s.sigma);
     CHECK(std::abs(d) < 2.0);                       // acceptance: within two CRBs
     CHECK(std::abs(p.crb / s.sigma - 1.0) < 0.10);  // acceptance: bounds within 10 %
   }
   // Biases under SIDPAC's definitions (setup doc: CRBs 7.2e-5, 9.6e-4, 2.2e-4, 1.25e-4,
   // 2.5e-4) and the residual standard deviations.
-  const std::vector<std::pair<std::string, double>> bias_crb = {
-      {"b_betadot", 7.2e-5}, {"b_pdot", 9.6e-4}, {"b_rdot", 2.2e-4},
-      {"b_phidot", 1.25e-4}, {"b_ay", 2.5e-4}};
+  const std::vector<std::pair<std::string, double>> bias_crb = {{"b_betadot", 7.2e-5},
+                                                                {"b_pdot", 9.6e-4},
+                                                                {"b_rdot", 2.2e-4},
+                                                                {"b_phidot", 1.25e-4},
+                                                                {"b_ay", 2.5e-4}};
   for (const auto& [name, crb] : bias_crb) {
     const auto& p = result.parameter("17:" + name);
     std::printf("%-11s %12.4g %10.3g %10.3g  (sidpac crb %.3g, ratio %.3f)\n", name.c_str(),
@@ -105,9 +107,10 @@ TEST_CASE("output error, longitudinal totter_demo_data reproduces SIDPAC's totte
   for (const auto& s : sidpac) {
     const auto& p = result.parameter(s.name);
     const double d = (p.value - s.value) / s.corrected;
-    std::printf("%-12s %10.5g crb %8.3g (sidpac %8.3g) corr %8.3g (sidpac %8.3g) "
-                "sidpac %10.5g d/corr %6.2f\n",
-                s.name, p.value, p.crb, s.crb, p.stderr_corrected, s.corrected, s.value, d);
+    std::printf(
+        "%-12s %10.5g crb %8.3g (sidpac %8.3g) corr %8.3g (sidpac %8.3g) "
+        "sidpac %10.5g d/corr %6.2f\n",
+        s.name, p.value, p.crb, s.crb, p.stderr_corrected, s.corrected, s.value, d);
     CHECK(std::abs(d) < 2.0);  // acceptance: within two of SIDPAC's corrected errors
   }
   for (const auto& o : result.outputs)

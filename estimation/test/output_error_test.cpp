@@ -3,9 +3,9 @@
 // of random true derivatives within 3 CRB, the scatter over 30 noise seeds against the CRBs,
 // the finite-difference Jacobian reaching the same optimum, and the statuses.
 
+#include "estimation/output_error.h"
 #include "estimation/oe_lateral_model.h"
 #include "estimation/oe_longitudinal_model.h"
-#include "estimation/output_error.h"
 
 #include <catch2/catch.hpp>
 
@@ -61,24 +61,20 @@ Maneuver lateral_maneuver(double duration, double dt, double (*da)(double) = ail
   md.source_file = "synthetic.csv";
   md.maneuver_id = "synthetic";
   md.reference_geometry = flight_data::ReferenceGeometry{kS, kB, 2.0};
-  return Maneuver(md, {channel("t", "s", t), channel("beta", "rad", zero),
-                       channel("p", "rad/s", zero), channel("r", "rad/s", zero),
-                       channel("phi", "rad", zero), channel("ay", "m/s2", zero),
-                       channel("aileron", "rad", a), channel("rudder", "rad", r),
-                       channel("V", "m/s", constant(kV)), channel("qbar", "Pa", constant(kQbar)),
-                       channel("alpha", "rad", constant(kAlpha)),
-                       channel("theta", "rad", constant(kTheta)),
-                       channel("mass", "kg", constant(kMass)),
-                       channel("Ixx", "kg-m2", constant(kIxx)),
-                       channel("Izz", "kg-m2", constant(kIzz)),
-                       channel("Ixz", "kg-m2", constant(kIxz))});
+  return Maneuver(
+      md, {channel("t", "s", t), channel("beta", "rad", zero), channel("p", "rad/s", zero),
+           channel("r", "rad/s", zero), channel("phi", "rad", zero), channel("ay", "m/s2", zero),
+           channel("aileron", "rad", a), channel("rudder", "rad", r),
+           channel("V", "m/s", constant(kV)), channel("qbar", "Pa", constant(kQbar)),
+           channel("alpha", "rad", constant(kAlpha)), channel("theta", "rad", constant(kTheta)),
+           channel("mass", "kg", constant(kMass)), channel("Ixx", "kg-m2", constant(kIxx)),
+           channel("Izz", "kg-m2", constant(kIzz)), channel("Ixz", "kg-m2", constant(kIxz))});
 }
 
 // Twin-Otter-like derivatives (SIDPAC's f1_017 values), perturbed by ±20 % (seeded).
 Eigen::VectorXd random_truth(unsigned seed) {
   Eigen::VectorXd s(13);
-  s << -0.86, 0.93, 0.38, -0.12, -0.59, 0.19, -0.23, 0.042, 0.086, -0.064, -0.19, -0.003,
-      -0.135;
+  s << -0.86, 0.93, 0.38, -0.12, -0.59, 0.19, -0.23, 0.042, 0.086, -0.064, -0.19, -0.003, -0.135;
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> f(0.8, 1.2);
   for (Eigen::Index i = 0; i < s.size(); ++i) s[i] *= f(rng);
@@ -92,7 +88,8 @@ Eigen::VectorXd biases() {
 }
 
 // SIDPAC's f1_017 residual levels (β, p, r, φ rad/rad/s; ay g), white.
-const Eigen::VectorXd kNoise = (Eigen::VectorXd(5) << 0.002, 0.004, 0.0022, 0.005, 0.007).finished();
+const Eigen::VectorXd kNoise =
+    (Eigen::VectorXd(5) << 0.002, 0.004, 0.0022, 0.005, 0.007).finished();
 
 // Noisy measurements from the truth; sample 0 stays exact, because the model's perturbation
 // data are referred to the first sample (an error there is a constant output offset).
@@ -168,7 +165,8 @@ TEST_CASE("lateral model: RK2 simulation converges to the exact first-order-hold
                       local[8];
     CHECK(std::abs(y05(k, 4) - ay) < 1e-12);
     if (k + 1 == rec05.z.rows()) break;
-    z << x, rec05.u(k, 0), rec05.u(k, 1), 1.0, (rec05.u.row(k + 1) - rec05.u.row(k)).transpose() / (h / 4), 0.0;
+    z << x, rec05.u(k, 0), rec05.u(k, 1), 1.0,
+        (rec05.u.row(k + 1) - rec05.u.row(k)).transpose() / (h / 4), 0.0;
     x = (phi05 * z).head(4);
   }
   (void)phi;
@@ -206,8 +204,10 @@ TEST_CASE("output error recovers random true derivatives within 3 CRB, FD Jacobi
   REQUIRE(fd.ok());
   const double tad = std::chrono::duration<double>(t1 - t0).count();
   const double tfd = std::chrono::duration<double>(t2 - t1).count();
-  std::printf("Jacobian check: automatic %.3f s, central differences %.3f s, ratio %.2f "
-              "(%d vs %d iterations)\n", tad, tfd, tfd / tad, ad.iterations, fd.iterations);
+  std::printf(
+      "Jacobian check: automatic %.3f s, central differences %.3f s, ratio %.2f "
+      "(%d vs %d iterations)\n",
+      tad, tfd, tfd / tad, ad.iterations, fd.iterations);
   for (int j = 0; j < 13; ++j) {
     const auto& p = ad.parameters[static_cast<std::size_t>(j)];
     INFO(p.name);
@@ -278,6 +278,48 @@ TEST_CASE("output error reports statuses with reasons") {
   CHECK(!s.message.empty());
 }
 
+TEST_CASE("output error reports the relaxation steps it performed") {
+  const auto model = make_lateral_model();
+  const Eigen::VectorXd truth = random_truth(5);
+  OeRecord rec = model->prepare(lateral_maneuver(10.0, 0.02));
+  add_noise(rec, model->simulate(rec, truth, biases()), 9);
+  // Each relaxation step ends in one R update, reported to the progress callback with
+  // max |R_new/R - 1|: the steps the estimator really made, counted independently.
+  std::vector<double> changes;
+  OeOptions options;
+  options.progress = [&changes](const OeProgress& p) {
+    if (p.r_update) changes.push_back(p.max_r_change);
+  };
+
+  SECTION("R never settles: the max_relaxations steps, not one more") {
+    options.max_relaxations = 2;
+    options.r_tolerance = 1e-12;
+    const auto r = output_error(*model, {rec}, truth * 1.2, options);
+    CHECK(r.status == OeStatus::not_converged);
+    CHECK(r.message.find("after 2 relaxation steps") != std::string::npos);
+    REQUIRE(changes.size() == 2);
+    for (const double c : changes) CHECK(c > options.r_tolerance);  // the tolerance was not met
+    CHECK(r.relaxations == 2);
+  }
+  SECTION("a tolerance any R update meets: one step") {
+    options.max_relaxations = 3;
+    options.r_tolerance = 1e9;
+    const auto r = output_error(*model, {rec}, truth * 1.2, options);
+    REQUIRE(r.ok());
+    CHECK(changes.size() == 1);
+    CHECK(r.relaxations == 1);
+  }
+  SECTION("R settles within max_relaxations (5 %): the steps it took") {
+    const auto r = output_error(*model, {rec}, truth * 1.2, options);
+    REQUIRE(r.ok());
+    REQUIRE(changes.size() >= 2);  // from 20 % off, the first R update is larger than 5 %
+    CHECK(static_cast<int>(changes.size()) < options.max_relaxations);
+    for (std::size_t i = 0; i + 1 < changes.size(); ++i) CHECK(changes[i] > options.r_tolerance);
+    CHECK(changes.back() <= options.r_tolerance);
+    CHECK(r.relaxations == static_cast<int>(changes.size()));
+  }
+}
+
 TEST_CASE("longitudinal model holds an unaccelerated flight condition (independent trim)") {
   // Banked, climbing, rolling and yawing, but unaccelerated: the specific force is −g along
   // the earth's down axis, so ax = g sin θ and the Z force that keeps α̇ = 0 is
@@ -294,16 +336,15 @@ TEST_CASE("longitudinal model holds an unaccelerated flight condition (independe
   md.source_file = "synthetic.csv";
   md.maneuver_id = "trim";
   md.reference_geometry = flight_data::ReferenceGeometry{kS, kB, cbar};
-  const Maneuver m(md, {channel("t", "s", t), channel("alpha", "rad", c(alpha)),
-                        channel("q", "rad/s", c(0.0)), channel("az", "m/s2", c(0.0)),
-                        channel("elevator", "rad", c(-0.02)), channel("V", "m/s", c(v)),
-                        channel("beta", "rad", c(0.0)), channel("p", "rad/s", c(p)),
-                        channel("r", "rad/s", c(r)), channel("phi", "rad", c(phi)),
-                        channel("theta", "rad", c(theta)), channel("qbar", "Pa", c(kQbar)),
-                        channel("ax", "m/s2", c(kG0 * std::sin(theta))),
-                        channel("mass", "kg", c(kMass)), channel("Ixx", "kg-m2", c(kIxx)),
-                        channel("Iyy", "kg-m2", c(iyy)), channel("Izz", "kg-m2", c(kIzz)),
-                        channel("Ixz", "kg-m2", c(kIxz))});
+  const Maneuver m(
+      md, {channel("t", "s", t), channel("alpha", "rad", c(alpha)), channel("q", "rad/s", c(0.0)),
+           channel("az", "m/s2", c(0.0)), channel("elevator", "rad", c(-0.02)),
+           channel("V", "m/s", c(v)), channel("beta", "rad", c(0.0)), channel("p", "rad/s", c(p)),
+           channel("r", "rad/s", c(r)), channel("phi", "rad", c(phi)),
+           channel("theta", "rad", c(theta)), channel("qbar", "Pa", c(kQbar)),
+           channel("ax", "m/s2", c(kG0 * std::sin(theta))), channel("mass", "kg", c(kMass)),
+           channel("Ixx", "kg-m2", c(kIxx)), channel("Iyy", "kg-m2", c(iyy)),
+           channel("Izz", "kg-m2", c(kIzz)), channel("Ixz", "kg-m2", c(kIxz))});
   const auto model = make_longitudinal_model();
   const OeRecord rec = model->prepare(m);
   Eigen::VectorXd shared(5);

@@ -25,15 +25,14 @@ Maneuver small_maneuver(bool with_phat, double offset = 0.0) {
   md.maneuver_id = "synthetic";
   md.reference_geometry = flight_data::ReferenceGeometry{39.0, 20.0, 2.0};
   md.configuration.flap_rad = 0.1;
-  std::vector<Channel> channels = {
-      make_channel("t", "s", {0.0, 0.02, 0.04, 0.06}),
-      make_channel("V", "m/s", {50.0, 50.0, 100.0, 100.0}),
-      make_channel("alpha", "rad", {0.0 + offset, 0.05, 0.1, 0.2}),
-      make_channel("beta", "rad", {0.01, -0.02, 0.03, 0.0}),
-      make_channel("p", "rad/s", {0.5, -0.5, 1.0, 0.0}),
-      make_channel("q", "rad/s", {0.1, 0.2, 0.3, 0.4}),
-      make_channel("r", "rad/s", {0.0, 0.1, 0.0, -0.1}),
-      make_channel("Cn", "1", {1.0, 2.0, 3.0, 4.0})};
+  std::vector<Channel> channels = {make_channel("t", "s", {0.0, 0.02, 0.04, 0.06}),
+                                   make_channel("V", "m/s", {50.0, 50.0, 100.0, 100.0}),
+                                   make_channel("alpha", "rad", {0.0 + offset, 0.05, 0.1, 0.2}),
+                                   make_channel("beta", "rad", {0.01, -0.02, 0.03, 0.0}),
+                                   make_channel("p", "rad/s", {0.5, -0.5, 1.0, 0.0}),
+                                   make_channel("q", "rad/s", {0.1, 0.2, 0.3, 0.4}),
+                                   make_channel("r", "rad/s", {0.0, 0.1, 0.0, -0.1}),
+                                   make_channel("Cn", "1", {1.0, 2.0, 3.0, 4.0})};
   if (with_phat) channels.push_back(make_channel("phat", "1", {9.0, 9.0, 9.0, 9.0}));
   return Maneuver(md, channels);
 }
@@ -63,22 +62,16 @@ TEST_CASE("term names parse into factors") {
 
 TEST_CASE("regressor columns are the listed functions of the channels") {
   const std::vector<Maneuver> maneuvers = {small_maneuver(false)};
-  const auto m = build_regressors(
-      maneuvers, {"bias", "alpha", "alpha^2", "alpha*beta", "(alpha-0.07)+", "phat", "qhat",
-                  "rhat", "flap"});
+  const auto m = build_regressors(maneuvers, {"bias", "alpha", "alpha^2", "alpha*beta",
+                                              "(alpha-0.07)+", "phat", "qhat", "rhat", "flap"});
   REQUIRE(m.columns.rows() == 4);
   REQUIRE(m.segments == std::vector<Eigen::Index>{4});
   const Eigen::Matrix<double, 4, 9> expected =
-      (Eigen::Matrix<double, 9, 4>() <<
-           1, 1, 1, 1,
-           0.0, 0.05, 0.1, 0.2,
-           0.0, 0.0025, 0.01, 0.04,
-           0.0, -0.001, 0.003, 0.0,
-           0.0, 0.0, 0.03, 0.13,
-           0.5 * 20 / 100, -0.5 * 20 / 100, 1.0 * 20 / 200, 0.0,   // p b / 2V
-           0.1 * 2 / 100, 0.2 * 2 / 100, 0.3 * 2 / 200, 0.4 * 2 / 200,  // q cbar / 2V
-           0.0, 0.1 * 20 / 100, 0.0, -0.1 * 20 / 200,
-           0.1, 0.1, 0.1, 0.1)
+      (Eigen::Matrix<double, 9, 4>() << 1, 1, 1, 1, 0.0, 0.05, 0.1, 0.2, 0.0, 0.0025, 0.01, 0.04,
+       0.0, -0.001, 0.003, 0.0, 0.0, 0.0, 0.03, 0.13, 0.5 * 20 / 100, -0.5 * 20 / 100,
+       1.0 * 20 / 200, 0.0,                                         // p b / 2V
+       0.1 * 2 / 100, 0.2 * 2 / 100, 0.3 * 2 / 200, 0.4 * 2 / 200,  // q cbar / 2V
+       0.0, 0.1 * 20 / 100, 0.0, -0.1 * 20 / 200, 0.1, 0.1, 0.1, 0.1)
           .finished()
           .transpose();
   // Hand values: exact up to a few rounding units.

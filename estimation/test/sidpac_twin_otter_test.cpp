@@ -55,13 +55,12 @@ const std::map<std::string, std::map<std::string, Published>> kSidpacLateral = {
 
 void print(const std::string& title, const LeastSquaresFit& fit,
            const std::map<std::string, Published>& published = {}) {
-  std::printf("%s: %s, N %ld, R2 %.6f, s %.4g, PRESS %.4g\n", title.c_str(),
-              to_string(fit.status), static_cast<long>(fit.samples), fit.r2, std::sqrt(fit.s2),
-              fit.press);
+  std::printf("%s: %s, N %ld, R2 %.6f, s %.4g, PRESS %.4g\n", title.c_str(), to_string(fit.status),
+              static_cast<long>(fit.samples), fit.r2, std::sqrt(fit.s2), fit.press);
   for (const auto& t : fit.terms) {
     std::printf("  %-14s %12.6g  sigma %10.4g  corrected %10.4g (x%.2f)  F %9.1f", t.name.c_str(),
-                t.value, t.std_error, t.std_error_corrected,
-                t.std_error_corrected / t.std_error, t.partial_f);
+                t.value, t.std_error, t.std_error_corrected, t.std_error_corrected / t.std_error,
+                t.partial_f);
     if (const auto it = published.find(t.name); it != published.end()) {
       std::printf("  SIDPAC %10.6g (%.3g): diff/sigma_c %+.3f, sigma_c ratio %.4f",
                   it->second.value, it->second.std_error_corrected,
@@ -153,11 +152,11 @@ TEST_CASE("the files' phat and rhat are p b/2V and r b/2V up to a constant rate 
       flight_data::Maneuver(f17[0].metadata(), channels)};
   const auto computed = build_regressors(bare, {"phat", "rhat"});
   for (Eigen::Index c = 0; c < 2; ++c) {
-    const RegressorMatrix x{{"computed", "bias"},
-                            (Eigen::MatrixXd(1001, 2) << computed.columns.col(c),
-                             Eigen::VectorXd::Ones(1001))
-                                .finished(),
-                            {}};
+    const RegressorMatrix x{
+        {"computed", "bias"},
+        (Eigen::MatrixXd(1001, 2) << computed.columns.col(c), Eigen::VectorXd::Ones(1001))
+            .finished(),
+        {}};
     const auto fit = least_squares(x, own.columns.col(c));
     print("file " + own.names[c] + " on computed", fit);
     REQUIRE(fit.ok());
@@ -170,14 +169,14 @@ TEST_CASE("the files' phat and rhat are p b/2V and r b/2V up to a constant rate 
 
 TEST_CASE("stepwise regression on f1_017 with an extended pool") {
   const auto f17 = load("totter_f1_017_data");
-  const std::vector<std::string> pool = {
-      "beta",   "phat",       "rhat",          "aileron",       "rudder",        "beta^2",
-      "alpha*beta", "aileron*alpha", "(alpha-0.3deg)+", "(alpha-1deg)+", "bias"};
+  const std::vector<std::string> pool = {"beta",          "phat",          "rhat",
+                                         "aileron",       "rudder",        "beta^2",
+                                         "alpha*beta",    "aileron*alpha", "(alpha-0.3deg)+",
+                                         "(alpha-1deg)+", "bias"};
   const auto regressors = build_regressors(f17, pool);
   for (const auto& [eq, published] : kSidpacLateral) {
     const auto result = stepwise_regression(regressors, stack_response(f17, eq));
-    std::printf("swr %s: sigma2_max %.4g, PSE %.4g\n", eq.c_str(), result.sigma2_max,
-                result.pse);
+    std::printf("swr %s: sigma2_max %.4g, PSE %.4g\n", eq.c_str(), result.sigma2_max, result.pse);
     for (const auto& s : result.steps) {
       std::printf("  %-7s %-16s F %9.1f  PSE %.4g  R2 %.5f  %s\n", to_string(s.action),
                   s.term.c_str(), s.partial_f, s.pse, s.r2, s.note.c_str());

@@ -15,9 +15,9 @@ using namespace tailsim::estimation;
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kDt = 0.02;       // 50 Hz, the NASA Twin Otter rate
-constexpr std::size_t kN = 1001;   // 20 s
-constexpr double kSigma = 0.02;    // white measurement noise
+constexpr double kDt = 0.02;      // 50 Hz, the NASA Twin Otter rate
+constexpr std::size_t kN = 1001;  // 20 s
+constexpr double kSigma = 0.02;   // white measurement noise
 
 struct Sine {
   double amplitude, hz, phase;
@@ -81,8 +81,8 @@ TEST_CASE("Fourier smoothing removes white noise from a sum of sines", "[smoothi
     // var(b_m) = 2 sigma^2 / M, so var <= sigma^2 / M * (2 pi fc)^2 * m_c / 3 with
     // m_c = 2 fc T = 140 (fc = 3.5 Hz): 0.095 /s, an upper bound since the weights are
     // below 1. The first and last second are left out (the filtered series rings there).
-    const double noise_bound = std::sqrt(kSigma * kSigma / 1000.0 *
-                                         std::pow(2 * kPi * 3.5, 2) * 140.0 / 3.0);
+    const double noise_bound =
+        std::sqrt(kSigma * kSigma / 1000.0 * std::pow(2 * kPi * 3.5, 2) * 140.0 / 3.0);
     const auto ts = [](std::size_t k) { return truth_slope(kDt * static_cast<double>(k)); };
     CHECK(rms(s.signal.derivative, ts, 50, kN - 50) < noise_bound);
   }

@@ -40,10 +40,9 @@ TEST_CASE("stepwise regression selects the true terms and rejects noise regresso
   for (int seed = 0; seed < 20; ++seed) {
     std::mt19937_64 rng(100 + seed);
     const auto pool = pool_with_noise_terms(500, rng);
-    const Eigen::VectorXd z = 0.5 + 2.0 * pool.columns.col(1).array() -
-                              1.0 * pool.columns.col(2).array() +
-                              0.3 * pool.columns.col(3).array() +
-                              normal_vector(500, 0.05, rng).array();
+    const Eigen::VectorXd z =
+        0.5 + 2.0 * pool.columns.col(1).array() - 1.0 * pool.columns.col(2).array() +
+        0.3 * pool.columns.col(3).array() + normal_vector(500, 0.05, rng).array();
     const auto result = stepwise_regression(pool, z);
     INFO("seed " << seed);
     REQUIRE(result.ok());
@@ -107,8 +106,7 @@ TEST_CASE("a term that is significant but removes less than sigma2_max is stoppe
   const auto pool = pool_with_noise_terms(n, rng);
   // The weak rudder term: F ≈ N·0.0036/0.0025 ≈ 1400 ≫ 20, but it removes ≈ N·0.0036 = 3.6
   // of squared error while σ²_max ≈ 4 + 0.0036 + 0.0025 ≈ 4: PSE would rise.
-  const Eigen::VectorXd z = 2.0 * pool.columns.col(1).array() +
-                            0.06 * pool.columns.col(3).array() +
+  const Eigen::VectorXd z = 2.0 * pool.columns.col(1).array() + 0.06 * pool.columns.col(3).array() +
                             normal_vector(n, 0.05, rng).array();
   const auto result = stepwise_regression(pool, z);
   REQUIRE(result.ok());
@@ -175,10 +173,9 @@ TEST_CASE("constant and duplicated candidates are handled, not fatal") {
   CHECK(result.steps.front().term == "flap");
   // alpha and its copy have the same F; exactly one of them enters.
   CHECK(contains(result.selected, "alpha") != contains(result.selected, "elevator"));
-  const auto copy = std::find_if(result.left_out.begin(), result.left_out.end(),
-                                 [](const CandidateStat& c) {
-                                   return c.name == "alpha" || c.name == "elevator";
-                                 });
+  const auto copy = std::find_if(
+      result.left_out.begin(), result.left_out.end(),
+      [](const CandidateStat& c) { return c.name == "alpha" || c.name == "elevator"; });
   REQUIRE(copy != result.left_out.end());
   CHECK_THAT(copy->note, Catch::Contains("collinear"));
   CHECK_FALSE(contains(result.selected, "flap"));
@@ -211,8 +208,7 @@ TEST_CASE("the entry threshold is max(F_in, the F at which PSE stops falling)") 
   std::mt19937_64 rng(21);
   const Eigen::Index n = 1000;
   const auto pool = pool_with_noise_terms(n, rng);
-  const Eigen::VectorXd z = 2.0 * pool.columns.col(1).array() +
-                            0.06 * pool.columns.col(3).array() +
+  const Eigen::VectorXd z = 2.0 * pool.columns.col(1).array() + 0.06 * pool.columns.col(3).array() +
                             normal_vector(n, 0.05, rng).array();
   const auto result = stepwise_regression(pool, z);
   REQUIRE(result.ok());

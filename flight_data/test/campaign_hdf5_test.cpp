@@ -37,8 +37,9 @@ Maneuver full() {
   md.test_date = "14Feb02";
   md.description = "0 alpha, rdr 2-1-1, ail dblet — café";
   md.configuration = {0.1 / 3.0, 0.0577479572, 1.1e6 / 7.0, IceState::iced};
-  md.mass_properties = MassProperties{4952.3 / 3.0, 28339.1, 32887.9, 52148.6, 1527.97,
-                                      std::array{5.23494 / 3.0, 0.01778, -0.31242}};
+  md.mass_properties =
+      MassProperties{4952.3 / 3.0, 28339.1, 32887.9,
+                     52148.6,      1527.97, std::array{5.23494 / 3.0, 0.01778, -0.31242}};
   md.reference_geometry = ReferenceGeometry{39.2498, 19.8100, 1.97999};
   md.other = {{"source", "x.mat"}, {"pilot", ""}, {"tail", "N607NA"}};
   const double tiny = std::numeric_limits<double>::denorm_min();
@@ -68,8 +69,8 @@ TEST_CASE("a campaign round trip is bit-exact, metadata included", "[campaign]")
   const std::vector<Maneuver> read = read_campaign(path, no_required());
   REQUIRE(read.size() == 2);
   // Sorted by id: "17" < "b_minimal".
-  for (const auto& [original, copy] : {std::pair{&written[1], &read[0]},
-                                       std::pair{&written[0], &read[1]}}) {
+  for (const auto& [original, copy] :
+       {std::pair{&written[1], &read[0]}, std::pair{&written[0], &read[1]}}) {
     INFO(original->metadata().maneuver_id);
     CHECK(copy->metadata() == original->metadata());
     REQUIRE(copy->channels().size() == original->channels().size());
@@ -159,8 +160,8 @@ TEST_CASE("read_campaign runs the maneuver checks and names the campaign file", 
   Metadata md;
   md.source_file = "orig.csv";
   md.maneuver_id = "with_nan";
-  const std::vector<Maneuver> bad{Maneuver(
-      md, {channel("t", "s", {0, 1, 2}), channel("alpha", "deg", {0, std::nan(""), 0})})};
+  const std::vector<Maneuver> bad{
+      Maneuver(md, {channel("t", "s", {0, 1, 2}), channel("alpha", "deg", {0, std::nan(""), 0})})};
   write_campaign(path, bad);
   const InputError e = input_error_from([&] { read_campaign(path, no_required()); });
   CHECK(e.where().file == path.string());

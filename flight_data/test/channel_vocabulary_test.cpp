@@ -16,24 +16,41 @@ TEST_CASE("known channels have the dimension of their usual flight-test unit", "
   // The units SIDPAC writes (fds.varunits of the NASA Twin Otter files), parsed
   // independently of the vocabulary's own dimension table.
   const std::pair<const char*, const char*> usual[] = {
-      {"t", "s"},          {"time", "s"},        {"V", "ft/s"},         {"beta", "deg"},
-      {"alpha", "deg"},    {"p", "deg/s"},       {"q", "deg/s"},        {"r", "deg/s"},
-      {"phi", "deg"},      {"theta", "deg"},     {"psi", "deg"},        {"ax", "g"},
-      {"ay", "g"},         {"az", "g"},          {"elevator", "deg"},   {"aileron", "deg"},
-      {"rudder", "deg"},   {"te_flap", "deg"},   {"le_flap", "deg"},    {"qbar", "psf"},
-      {"mach", "1"},       {"rho", "slug/ft3"},  {"alt", "ft"},         {"lon_stick", "in"},
-      {"lat_stick", "in"}, {"rudder_pedal", "in"}, {"throttle", "deg"}, {"thrust", "lbf"},
-      {"thrust2", "lbf"},  {"thrust3", "lbf"},   {"thrust4", "lbf"},    {"pdot", "dps2"},
-      {"qdot", "deg/s2"},  {"rdot", "deg/s2"},   {"xcg", "in"},         {"ycg", "in"},
-      {"zcg", "in"},       {"mass", "slug"},     {"Ixx", "slug-ft2"},   {"Iyy", "slug-ft2"},
-      {"Izz", "slug-ft2"}, {"Ixz", "slug-ft2"},  {"ax_meas", "g"},      {"ay_meas", "g"},
-      {"az_meas", "g"},    {"alphadot", "dps"},  {"betadot", "deg/s"},  {"roll_tv", "deg"},
-      {"pitch_tv", "deg"}, {"yaw_tv", "deg"},    {"CX", "1"},           {"CY", "1"},
-      {"CZ", "1"},         {"Cl", "1"},          {"Cm", "1"},           {"Cn", "1"},
-      {"CD", "1"},         {"CYw", "1"},         {"CL", "1"},           {"CT", "1"},
-      {"phat", "1"},       {"qhat", "1"},        {"rhat", "1"},         {"u", "fps"},
-      {"v", "ft/s"},       {"w", "ft/s"},        {"S", "ft2"},          {"b", "ft"},
-      {"cbar", "ft"},      {"power", "hp"},
+      {"t", "s"},           {"time", "s"},
+      {"V", "ft/s"},        {"beta", "deg"},
+      {"alpha", "deg"},     {"p", "deg/s"},
+      {"q", "deg/s"},       {"r", "deg/s"},
+      {"phi", "deg"},       {"theta", "deg"},
+      {"psi", "deg"},       {"ax", "g"},
+      {"ay", "g"},          {"az", "g"},
+      {"elevator", "deg"},  {"aileron", "deg"},
+      {"rudder", "deg"},    {"te_flap", "deg"},
+      {"le_flap", "deg"},   {"qbar", "psf"},
+      {"mach", "1"},        {"rho", "slug/ft3"},
+      {"alt", "ft"},        {"lon_stick", "in"},
+      {"lat_stick", "in"},  {"rudder_pedal", "in"},
+      {"throttle", "deg"},  {"thrust", "lbf"},
+      {"thrust2", "lbf"},   {"thrust3", "lbf"},
+      {"thrust4", "lbf"},   {"pdot", "dps2"},
+      {"qdot", "deg/s2"},   {"rdot", "deg/s2"},
+      {"xcg", "in"},        {"ycg", "in"},
+      {"zcg", "in"},        {"mass", "slug"},
+      {"Ixx", "slug-ft2"},  {"Iyy", "slug-ft2"},
+      {"Izz", "slug-ft2"},  {"Ixz", "slug-ft2"},
+      {"ax_meas", "g"},     {"ay_meas", "g"},
+      {"az_meas", "g"},     {"alphadot", "dps"},
+      {"betadot", "deg/s"}, {"roll_tv", "deg"},
+      {"pitch_tv", "deg"},  {"yaw_tv", "deg"},
+      {"CX", "1"},          {"CY", "1"},
+      {"CZ", "1"},          {"Cl", "1"},
+      {"Cm", "1"},          {"Cn", "1"},
+      {"CD", "1"},          {"CYw", "1"},
+      {"CL", "1"},          {"CT", "1"},
+      {"phat", "1"},        {"qhat", "1"},
+      {"rhat", "1"},        {"u", "fps"},
+      {"v", "ft/s"},        {"w", "ft/s"},
+      {"S", "ft2"},         {"b", "ft"},
+      {"cbar", "ft"},       {"power", "hp"},
   };
   CHECK(known_channels().size() == std::size(usual));
   for (const auto& [name, unit] : usual) {
@@ -48,16 +65,14 @@ TEST_CASE("known channels have the dimension of their usual flight-test unit", "
   CHECK(names.size() == known_channels().size());
 }
 
-TEST_CASE("names are case-sensitive: Cl is roll moment, CL lift, ALPHA unknown",
-          "[vocabulary]") {
+TEST_CASE("names are case-sensitive: Cl is roll moment, CL lift, ALPHA unknown", "[vocabulary]") {
   REQUIRE(find_known_channel("Cl") != nullptr);
   REQUIRE(find_known_channel("CL") != nullptr);
   CHECK(find_known_channel("Cl")->description != find_known_channel("CL")->description);
   CHECK(find_known_channel("ALPHA") == nullptr);
 }
 
-TEST_CASE("a known channel in a unit of the wrong dimension is an input error",
-          "[vocabulary]") {
+TEST_CASE("a known channel in a unit of the wrong dimension is an input error", "[vocabulary]") {
   InputLocation where;
   where.file = "f.csv";
   where.line = 1;
@@ -79,8 +94,7 @@ TEST_CASE("a known channel in a unit of the wrong dimension is an input error",
              Catch::Matchers::Contains("expected: dimensionless, SI 1"));
 }
 
-TEST_CASE("unknown channels keep any unit that parses, unknown units are refused",
-          "[vocabulary]") {
+TEST_CASE("unknown channels keep any unit that parses, unknown units are refused", "[vocabulary]") {
   CHECK(channel_unit("probe_temp", "degC", {}).offset == 273.15);
   const InputError e = input_error_from([] { channel_unit("probe", "furlong", {}); });
   CHECK_THAT(e.problem(), Catch::Matchers::Contains("unknown unit 'furlong'"));

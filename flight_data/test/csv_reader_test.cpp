@@ -54,7 +54,7 @@ TEST_CASE("read_csv reads values into SI with their source units", "[csv]") {
   CHECK(md.description == "rudder doublet");
   REQUIRE(md.other.size() == 1);
   CHECK(md.other[0] == std::pair<std::string, std::string>("source", "hand-written"));
-  CHECK(md.configuration.ice == IceState::unknown);
+  CHECK_FALSE(md.configuration.ice.has_value());
   CHECK(!md.mass_properties);
   CHECK(!md.reference_geometry);
 }
@@ -77,8 +77,7 @@ TEST_CASE("read_csv splits header cells at the last underscore", "[csv]") {
   CHECK(m.values("my_probe")[0] == Approx(2 * 6894.757293168361).epsilon(1e-15));
 }
 
-TEST_CASE("read_csv tolerates CRLF, blank lines, blanks around cells, '+' and comments",
-          "[csv]") {
+TEST_CASE("read_csv tolerates CRLF, blank lines, blanks around cells, '+' and comments", "[csv]") {
   const TempDir dir;
   std::string header(kRequiredHeader);
   header.pop_back();
@@ -95,8 +94,7 @@ TEST_CASE("read_csv tolerates CRLF, blank lines, blanks around cells, '+' and co
   CHECK_THAT(e.what(), Catch::Matchers::Contains("NaN"));
 }
 
-TEST_CASE("read_csv refuses empty files, comment-only files and a header without rows",
-          "[csv]") {
+TEST_CASE("read_csv refuses empty files, comment-only files and a header without rows", "[csv]") {
   const TempDir dir;
   const InputError empty = input_error_from([&] { read_csv(dir.write("e.csv", "")); });
   CHECK(empty.where().file == (dir.path() / "e.csv").string());
@@ -115,8 +113,7 @@ TEST_CASE("read_csv refuses empty files, comment-only files and a header without
       [&] { read_csv(dir.write("one.csv", std::string(kRequiredHeader) + required_rows(1))); });
   CHECK_THAT(one_row.what(), Catch::Matchers::Contains("at least two samples"));
 
-  const InputError missing =
-      input_error_from([&] { read_csv(dir.path() / "no_such_file.csv"); });
+  const InputError missing = input_error_from([&] { read_csv(dir.path() / "no_such_file.csv"); });
   CHECK(missing.where().file == (dir.path() / "no_such_file.csv").string());
 }
 
@@ -128,8 +125,8 @@ TEST_CASE("read_csv refuses header cells without a unit", "[csv]") {
     CHECK(e.where().file == path.string());
     CHECK(e.where().line == 1u);
     CHECK(e.where().column == 2u);
-    CHECK(e.problem() == "header cell '" + bad + "' has no unit; columns are named " +
-                             "<channel>_<unit>");
+    CHECK(e.problem() ==
+          "header cell '" + bad + "' has no unit; columns are named " + "<channel>_<unit>");
   }
 }
 
@@ -182,8 +179,8 @@ TEST_CASE("read_csv refuses rows of the wrong width and says a short last row is
   CHECK(input_error_from([&] { read_csv(short_middle); }).problem() ==
         "the row has 1 cells but the header has 2");
 
-  const auto truncated = dir.write("t.csv", std::string(kRequiredHeader) + required_rows(3) +
-                                                "0.06,100,2,1,0.5,-0.");
+  const auto truncated =
+      dir.write("t.csv", std::string(kRequiredHeader) + required_rows(3) + "0.06,100,2,1,0.5,-0.");
   const InputError cut = input_error_from([&] { read_csv(truncated); });
   CHECK(cut.where().file == truncated.string());
   CHECK(cut.where().line == 5u);

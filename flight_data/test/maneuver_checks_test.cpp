@@ -34,11 +34,10 @@ Maneuver in_memory(std::vector<double> t, std::vector<double> alpha) {
   return Maneuver(md, {{"t", s, std::move(t)}, {"alpha", deg, std::move(alpha)}});
 }
 
-TEST_CASE("the default required channels are the states and controls of both axes",
-          "[checks]") {
+TEST_CASE("the default required channels are the states and controls of both axes", "[checks]") {
   CHECK(default_required_channels() ==
-        std::vector<std::string>{"t", "V", "alpha", "beta", "p", "q", "r", "phi", "theta",
-                                 "ax", "ay", "az", "elevator", "aileron", "rudder"});
+        std::vector<std::string>{"t", "V", "alpha", "beta", "p", "q", "r", "phi", "theta", "ax",
+                                 "ay", "az", "elevator", "aileron", "rudder"});
 }
 
 TEST_CASE("a missing required channel names the channel and what the file has", "[checks]") {
@@ -57,8 +56,7 @@ TEST_CASE("a missing required channel names the channel and what the file has", 
   CHECK(input_error_from([&] { read_csv(path, lon); }).where().channel == "q");
 }
 
-TEST_CASE("NaN and Inf are located by line and column in text, by sample in binary",
-          "[checks]") {
+TEST_CASE("NaN and Inf are located by line and column in text, by sample in binary", "[checks]") {
   const TempDir dir;
   const auto path = dir.write("nan.csv", std::string(kRequiredHeader) + required_rows(3) +
                                              "0.06,100,2,1,0.5,inf,0.25,10,3,0.01,0.02,-1,"
@@ -71,8 +69,7 @@ TEST_CASE("NaN and Inf are located by line and column in text, by sample in bina
   CHECK(e.problem() == "value is infinite");
 
   const Maneuver m = in_memory({0, 1, 2}, {0, std::nan(""), 0});
-  const InputError b =
-      input_error_from([&] { check_maneuver(m, {{}, 0.01}, {"memory.mat", {}}); });
+  const InputError b = input_error_from([&] { check_maneuver(m, {{}, 0.01}, {"memory.mat", {}}); });
   CHECK(b.where().file == "memory.mat");
   CHECK(b.where().channel == "alpha");
   CHECK(b.where().sample == 1u);
@@ -94,12 +91,11 @@ TEST_CASE("time must increase strictly", "[checks]") {
   CHECK(input_error_from([&] { read_csv(backwards); }).where().line == 4u);
 }
 
-TEST_CASE("irregular sampling beyond the tolerance names the line and the interval",
-          "[checks]") {
+TEST_CASE("irregular sampling beyond the tolerance names the line and the interval", "[checks]") {
   const TempDir dir;
   // A dropped sample: one step of 0.04 s among steps of 0.02 s.
-  const auto gap = dir.write("gap.csv", std::string(kRequiredHeader) +
-                                            rows_at({"0", "0.02", "0.04", "0.08", "0.1"}));
+  const auto gap = dir.write(
+      "gap.csv", std::string(kRequiredHeader) + rows_at({"0", "0.02", "0.04", "0.08", "0.1"}));
   const InputError e = input_error_from([&] { read_csv(gap); });
   CHECK(e.where().file == gap.string());
   CHECK(e.where().line == 5u);
@@ -108,8 +104,8 @@ TEST_CASE("irregular sampling beyond the tolerance names the line and the interv
   CHECK_THAT(e.problem(), Catch::Matchers::Contains("median 0.02 s"));
 
   // 1.5 % jitter on one step fails the default 1 % and passes a 2 % tolerance.
-  const auto jitter = dir.write("jit.csv", std::string(kRequiredHeader) +
-                                               rows_at({"0", "0.02", "0.0403", "0.06", "0.08"}));
+  const auto jitter = dir.write(
+      "jit.csv", std::string(kRequiredHeader) + rows_at({"0", "0.02", "0.0403", "0.06", "0.08"}));
   CHECK(input_error_from([&] { read_csv(jitter); }).where().line == 4u);
   CheckOptions loose;
   loose.sampling_tolerance = 0.02;

@@ -42,9 +42,9 @@ TEST_CASE("the maneuver id is the maneuver key, else the file stem", "[metadata]
 
 TEST_CASE("named keys fill their fields, the others are kept in order", "[metadata]") {
   const std::vector<MetadataEntry> entries{
-      entry("source", "x.mat", 1),        entry("aircraft", "Twin Otter", 2),
-      entry("test_date", "[]", 3),        entry("description", " rdr 2-1-1 ", 4),
-      entry("pilot", "[]", 5),            entry("ice", "iced", 6),
+      entry("source", "x.mat", 1), entry("aircraft", "Twin Otter", 2),
+      entry("test_date", "[]", 3), entry("description", " rdr 2-1-1 ", 4),
+      entry("pilot", "[]", 5),     entry("ice", "iced", 6),
       entry("tail", "N607NA", 7)};
   const Metadata m = make_metadata("dir/run_07.csv", entries, {});
   CHECK(m.source_file == "dir/run_07.csv");
@@ -70,13 +70,17 @@ TEST_CASE("a bad ice state or a repeated key is an error at its line", "[metadat
 }
 
 TEST_CASE("mass properties, geometry and configuration are channel means", "[metadata]") {
-  const std::vector<Channel> channels{
-      channel("t", "s", {0, 1}),          channel("mass", "slug", {340, 338}),
-      channel("Ixx", "slug-ft2", {20902, 20902}), channel("Iyy", "slug-ft2", {24257, 24257}),
-      channel("Izz", "slug-ft2", {38463, 38463}), channel("Ixz", "slug-ft2", {1127, 1127}),
-      channel("S", "ft2", {422.48, 422.48}),     channel("b", "ft", {65, 65}),
-      channel("cbar", "ft", {6.5, 6.5}),         channel("te_flap", "deg", {10, 20}),
-      channel("CT", "1", {0.05, 0.07})};
+  const std::vector<Channel> channels{channel("t", "s", {0, 1}),
+                                      channel("mass", "slug", {340, 338}),
+                                      channel("Ixx", "slug-ft2", {20902, 20902}),
+                                      channel("Iyy", "slug-ft2", {24257, 24257}),
+                                      channel("Izz", "slug-ft2", {38463, 38463}),
+                                      channel("Ixz", "slug-ft2", {1127, 1127}),
+                                      channel("S", "ft2", {422.48, 422.48}),
+                                      channel("b", "ft", {65, 65}),
+                                      channel("cbar", "ft", {6.5, 6.5}),
+                                      channel("te_flap", "deg", {10, 20}),
+                                      channel("CT", "1", {0.05, 0.07})};
   const Metadata m = make_metadata("f.mat", {}, channels);
   REQUIRE(m.mass_properties);
   CHECK(m.mass_properties->mass_kg == Approx(339 * kSlugKg).epsilon(kSevenDigits));
@@ -97,7 +101,7 @@ TEST_CASE("mass properties, geometry and configuration are channel means", "[met
 
 TEST_CASE("<channel>_<unit> keys give quantities that have no channel", "[metadata]") {
   const std::vector<MetadataEntry> entries{
-      entry("mass_slug", "339", 1), entry("Ixx_slug-ft2", "20902", 2),
+      entry("mass_slug", "339", 1),      entry("Ixx_slug-ft2", "20902", 2),
       entry("Iyy_slug-ft2", "24257", 3), entry("Izz_slug-ft2", "38463", 4),
       entry("Ixz_slug-ft2", "1127", 5),  entry("xcg_in", "206.1", 6),
       entry("ycg_in", "0.7", 7),         entry("zcg_in", "12.3", 8),

@@ -42,8 +42,7 @@ TEST_CASE("Maneuver accessors: samples, duration, median interval, rate", "[mane
 }
 
 TEST_CASE("Maneuver::channel names the maneuver, file and the channels it has", "[maneuver]") {
-  const Maneuver m(named("f1_017"),
-                   {channel("t", "s", {0, 1}), channel("V", "ft/s", {1, 2})});
+  const Maneuver m(named("f1_017"), {channel("t", "s", {0, 1}), channel("V", "ft/s", {1, 2})});
   const InputError e = input_error_from([&] { m.channel("beta"); });
   CHECK(e.where().file == "f1.csv");
   CHECK(e.where().channel == "beta");
@@ -51,8 +50,9 @@ TEST_CASE("Maneuver::channel names the maneuver, file and the channels it has", 
 }
 
 TEST_CASE("Maneuver enforces its invariants", "[maneuver]") {
-  const InputError no_t =
-      input_error_from([] { Maneuver(named("x"), {channel("alpha", "deg", {1, 2})}); });
+  const InputError no_t = input_error_from([] {
+    Maneuver(named("x"), {channel("alpha", "deg", {1, 2})});
+  });
   CHECK(no_t.where().channel == "t");
   CHECK(no_t.where().file == "f1.csv");
 
@@ -79,8 +79,7 @@ TEST_CASE("Maneuver::slice cuts every channel and keeps the metadata", "[maneuve
                                 channel("p", "deg/s", {10, 11, 12, 13, 14})});
   const Maneuver cut = m.slice(1, 4);
   CHECK(cut.samples() == 3);
-  CHECK(std::vector<double>(cut.time().begin(), cut.time().end()) ==
-        std::vector<double>{1, 2, 3});
+  CHECK(std::vector<double>(cut.time().begin(), cut.time().end()) == std::vector<double>{1, 2, 3});
   CHECK(cut.channel("p").si == std::vector<double>{11, 12, 13});
   CHECK(cut.channel("p").unit.text == "deg/s");
   CHECK(cut.metadata() == m.metadata());
@@ -101,11 +100,17 @@ TEST_CASE("Channel::in_source_unit undoes the SI conversion", "[maneuver]") {
 }
 
 TEST_CASE("ice states convert to and from text", "[maneuver]") {
-  for (const IceState s : {IceState::unknown, IceState::clean, IceState::iced}) {
-    CHECK(parse_ice_state(to_string(s)) == s);
+  for (const std::optional<IceState> s :
+       {std::optional<IceState>{}, std::optional{IceState::clean}, std::optional{IceState::iced}}) {
+    std::optional<IceState> read = IceState::iced;
+    CHECK(read_ice_state(to_string(s), read));
+    CHECK(read == s);
   }
   CHECK(to_string(IceState::iced) == "iced");
   CHECK(!parse_ice_state("Iced"));
+  std::optional<IceState> untouched = IceState::clean;
+  CHECK_FALSE(read_ice_state("Iced", untouched));
+  CHECK(untouched == IceState::clean);
 }
 
 }  // namespace

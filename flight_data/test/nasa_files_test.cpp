@@ -3,8 +3,8 @@
 // SI conversions match published conversion factors.
 #include <catch2/catch.hpp>
 
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -19,10 +19,9 @@ namespace {
 
 const std::filesystem::path kData = TAILSIM_NASA_DATA_DIR;
 
-const char* const kStems[] = {"oe_lon_demo_data",        "totter_9752ed20_data",
-                              "totter_demo_data",        "totter_f1_014_data",
-                              "totter_f1_017_data",      "totter_lon_020213f1_017",
-                              "totter_pred_data"};
+const char* const kStems[] = {
+    "oe_lon_demo_data",   "totter_9752ed20_data",    "totter_demo_data", "totter_f1_014_data",
+    "totter_f1_017_data", "totter_lon_020213f1_017", "totter_pred_data"};
 
 // The CSV export printed 9 significant digits (%.9g; measured over all 7 files: largest
 // relative difference to the .mat 4.94e-9). Rounding to 9 digits moves a value by at most
@@ -86,8 +85,7 @@ TEST_CASE("every NASA CSV and .mat file reads, and both copies agree", "[nasa]")
     REQUIRE(c.mass_properties);
     REQUIRE(m.mass_properties);
     // A mean of N rounded values: the rounding errors average but are bounded alike.
-    CHECK(c.mass_properties->mass_kg ==
-          Approx(m.mass_properties->mass_kg).epsilon(kPrintedDigits));
+    CHECK(c.mass_properties->mass_kg == Approx(m.mass_properties->mass_kg).epsilon(kPrintedDigits));
   }
 }
 
@@ -130,8 +128,7 @@ TEST_CASE("NASA values convert to SI by published factors", "[nasa]") {
   CHECK(m.metadata().reference_geometry->span_m == Approx(64.993436 * 0.3048).epsilon(1e-15));
 }
 
-TEST_CASE("NASA metadata: empty '[]' ids fall back to the stem, flaps where recorded",
-          "[nasa]") {
+TEST_CASE("NASA metadata: empty '[]' ids fall back to the stem, flaps where recorded", "[nasa]") {
   for (const char* ext : {".csv", ".mat"}) {
     INFO(ext);
     const Maneuver m = read_maneuvers(kData / (std::string("totter_9752ed20_data") + ext))[0];

@@ -40,8 +40,8 @@ class MatFile {
     std::vector<const char*> names;
     for (const auto& f : fields) names.push_back(f.first);
     std::size_t dims[2] = {1, 1};
-    matvar_t* s = Mat_VarCreateStruct("fds", 2, dims, names.data(),
-                                      static_cast<unsigned>(names.size()));
+    matvar_t* s =
+        Mat_VarCreateStruct("fds", 2, dims, names.data(), static_cast<unsigned>(names.size()));
     for (const auto& [name, value] : fields) {
       matvar_t* field = nullptr;
       if (const auto* text = std::get_if<std::string>(&value)) {
@@ -89,8 +89,7 @@ std::vector<double> fdata(std::size_t cols) {
 
 const std::vector<double> kTime{0.0, 0.02, 0.04, 0.06};
 
-TEST_CASE("read_sidpac_mat names the non-zero SIDPAC columns as the CSV export does",
-          "[mat]") {
+TEST_CASE("read_sidpac_mat names the non-zero SIDPAC columns as the CSV export does", "[mat]") {
   const TempDir dir;
   const auto path = dir.path() / "totter_x.mat";
   {
@@ -107,16 +106,15 @@ TEST_CASE("read_sidpac_mat names the non-zero SIDPAC columns as the CSV export d
   const Maneuver m = read_sidpac_mat(path);
   std::vector<std::string> names;
   for (const Channel& c : m.channels()) names.push_back(c.name);
-  CHECK(names == std::vector<std::string>{"t",     "time", "V",        "beta",    "alpha",
-                                          "p",     "q",    "r",        "phi",     "theta",
-                                          "psi",   "ax",   "ay",       "az",      "elevator",
-                                          "aileron", "rudder", "fdata20", "mass"});
+  CHECK(names == std::vector<std::string>{"t", "time", "V", "beta", "alpha", "p", "q", "r", "phi",
+                                          "theta", "psi", "ax", "ay", "az", "elevator", "aileron",
+                                          "rudder", "fdata20", "mass"});
   CHECK(m.samples() == 4);
   CHECK(m.time()[3] == 0.06);
   CHECK(m.channel("V").unit.text == "ft/s");
-  CHECK(m.values("V")[0] == Approx(2 * 0.3048).epsilon(2.3e-16));          // column 2
+  CHECK(m.values("V")[0] == Approx(2 * 0.3048).epsilon(2.3e-16));                // column 2
   CHECK(m.values("q")[0] == Approx(6 * 0.017453292519943295).epsilon(2.3e-16));  // column 6
-  CHECK(m.values("ax")[0] == Approx(11 * 9.80665).epsilon(2.3e-16));       // column 11
+  CHECK(m.values("ax")[0] == Approx(11 * 9.80665).epsilon(2.3e-16));             // column 11
   CHECK(m.channel("fdata20").unit.dimension == units::dim::kNone);
   CHECK(m.values("fdata20")[2] == 7.0);
 
@@ -127,7 +125,7 @@ TEST_CASE("read_sidpac_mat names the non-zero SIDPAC columns as the CSV export d
   CHECK(md.description == "0 alpha, rdr 2-1-1, ail dblet");
   CHECK(md.other == std::vector<std::pair<std::string, std::string>>{
                         {"created", "25-Apr-2004 20:03:14"}});  // blank pilot dropped
-  CHECK(!md.mass_properties);  // mass alone, no inertias
+  CHECK(!md.mass_properties);                                   // mass alone, no inertias
 }
 
 TEST_CASE("read_sidpac_mat takes fewer than 90 columns and files without fds", "[mat]") {

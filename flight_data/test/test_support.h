@@ -28,7 +28,8 @@ inline std::string required_rows(int n) {
   std::string rows;
   for (int k = 0; k < n; ++k) {
     rows += std::to_string(k * 2 / 100) + "." + (k * 2 % 100 < 10 ? "0" : "") +
-            std::to_string(k * 2 % 100) + ",100,2,1,0.5,-0.5,0.25,10,3,0.01,0.02,-1,-1.5,0.75,0.1\n";
+            std::to_string(k * 2 % 100) +
+            ",100,2,1,0.5,-0.5,0.25,10,3,0.01,0.02,-1,-1.5,0.75,0.1\n";
   }
   return rows;
 }

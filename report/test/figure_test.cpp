@@ -26,7 +26,9 @@ Figure sine_figure() {
     model.x.push_back(t);
     model.y.push_back(std::sin(6.0 * t));
   }
-  return {.title = "alpha_deg history", .x_label = "t, s", .y_label = "alpha, deg",
+  return {.title = "alpha_deg history",
+          .x_label = "t, s",
+          .y_label = "alpha, deg",
           .series = {measured, model}};
 }
 

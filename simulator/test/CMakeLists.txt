@@ -12,17 +12,17 @@ tailsim_add_test(NAME simulation_test
           pilot_gain_test.cpp
   LIBS tailsim_simulator Ceres::ceres)
 
-# Pushovers on the reference database (tests may link the database builder).
+# Pushovers on the reference database (tests may link the synthetic module).
 tailsim_add_test(NAME pushover_test
   SOURCES pushover_test.cpp pushover_assessment_test.cpp
-  LIBS tailsim_simulator tailsim_database_builder)
+  LIBS tailsim_simulator tailsim_synthetic)
 
 # Tail limits and the tail-stall-limited V-n diagram (tail_limits.h, vn_diagram.h).
 tailsim_add_test(NAME vn_diagram_test
   SOURCES tail_limits_test.cpp vn_diagram_test.cpp
-  LIBS tailsim_simulator tailsim_database_builder)
+  LIBS tailsim_simulator tailsim_synthetic)
 
 # The database held at a run's flap and CT against the whole reference database.
 tailsim_add_test(NAME configured_database_test
   SOURCES configured_database_test.cpp
-  LIBS tailsim_simulator tailsim_database_builder Ceres::ceres)
+  LIBS tailsim_simulator tailsim_synthetic Ceres::ceres)

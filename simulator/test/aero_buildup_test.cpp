@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core/units.h"
+#include "simulator/aero_buildup_jets.h"
 #include "simulator/linear_database.h"
 
 using namespace tailsim;

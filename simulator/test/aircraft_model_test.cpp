@@ -9,7 +9,9 @@
 #include <stdexcept>
 
 #include "core/input_error.h"
+#include "core/numerical_error.h"
 #include "core/units.h"
+#include "simulator/aircraft_model_jets.h"
 #include "simulator/linear_database.h"
 #include "simulator/rk4.h"
 #include "simulator/test/short_period_reference.h"
@@ -152,8 +154,8 @@ TEST_CASE("circuit modes converge at their step", "[aircraft_model]") {
   bool diverged = false;
   try {
     diverged = !(std::abs(run(kDefaultTimeStep)[de]) < 1.0);
-  } catch (const std::out_of_range&) {
-    diverged = true;  // the altitude left the atmosphere
+  } catch (const tailsim::NumericalError&) {
+    diverged = true;  // the altitude left the atmosphere (or a table its range)
   }
   CHECK(diverged);
 }

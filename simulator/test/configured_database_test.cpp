@@ -10,10 +10,11 @@
 #include <random>
 
 #include "core/input_error.h"
+#include "core/numerical_error.h"
 #include "core/units.h"
-#include "database_builder/reference_twin_otter.h"
 #include "simulator/aero_buildup.h"
 #include "simulator/configured_database.h"
+#include "synthetic/reference_twin_otter.h"
 
 using namespace tailsim;
 using namespace tailsim::simulator;
@@ -50,14 +51,14 @@ void compare(const AeroDatabase& whole, const AeroDatabase& held, double flap, d
   std::uniform_real_distribution<double> alpha(-0.25, 0.45), q(-0.3, 0.3), v(35.0, 80.0),
       de(-0.45, 0.25), small(-0.1, 0.1), eps(-0.05, 0.15);
   for (int i = 0; i < 300; ++i) {
-    const FlightCondition<double> f{v(rng), alpha(rng), small(rng), small(rng),
+    const FlightCondition<double> f{v(rng), alpha(rng), small(rng),           small(rng),
                                     q(rng), small(rng), 0.6 * v(rng) * v(rng)};
     const ControlSurfaces<double> c{de(rng), small(rng), small(rng)};
     const AeroConfiguration<double> k{flap, ct, ice};
     const double e = eps(rng);
     require_equal(aero_buildup(held, f, c, k, e), aero_buildup(whole, f, c, k, e));
-    const FlightCondition<J> fj{J(f.airspeed), J(f.alpha, 0), J(f.beta),         J(f.p),
-                                J(f.q, 1),     J(f.r),        J(f.dynamic_pressure)};
+    const FlightCondition<J> fj{J(f.airspeed), J(f.alpha, 0),        J(f.beta), J(f.p), J(f.q, 1),
+                                J(f.r),        J(f.dynamic_pressure)};
     const ControlSurfaces<J> cj{J(c.elevator, 2), J(c.aileron), J(c.rudder)};
     const AeroConfiguration<J> kj{flap, J(ct), ice};
     require_equal(aero_buildup(held, fj, cj, kj, J(e)), aero_buildup(whole, fj, cj, kj, J(e)));
@@ -67,7 +68,7 @@ void compare(const AeroDatabase& whole, const AeroDatabase& held, double flap, d
 }  // namespace
 
 TEST_CASE("configured database: the build-up at the held flap and CT is the whole database's") {
-  const AeroDatabase whole = database_builder::reference_twin_otter();
+  const AeroDatabase whole = synthetic::reference_twin_otter();
   for (const double flap_deg : {0.0, 10.0, 15.0, 40.0}) {
     const double flap = flap_deg * units::kDegree;
     for (const double ct : {0.0, 0.05}) {
@@ -90,12 +91,12 @@ TEST_CASE("configured database: the build-up at the held flap and CT is the whol
 }
 
 TEST_CASE("configured database: with CT moving, the flap is held only where that is exact") {
-  const AeroDatabase whole = database_builder::reference_twin_otter();
+  const AeroDatabase whole = synthetic::reference_twin_otter();
   const AeroDatabase on = configured_database(whole, 10.0 * units::kDegree, std::nullopt);
   REQUIRE(on.wing_body().cx.grid().axis(1).breakpoints.size() == 1);
   REQUIRE(on.wing_body().cx.grid().axis(2).breakpoints.size() == 3);
   const AeroDatabase between = configured_database(whole, 15.0 * units::kDegree, std::nullopt);
-  REQUIRE(between.wing_body().cx.grid().axis(1).breakpoints.size() == 5);  // kept whole
+  REQUIRE(between.wing_body().cx.grid().axis(1).breakpoints.size() == 5);    // kept whole
   REQUIRE(between.wing_body().cz_q.grid().axis(1).breakpoints.size() == 1);  // flap innermost
   // CT moves: eta_t keeps its lookup.
   REQUIRE_FALSE(on.shared_grids().eta_held_iced);
@@ -108,13 +109,13 @@ TEST_CASE("configured database: with CT moving, the flap is held only where that
 TEST_CASE("configured database: a build-up at another flap or CT still throws") {
   // The short cut reads held eta_t without its own checks; the wing-body lookup, made
   // first on the same coordinates, must still refuse a configuration the tables do not hold.
-  const AeroDatabase whole = database_builder::reference_twin_otter();
+  const AeroDatabase whole = synthetic::reference_twin_otter();
   const AeroDatabase held = configured_database(whole, 10.0 * units::kDegree, 0.05);
   const FlightCondition<double> f{50.0, 0.05, 0.0, 0.0, 0.0, 0.0, 1500.0};
   const ControlSurfaces<double> c{-0.02, 0.0, 0.0};
   CHECK_NOTHROW(aero_buildup(held, f, c, {10.0 * units::kDegree, 0.05, IceState::iced}, 0.0));
   CHECK_THROWS_AS(aero_buildup(held, f, c, {20.0 * units::kDegree, 0.05, IceState::iced}, 0.0),
-                  InputError);
+                  NumericalError);
   CHECK_THROWS_AS(aero_buildup(held, f, c, {10.0 * units::kDegree, 0.06, IceState::clean}, 0.0),
-                  InputError);
+                  NumericalError);
 }

@@ -92,8 +92,7 @@ TEST_CASE("static balance: stick force = gearing x hinge moment", "[elevator_cir
   CHECK(x[ec::kElevatorAngle] < 0.0);
 }
 
-TEST_CASE("at rest the derivative vanishes under the holding stick force",
-          "[elevator_circuit]") {
+TEST_CASE("at rest the derivative vanishes under the holding stick force", "[elevator_circuit]") {
   const ElevatorCircuitParams c;
   const double delta = 0.1, he = -250.0;
   const State x = elevator_circuit_at_rest(delta, he, c);
@@ -101,8 +100,8 @@ TEST_CASE("at rest the derivative vanishes under the holding stick force",
   // a_e (-He/a_e) + He and a_s Fc + b_s G He cancel to a few ulps of |He|, divided by I.
   CHECK(dx.norm() <= 16 * kEps * std::abs(he) / c.stick_inertia);
   // The rigging: Fc = -Kc (a_s theta_s + a_e delta_e), to rounding of the larger term.
-  const double fc = -c.cable_stiffness *
-                    (c.stick_cable_arm * x[ec::kStickAngle] + c.elevator_horn_arm * delta);
+  const double fc =
+      -c.cable_stiffness * (c.stick_cable_arm * x[ec::kStickAngle] + c.elevator_horn_arm * delta);
   CHECK(fc == Approx(x[ec::kCableForce]).margin(16 * kEps * c.cable_stiffness * 0.0762 * 0.1));
 }
 
@@ -144,8 +143,7 @@ TEST_CASE("the linearised circuit and its cable mode", "[elevator_circuit]") {
   const double ke =
       c.cable_stiffness * c.elevator_horn_arm * c.elevator_horn_arm / c.elevator_inertia;
   const double cs = c.stick_damping, ce = c.elevator_damping;
-  const std::complex<double> residual =
-      (l + cs) * (l + ce) * l + (l + ce) * ks + (l + cs) * ke;
+  const std::complex<double> residual = (l + cs) * (l + ce) * l + (l + ce) * ks + (l + cs) * ke;
   const double scale = std::abs(l) * std::abs(l) * std::abs(l);
   const double zeta = -l.real() / std::abs(l);
   INFO("cable mode " << l.imag() / (2 * std::numbers::pi) << " Hz damped, zeta " << zeta);
@@ -165,8 +163,7 @@ TEST_CASE("the linearised circuit and its cable mode", "[elevator_circuit]") {
   const double kh = 573.0, r = c.elevator_horn_arm / c.stick_cable_arm;
   Eigen::Matrix<double, ec::kSize, ec::kSize> a_free = a;
   a_free(ec::kElevatorRate, ec::kElevatorAngle) -= kh / c.elevator_inertia;
-  const Eigen::EigenSolver<Eigen::Matrix<double, ec::kSize, ec::kSize>> free_solver(a_free,
-                                                                                   false);
+  const Eigen::EigenSolver<Eigen::Matrix<double, ec::kSize, ec::kSize>> free_solver(a_free, false);
   std::complex<double> l_free(0.0, 1e300);
   for (int i = 0; i < ec::kSize; ++i) {
     const std::complex<double> li = free_solver.eigenvalues()(i);
@@ -227,9 +224,9 @@ TEST_CASE("the hard stops hold the elevator", "[elevator_circuit]") {
     // At rest against a stop with no stick force the cable is unloaded, so the stop
     // carries He alone: penetration He / k_stop.
     const double stop = he > 0 ? c.elevator_max : c.elevator_min;
-    INFO("He " << he << " N m: rest penetration " << (x[ec::kElevatorAngle] - stop) * 180 /
-                                                        std::numbers::pi
-               << " deg, worst " << worst * 180 / std::numbers::pi << " deg");
+    INFO("He " << he << " N m: rest penetration "
+               << (x[ec::kElevatorAngle] - stop) * 180 / std::numbers::pi << " deg, worst "
+               << worst * 180 / std::numbers::pi << " deg");
     CHECK(x[ec::kElevatorAngle] == Approx(stop + he / k_stop).epsilon(1e-9));
     CHECK(std::abs(x[ec::kCableForce]) < 1e-9 * std::abs(he) / c.elevator_horn_arm);
     // A critically damped stop halts an impact at speed v within v/(e w) beyond the

@@ -16,8 +16,8 @@ TEST_CASE("fit metrics of a tiny series, by hand", "[fit_metrics]") {
   const std::vector<double> t{0.0, 0.5, 1.0}, m{1.0, 2.0, 3.0}, s{1.0, 2.0, 4.0};
   const FitMetrics f = fit_metrics(t, m, s);
   CHECK(f.rms == Approx(std::sqrt(1.0 / 3.0)).epsilon(1e-15));
-  CHECK(f.theil_u == Approx(std::sqrt(1.0 / 3.0) / (std::sqrt(7.0) + std::sqrt(14.0 / 3.0)))
-                         .epsilon(1e-15));
+  CHECK(f.theil_u ==
+        Approx(std::sqrt(1.0 / 3.0) / (std::sqrt(7.0) + std::sqrt(14.0 / 3.0))).epsilon(1e-15));
   CHECK(f.theil_u == Approx(0.1201311868831).epsilon(1e-12));
   CHECK(f.correlation == Approx(3.0 / std::sqrt(84.0 / 9.0)).epsilon(1e-15));
   CHECK(f.peak_error == 1.0);
@@ -34,7 +34,7 @@ TEST_CASE("Theil U at its limits", "[fit_metrics]") {
   CHECK(fit_metrics(t, m, neg).theil_u == Approx(1.0).epsilon(1e-15));  // s = -m: worst
   CHECK(fit_metrics(t, m, neg).correlation == Approx(-1.0).epsilon(1e-15));
   CHECK(fit_metrics(t, m, zero).theil_u == Approx(1.0).epsilon(1e-15));  // s = 0
-  CHECK(std::isnan(fit_metrics(t, m, zero).correlation));               // s constant
+  CHECK(std::isnan(fit_metrics(t, m, zero).correlation));                // s constant
   // s = 2m: rms(e) = rms(m), scale = 3 rms(m), so U = 1/3; correlation 1.
   CHECK(fit_metrics(t, m, twice).theil_u == Approx(1.0 / 3.0).epsilon(1e-15));
   CHECK(fit_metrics(t, m, twice).correlation == Approx(1.0).epsilon(1e-15));
@@ -50,8 +50,7 @@ TEST_CASE("peak error and peak timing", "[fit_metrics]") {
   CHECK(f.peak_error_time == 0.3);  // first of the two equal errors
   CHECK(f.rms == Approx(std::sqrt(0.5)).epsilon(1e-15));
   CHECK_THROWS_AS(fit_metrics(t, m, std::vector<double>{0.0}), std::invalid_argument);
-  CHECK_THROWS_AS(fit_metrics(std::vector<double>{}, std::vector<double>{},
-                              std::vector<double>{}),
+  CHECK_THROWS_AS(fit_metrics(std::vector<double>{}, std::vector<double>{}, std::vector<double>{}),
                   std::invalid_argument);
 }
 
@@ -66,8 +65,8 @@ TEST_CASE("peak value and trim errors", "[fit_metrics]") {
   CHECK(f.peak_value_error == Approx(3.5 - 4.0).epsilon(1e-14));
   CHECK(f.peak_time_shift == Approx(0.5).epsilon(1e-14));
   // One sample: the trim window is that sample.
-  CHECK(fit_metrics(std::vector<double>{0.0}, std::vector<double>{2.0},
-                    std::vector<double>{2.5}).trim_error == Approx(0.5).epsilon(1e-15));
+  CHECK(fit_metrics(std::vector<double>{0.0}, std::vector<double>{2.0}, std::vector<double>{2.5})
+            .trim_error == Approx(0.5).epsilon(1e-15));
 }
 
 TEST_CASE("a doublet's peak is matched with the simulated lobe of the same sign", "[fit_metrics]") {

@@ -24,7 +24,7 @@ namespace rb = tailsim::simulator::rigid_body;
 
 namespace {
 
-constexpr double kSpeed = 55.0;                       // m/s TAS
+constexpr double kSpeed = 55.0;  // m/s TAS
 constexpr double kAltitude = 7000.0 * units::kFoot;
 
 AircraftSetup twin_otter() {
@@ -71,8 +71,8 @@ TEST_CASE("short period: a simulated small doublet against the analytic second-o
   const double omega = std::hypot(fit.sigma, fit.omega_d), zeta = -fit.sigma / omega;
   const test::Hand hand = test::hand_short_period(in, setup, kSpeed, kAltitude);
   const LinearModel lin = linearize(db, setup, t);
-  INFO("fit: omega_n " << omega << " rad/s, zeta " << zeta << ", rms " << fit.rms
-                       << " rad (peak " << y.cwiseAbs().maxCoeff() << ")");
+  INFO("fit: omega_n " << omega << " rad/s, zeta " << zeta << ", rms " << fit.rms << " rad (peak "
+                       << y.cwiseAbs().maxCoeff() << ")");
   INFO("second order (hand): omega_n " << hand.omega << ", zeta " << hand.zeta);
   INFO("linearisation: omega_n " << lin.short_period_frequency << ", zeta "
                                  << lin.short_period_damping);
@@ -95,7 +95,8 @@ TEST_CASE("linearization: A is the full model's Jacobian, B its input derivative
   const LinearModel lin = linearize(db, setup, t);
   const AircraftModel model(db, setup, trim_inputs(t));
   const AircraftState<double> x0 = model.steady_state(t.body, t.elevator);
-  const int idx[kLinearStates] = {rb::kU, rb::kV, rb::kW, rb::kP, rb::kQ, rb::kR,
+  const int idx[kLinearStates] = {rb::kU,   rb::kV,     rb::kW,
+                                  rb::kP,   rb::kQ,     rb::kR,
                                   rb::kPhi, rb::kTheta, aircraft_model::Downwash::kBegin};
   // Central differences, step 1e-5 (m/s or rad): truncation ~1e-10 f''', rounding
   // ~1e-16 |f| / 1e-5; bar 1e-6 of the column scale.
@@ -103,7 +104,8 @@ TEST_CASE("linearization: A is the full model's Jacobian, B its input derivative
     AircraftState<double> up = x0, down = x0;
     up[idx[j]] += 1e-5;
     down[idx[j]] -= 1e-5;
-    const AircraftState<double> col = (model.derivative(0.0, up) - model.derivative(0.0, down)) / 2e-5;
+    const AircraftState<double> col =
+        (model.derivative(0.0, up) - model.derivative(0.0, down)) / 2e-5;
     double scale = 1e-3;
     for (int i = 0; i < kLinearStates; ++i) scale = std::max(scale, std::abs(col[idx[i]]));
     for (int i = 0; i < kLinearStates; ++i) {
@@ -119,8 +121,7 @@ TEST_CASE("linearization: A is the full model's Jacobian, B its input derivative
   // is rotated by a few degrees: 1 %.
   CHECK(lin.b(4, 0) == Approx(qsc * in.totals.cm_elevator / setup.mass.iyy).epsilon(0.01));
   // Thrust along x through the cg: only u' moves, by qS/m per unit CT.
-  CHECK(lin.b(0, 3) ==
-        Approx(qsc / in.wing.chord / setup.mass.mass).epsilon(1e-6));
+  CHECK(lin.b(0, 3) == Approx(qsc / in.wing.chord / setup.mass.mass).epsilon(1e-6));
   CHECK(std::abs(lin.b(4, 3)) < 1e-6);
   // Eigenvalues: sorted, conjugate pairs, a stable short period.
   REQUIRE(lin.eigenvalues.size() == static_cast<std::size_t>(kLinearStates));
@@ -160,7 +161,8 @@ TEST_CASE("short period analysis: derivatives, modes and step response", "[linea
   const double a11 = d.z_alpha / den, a12 = (v + d.z_q) / den, b1 = d.z_elevator / den;
   const double a21 = d.m_alpha + d.m_alpha_dot * a11, a22 = d.m_q + d.m_alpha_dot * a12;
   const double b2 = d.m_elevator + d.m_alpha_dot * b1;
-  const double w = sp.frequency, s = sp.damping * w, wd = w * std::sqrt(1 - sp.damping * sp.damping);
+  const double w = sp.frequency, s = sp.damping * w,
+               wd = w * std::sqrt(1 - sp.damping * sp.damping);
   REQUIRE(sp.damping < 1.0);
   const auto check = [&](const StepValue& got, double n1, double n0, const char* what) {
     const double yss = n0 / (w * w);
@@ -176,7 +178,7 @@ TEST_CASE("short period analysis: derivatives, modes and step response", "[linea
     for (double time = 1e-5; time < 10.0; time += 1e-5)
       if (std::abs(y(time)) > std::abs(best)) best = y(time), best_t = time;
     if (std::abs(best) > std::abs(yss) * (1 + 1e-9)) {
-      CHECK(got.peak == Approx(best).epsilon(1e-7));   // flat at the peak: (dt)^2 w^2
+      CHECK(got.peak == Approx(best).epsilon(1e-7));  // flat at the peak: (dt)^2 w^2
       CHECK(got.peak_time == Approx(best_t).margin(1.1e-4));
     } else {
       CHECK(got.peak == got.steady_state);
@@ -235,9 +237,10 @@ TEST_CASE("linear analysis against the nonlinear response to a small elevator st
     if (time <= 1.5 + 1e-9)
       worst_two_state = std::max(worst_two_state, std::abs(nonlinear - two_state(time)));
   }
-  INFO("alpha: linearised vs nonlinear worst " << worst_linear / peak << " of the largest "
-       << peak << " rad; two-state vs nonlinear to 1.5 s worst "
-       << worst_two_state / std::abs(a * yss) << " of its steady state");
+  INFO("alpha: linearised vs nonlinear worst " << worst_linear / peak << " of the largest " << peak
+                                               << " rad; two-state vs nonlinear to 1.5 s worst "
+                                               << worst_two_state / std::abs(a * yss)
+                                               << " of its steady state");
   // Linearisation: the difference is second order in the 0.1-deg step plus the density
   // gradient A leaves out (the aircraft sinks a few cm): measured 1e-3 of the response over
   // 4 s; bar 0.5 %.
@@ -263,14 +266,16 @@ TEST_CASE("step response comparison: two-state, linearised and nonlinear peaks",
            std::to_string(p.alpha_tail.peak / units::kDegree) + " deg at " +
            std::to_string(p.alpha_tail.peak_time) + " s";
   };
-  INFO(show("two-state", c.two_state) << "\n" << show("linearised", c.linearized) << "\n"
+  INFO(show("two-state", c.two_state) << "\n"
+                                      << show("linearised", c.linearized) << "\n"
                                       << show("nonlinear", c.nonlinear));
   // The pitch-rate peak is the short-period overshoot, 0.3-1 s after the step: the
   // linearisation matches the nonlinear run to second order in the 0.1-deg step (bar 0.5 %,
   // as the 4-s alpha comparison above; one 5-ms sample in time), the two-state model to its
   // 1.3 % frequency error and the speed coupling it leaves out (bar 3 %, 0.05 s).
   CHECK(c.linearized.pitch_rate.peak == Approx(c.nonlinear.pitch_rate.peak).epsilon(5e-3));
-  CHECK(c.linearized.pitch_rate.peak_time == Approx(c.nonlinear.pitch_rate.peak_time).margin(0.0051));
+  CHECK(c.linearized.pitch_rate.peak_time ==
+        Approx(c.nonlinear.pitch_rate.peak_time).margin(0.0051));
   CHECK(c.two_state.pitch_rate.peak == Approx(c.nonlinear.pitch_rate.peak).epsilon(0.03));
   CHECK(c.two_state.pitch_rate.peak_time == Approx(c.nonlinear.pitch_rate.peak_time).margin(0.05));
   // alpha and alpha_t: the nonlinear alpha keeps moving with the phugoid (no overshoot, see
@@ -278,7 +283,8 @@ TEST_CASE("step response comparison: two-state, linearised and nonlinear peaks",
   // follows it (0.5 %); alpha_t too, which checks the linearised alpha_t formula.
   CHECK(c.linearized.alpha.peak == Approx(c.nonlinear.alpha.peak).epsilon(5e-3));
   CHECK(c.linearized.alpha_tail.peak == Approx(c.nonlinear.alpha_tail.peak).epsilon(5e-3));
-  CHECK(c.linearized.alpha_tail.peak_time == Approx(c.nonlinear.alpha_tail.peak_time).margin(0.0051));
+  CHECK(c.linearized.alpha_tail.peak_time ==
+        Approx(c.nonlinear.alpha_tail.peak_time).margin(0.0051));
   // Signs: a trailing-edge-down step pitches nose down.
   CHECK(c.nonlinear.pitch_rate.peak < 0.0);
   CHECK(c.nonlinear.alpha.peak < 0.0);

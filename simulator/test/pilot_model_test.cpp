@@ -19,8 +19,7 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 }  // namespace
 
-TEST_CASE("step response of the pilot filter is the inverse Laplace transform",
-          "[pilot_model]") {
+TEST_CASE("step response of the pilot filter is the inverse Laplace transform", "[pilot_model]") {
   // A unit step of the integrated error e (held by a zero pitch-rate error) through
   // G0(s) = (1 - tau s/2)(1 + TL s)/((1 + tau s/2)(1 + TI s)). Partial fractions of G0/s
   // with poles p1 = -2/tau, p2 = -1/TI, written from the factored form:
@@ -33,7 +32,9 @@ TEST_CASE("step response of the pilot filter is the inverse Laplace transform",
   const double p1 = -2 / tau, p2 = -1 / ti;
   const double b = numerator(p1) / ((tau / 2) * (1 + ti * p1) * p1);
   const double c = numerator(p2) / ((1 + tau * p2 / 2) * ti * p2);
-  const auto exact = [&](double t) { return kp * (1 + b * std::exp(p1 * t) + c * std::exp(p2 * t)); };
+  const auto exact = [&](double t) {
+    return kp * (1 + b * std::exp(p1 * t) + c * std::exp(p2 * t));
+  };
 
   const auto rate = [&](double, const State& x) { return pilot.derivative(x, 0.0); };
   State x(1.0, 0.0, 0.0);
@@ -78,8 +79,7 @@ TEST_CASE("pitch-rate command from a load-factor command", "[pilot_model]") {
   CHECK(pitch_rate_command(1.5, 70.0, 9.81) == Approx(0.5 * 9.81 / 70.0).epsilon(2 * kEps));
 }
 
-TEST_CASE("closing the loop on a first-order pitch plant leaves no steady error",
-          "[pilot_model]") {
+TEST_CASE("closing the loop on a first-order pitch plant leaves no steady error", "[pilot_model]") {
   // Plant dq/dt = -a q + bq delta_e with bq < 0 (trailing edge down pitches down), so the
   // steady-state q/delta_e = bq/a is negative and the seed's Kp = a/bq is too. The
   // integrator makes the loop type 1: q must settle exactly on q_c.

@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "core/units.h"
-#include "database_builder/reference_twin_otter.h"
 #include "simulator/pushover_assessment.h"
+#include "synthetic/reference_twin_otter.h"
 
 namespace tailsim::simulator {
 namespace {
@@ -46,12 +46,13 @@ PushoverRun hand_run(double nz_min, double gradient, double lighten_at, double f
 }
 
 TailLimitSchedule limits(double stall_deg, double break_deg) {
-  return {{-10.0 * kDeg, 10.0 * kDeg}, {stall_deg * kDeg, stall_deg * kDeg},
+  return {{-10.0 * kDeg, 10.0 * kDeg},
+          {stall_deg * kDeg, stall_deg * kDeg},
           {break_deg * kDeg, break_deg * kDeg}};
 }
 
 TEST_CASE("assessment: extremes, thresholds and flags on a hand-made pushover", "[assessment]") {
-  const AeroDatabase db = database_builder::reference_twin_otter();
+  const AeroDatabase db = synthetic::reference_twin_otter();
   // Push to 0 g: alpha_t min = -12 deg at t = 4 s with q = -5 deg/s.
   const PushoverAssessment a = assess_pushover(db, hand_run(0.0, 100.0, -1.0), limits(-15, -11));
   CHECK(a.trimmed);
@@ -59,9 +60,9 @@ TEST_CASE("assessment: extremes, thresholds and flags on a hand-made pushover", 
   CHECK(a.min_alpha_tail_time == Approx(4.0).margin(1e-12));
   CHECK(a.q_at_min_alpha_tail == Approx(-5.0 * kDeg).margin(1e-12));
   CHECK(a.min_nz == Approx(0.0).margin(1e-12));
-  CHECK(a.hinge_break);        // -12 < -11
-  CHECK_FALSE(a.tail_stall);   // -12 > -15
-  CHECK_FALSE(a.lightening);   // constant gradient
+  CHECK(a.hinge_break);       // -12 < -11
+  CHECK_FALSE(a.tail_stall);  // -12 > -15
+  CHECK_FALSE(a.lightening);  // constant gradient
   CHECK_FALSE(a.reversal);
   CHECK_FALSE(a.divergent);
   CHECK_FALSE(a.departure);
@@ -71,7 +72,7 @@ TEST_CASE("assessment: extremes, thresholds and flags on a hand-made pushover", 
 }
 
 TEST_CASE("assessment: lightening by the stated fraction, reversal, divergence", "[assessment]") {
-  const AeroDatabase db = database_builder::reference_twin_otter();
+  const AeroDatabase db = synthetic::reference_twin_otter();
   // Force held from 0.7 g on: S(nz) = 30 N / (1 - nz), least at 0 g: 30 N/g, i.e. 70 %
   // lighter than S_ref = 100 N/g (the first sample <= 0.8 g, before the hold) ->
   // lightening at a 50 % fraction, not at 75 %.

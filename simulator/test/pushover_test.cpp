@@ -1,20 +1,19 @@
 // Pushovers on the reference database: the seed's qualitative findings (Ch. 6).
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <span>
-#include <algorithm>
-#include <cstdio>
 #include <vector>
 
 #include "core/units.h"
-#include "database_builder/reference_twin_otter.h"
+#include "simulator/pilot_gain.h"
 #include "simulator/pushover_assessment.h"
 #include "simulator/pushover_battery.h"
 #include "simulator/pushover_run.h"
-#include "simulator/pilot_gain.h"
 #include "simulator/simulation.h"
 #include "simulator/trim.h"
 #include "simulator/twin_otter_mass.h"
+#include "synthetic/reference_twin_otter.h"
 
 namespace tailsim::simulator {
 namespace {
@@ -22,7 +21,7 @@ namespace {
 constexpr double kDeg = units::kDegree;
 
 const AeroDatabase& reference() {
-  static const AeroDatabase db = database_builder::reference_twin_otter();
+  static const AeroDatabase db = synthetic::reference_twin_otter();
   return db;
 }
 
@@ -125,7 +124,8 @@ TEST_CASE("alpha_t at zero g falls with decreasing airspeed (seed 6.3)", "[pusho
   }
 }
 
-TEST_CASE("alpha_t falls with pitch rate by more than the kinematic l_t q / V", "[pushover][finding]") {
+TEST_CASE("alpha_t falls with pitch rate by more than the kinematic l_t q / V",
+          "[pushover][finding]") {
   // The seed's Fig. 6.13: alpha_t against q at zero g across a zero-g battery over airspeed
   // (pilot model, clean tail), one line per flap setting, values noted when n reaches 0.
   // The slope is more than the tail's kinematic term l_t/V and inside the seed's 0.2-0.4 deg
@@ -156,10 +156,9 @@ TEST_CASE("alpha_t falls with pitch rate by more than the kinematic l_t q / V", 
       sqq += (q[k] - mq) * (q[k] - mq);
     }
     const double slope = sqa / sqq;
-    WARN("flaps " << flap << ": d alpha_t / d q at zero g = " << slope
-                  << " deg per deg/s over q " << q.front() << " .. " << q.back()
-                  << " deg/s, alpha_t " << at.front() << " .. " << at.back()
-                  << " deg (kinematic l_t/V up to " << kinematic << ")");
+    WARN("flaps " << flap << ": d alpha_t / d q at zero g = " << slope << " deg per deg/s over q "
+                  << q.front() << " .. " << q.back() << " deg/s, alpha_t " << at.front() << " .. "
+                  << at.back() << " deg (kinematic l_t/V up to " << kinematic << ")");
     CHECK(q.front() < q.back());    // slower: more negative q at zero g
     CHECK(at.front() < at.back());  // and lower alpha_t
     CHECK(slope > kinematic);
@@ -168,7 +167,8 @@ TEST_CASE("alpha_t falls with pitch rate by more than the kinematic l_t q / V", 
   }
 }
 
-TEST_CASE("flaps 20: a stick-force pushover diverges with the iced tail, not the clean", "[pushover][finding]") {
+TEST_CASE("flaps 20: a stick-force pushover diverges with the iced tail, not the clean",
+          "[pushover][finding]") {
   const TailLimitSchedule iced_limits = tail_limit_schedule(reference().tail(IceState::iced));
   for (double v : {80.0, 90.0, 100.0, 110.0}) {
     const PushoverAssessment clean = fly(20.0, v, IceState::clean, PushoverCommandMode::stick);
@@ -184,49 +184,19 @@ TEST_CASE("flaps 20: a stick-force pushover diverges with the iced tail, not the
   }
 }
 
-TEST_CASE("the clean aircraft shows no stick-force reversal down to 0.5 g (25.143)", "[pushover][finding]") {
+TEST_CASE("the clean aircraft shows no stick-force reversal down to 0.5 g (25.143)",
+          "[pushover][finding]") {
   for (double flap : {0.0, 10.0, 20.0})
     for (double v : {80.0, 100.0})
       for (PushoverCommandMode m : {PushoverCommandMode::pilot, PushoverCommandMode::stick}) {
         const PushoverAssessment a = fly(flap, v, IceState::clean, m);
-        INFO("flap " << flap << " KCAS " << v << " gradient ref " << a.gradient_reference
-                     << " min " << a.gradient_min << " N/g");
+        INFO("flap " << flap << " KCAS " << v << " gradient ref " << a.gradient_reference << " min "
+                     << a.gradient_min << " N/g");
         REQUIRE(a.trimmed);
         CHECK(a.min_nz < 0.5);  // the check covers the whole range down to 0.5 g
         CHECK_FALSE(a.reversal);
         CHECK(a.gradient_min > 0.0);
       }
-}
-
-// Diagnostics (hidden; docs/analyses.md quotes their numbers): the battery table, the
-// pitch-rate runs and the doublet windows.
-TEST_CASE("qprobe", "[.qprobe]") {
-  for (double v : {90.0, 110.0})
-    for (double target : {0.0, 0.2, 0.4, 0.6}) {
-      const PushoverAssessment a = fly(0.0, v, IceState::clean, PushoverCommandMode::pilot,
-                                       zero_g_pushover_profile(target));
-      std::printf("v %g target %g at_min %.3f q %.3f nz %.3f\n", v, target, a.min_alpha_tail / kDeg,
-                  a.q_at_min_alpha_tail / kDeg, a.min_nz);
-    }
-}
-
-TEST_CASE("probe", "[.probe]") {
-  for (double flap : {0.0, 20.0, 40.0})
-    for (double v : {80.0, 90.0, 100.0, 110.0})
-      for (IceState ice : {IceState::clean, IceState::iced})
-        for (PushoverCommandMode m : {PushoverCommandMode::pilot, PushoverCommandMode::elevator,
-                                      PushoverCommandMode::stick}) {
-          const PushoverAssessment a = fly(flap, v, ice, m);
-          std::printf(
-              "flap %2.0f v %3.0f %s mode %d trim %d at_min %6.2f q %6.2f nz %5.2f..%5.2f fin %5.2f "
-              "stall %6.2f brk %6.2f de %5.2f maxde %5.2f S %6.1f %6.1f hb%d ts%d lt%d rv%d dv%d dp%d pc%d\n",
-              flap, v, ice == IceState::clean ? "clean" : "iced ", static_cast<int>(m), a.trimmed,
-              a.min_alpha_tail / kDeg, a.q_at_min_alpha_tail / kDeg, a.min_nz, a.max_nz, a.final_nz,
-              a.stall_alpha_tail / kDeg, a.hinge_break_alpha_tail / kDeg,
-              a.elevator_at_min_alpha_tail / kDeg, a.max_elevator / kDeg, a.gradient_reference,
-              a.gradient_min, a.hinge_break, a.tail_stall, a.lightening, a.reversal, a.divergent,
-              a.departure, a.positive_control);
-        }
 }
 
 }  // namespace
@@ -235,7 +205,8 @@ TEST_CASE("probe", "[.probe]") {
 namespace tailsim::simulator {
 namespace {
 
-TEST_CASE("a pushover battery equals the serial runs, for any thread count", "[pushover][battery]") {
+TEST_CASE("a pushover battery equals the serial runs, for any thread count",
+          "[pushover][battery]") {
   PushoverRequest base;
   base.command = PushoverCommandMode::stick;
   const std::vector<double> flaps{0.0, 20.0 * units::kDegree};
@@ -332,22 +303,12 @@ TEST_CASE("flaps 40: a pilot-model doublet dies out, clean and iced", "[pushover
   const std::vector<double> iced = doublet_nz(40.0, 90.0, IceState::iced, 0.05, 40.0);
   const double clean_early = peak_to_peak(clean, 2, 10), clean_late = peak_to_peak(clean, 20, 30);
   const double iced_early = peak_to_peak(iced, 2, 10), iced_late = peak_to_peak(iced, 20, 30);
-  WARN("peak-to-peak nz 2-10 s / 20-30 s: clean " << clean_early << " / " << clean_late
-                                                 << ", iced " << iced_early << " / " << iced_late);
-  for (const double early : {clean_early, iced_early}) CHECK(early < 0.2);  // the 0.1-g command's size
+  WARN("peak-to-peak nz 2-10 s / 20-30 s: clean " << clean_early << " / " << clean_late << ", iced "
+                                                  << iced_early << " / " << iced_late);
+  for (const double early : {clean_early, iced_early})
+    CHECK(early < 0.2);                    // the 0.1-g command's size
   CHECK(clean_late < 0.05 * clean_early);  // died out
   CHECK(iced_late < 0.05 * iced_early);
-}
-
-TEST_CASE("dprobe", "[.dprobe]") {
-  for (double v : {70.0, 80.0, 90.0})
-    for (IceState ice : {IceState::clean, IceState::iced}) {
-      const std::vector<double> nz = doublet_nz(40.0, v, ice, v == 70.0 ? 0.0 : 0.05, 60.0);
-      std::printf("v %g %s pp 2-10 %.4f 10-20 %.4f 20-30 %.4f 30-40 %.4f 40-50 %.4f 50-60 %.4f\n", v,
-                  ice == IceState::clean ? "clean" : "iced", peak_to_peak(nz, 2, 10),
-                  peak_to_peak(nz, 10, 20), peak_to_peak(nz, 20, 30), peak_to_peak(nz, 30, 40),
-                  peak_to_peak(nz, 40, 50), peak_to_peak(nz, 50, 60));
-    }
 }
 
 }  // namespace

@@ -79,8 +79,8 @@ TEST_CASE("a replay of a disturbed model shows in the fit metrics", "[replay]") 
   AircraftSetup heavy = f.setup;
   heavy.mass.iyy *= 1.2;
   const SimulationHistory<double> h = replay(f.db, heavy, f.record);
-  const FitMetrics m = fit_metrics(h.time, f.truth.channel(OutputChannel::q),
-                                   h.channel(OutputChannel::q));
+  const FitMetrics m =
+      fit_metrics(h.time, f.truth.channel(OutputChannel::q), h.channel(OutputChannel::q));
   INFO("U " << m.theil_u << " corr " << m.correlation);
   CHECK(m.theil_u > 0.01);
   CHECK(m.rms > 1e-4);

@@ -20,8 +20,8 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 // Twin Otter, seed Table 3.1 low values (lbm ft^2) and the 10,000-lb analysis weight.
 MassProperties<double> twin_otter() {
   const double lbm_ft2 = u::kPoundMass * u::kFoot * u::kFoot;
-  return {10000.0 * u::kPoundMass, 621477.0 * lbm_ft2, 793990.0 * lbm_ft2,
-          1137120.0 * lbm_ft2, 35357.0 * lbm_ft2};
+  return {10000.0 * u::kPoundMass, 621477.0 * lbm_ft2, 793990.0 * lbm_ft2, 1137120.0 * lbm_ft2,
+          35357.0 * lbm_ft2};
 }
 
 Mat3 inertia_tensor(const MassProperties<double>& m) {
@@ -63,8 +63,7 @@ TEST_CASE("the derivative agrees with the vector forms of the equations", "[rigi
   const Vec3 wdot = j.partialPivLu().solve(w.moment - omega.cross(j * omega));
   // Euler-angle rates mapped back to body rates must give omega (Etkin & Reid eq. 4.4,4).
   const double ph = euler(0), th = euler(1);
-  const double phd = dx[rigid_body::kPhi], thd = dx[rigid_body::kTheta],
-               psd = dx[rigid_body::kPsi];
+  const double phd = dx[rigid_body::kPhi], thd = dx[rigid_body::kTheta], psd = dx[rigid_body::kPsi];
   const Vec3 omega_back(phd - psd * std::sin(th),
                         thd * std::cos(ph) + psd * std::sin(ph) * std::cos(th),
                         -thd * std::sin(ph) + psd * std::cos(ph) * std::cos(th));
@@ -142,9 +141,8 @@ TEST_CASE("airspeed, alpha, beta and gamma from the body velocity", "[rigid_body
   CHECK(angle_of_attack(x) == Approx(alpha).epsilon(8 * kEps));
   CHECK(sideslip(x) == Approx(beta).epsilon(64 * kEps));
   // Wings level, no sideslip: gamma = theta - alpha (an identity independent of asin).
-  const RigidBodyState<double> x_sym =
-      state(Vec3(v * std::cos(alpha), 0.0, v * std::sin(alpha)), Vec3::Zero(),
-            Vec3(0.0, theta, 0.3), Vec3::Zero());
+  const RigidBodyState<double> x_sym = state(Vec3(v * std::cos(alpha), 0.0, v * std::sin(alpha)),
+                                             Vec3::Zero(), Vec3(0.0, theta, 0.3), Vec3::Zero());
   CHECK(flight_path_angle(x_sym) == Approx(theta - alpha).epsilon(64 * kEps));
 }
 

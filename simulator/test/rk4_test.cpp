@@ -46,7 +46,7 @@ TEST_CASE("global error on a smooth maneuver falls as dt^4", "[rk4]") {
     const double phi = phi0 + p * t, c = std::cos(phi), s = std::sin(phi);
     const Vec3 v_ned = v_ned0 + Vec3(0.0, 0.0, g * t);
     RigidBodyState<double> x;
-    x << v_ned(0), c * v_ned(1) + s * v_ned(2), -s * v_ned(1) + c * v_ned(2),  // u v w
+    x << v_ned(0), c * v_ned(1) + s * v_ned(2), -s * v_ned(1) + c * v_ned(2),    // u v w
         p, 0.0, 0.0, phi, 0.0, 0.0,                                              // rates, angles
         v_ned0(0) * t, v_ned0(1) * t, 1000.0 - v_ned0(2) * t - 0.5 * g * t * t;  // N E h
     return x;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "simulator/aero_buildup.h"
+#include "simulator/aero_buildup_jets.h"
 #include "simulator/linear_database.h"
 
 using namespace tailsim;
@@ -119,7 +120,7 @@ AeroDatabase database(Layout layout) {
   const std::vector<double> flaps{0.0, 0.35};
   const std::vector<double>* flap = layout == Layout::rates_and_lateral ? nullptr : &flaps;
   const WingBodyTables& b = base.wing_body();
-  WingBodyTables wb{varied(b.cx, flap, 1), varied(b.cz, flap, 2),    varied(b.cm, flap, 3),
+  WingBodyTables wb{varied(b.cx, flap, 1),   varied(b.cz, flap, 2),   varied(b.cm, flap, 3),
                     varied(b.cz_q, flap, 4), varied(b.cm_q, flap, 5), b.cm0_trim_bias};
   if (layout == Layout::mixed) wb.cz = varied(b.cz, nullptr, 2);  // CZ_wb on another grid
   // Lateral tables on CZq_wb's grid (alpha every degree), or on that grid with two flaps.
@@ -128,10 +129,9 @@ AeroDatabase database(Layout layout) {
     const GriddedTable g = varied(on, flap, s);
     return GriddedTable(name, "1/rad", "test", g.grid().axes(), g.values());
   };
-  LateralTables lat{t("CY_beta", 10), t("CY_p", 11),    t("CY_r", 12),    t("CY_da", 13),
-                    t("CY_dr", 14),   t("Cl_beta", 15), t("Cl_p", 16),    t("Cl_r", 17),
-                    t("Cl_da", 18),   t("Cl_dr", 19),   t("Cn_beta", 20), t("Cn_p", 21),
-                    t("Cn_r", 22),    t("Cn_da", 23),   t("Cn_dr", 24)};
+  LateralTables lat{t("CY_beta", 10), t("CY_p", 11), t("CY_r", 12), t("CY_da", 13), t("CY_dr", 14),
+                    t("Cl_beta", 15), t("Cl_p", 16), t("Cl_r", 17), t("Cl_da", 18), t("Cl_dr", 19),
+                    t("Cn_beta", 20), t("Cn_p", 21), t("Cn_r", 22), t("Cn_da", 23), t("Cn_dr", 24)};
   if (layout == Layout::mixed) {
     const GriddedTable g = varied(on, nullptr, 25);
     lat.cn_r = GriddedTable("Cn_r", "1/rad", "test", g.grid().axes(), g.values());
@@ -149,10 +149,9 @@ AeroDatabase database(Layout layout) {
 }  // namespace
 
 TEST_CASE("shared-grid build-up equals the per-table build-up bit for bit", "[aero_buildup]") {
-  const auto [layout, shared_rates_lateral, shared_all] =
-      GENERATE(std::tuple{Layout::linear, false, true},
-               std::tuple{Layout::rates_and_lateral, true, true},
-               std::tuple{Layout::two_flaps, true, true}, std::tuple{Layout::mixed, false, false});
+  const auto [layout, shared_rates_lateral, shared_all] = GENERATE(
+      std::tuple{Layout::linear, false, true}, std::tuple{Layout::rates_and_lateral, true, true},
+      std::tuple{Layout::two_flaps, true, true}, std::tuple{Layout::mixed, false, false});
   const AeroDatabase db = database(layout);
   const SharedGrids& s = db.shared_grids();
   INFO("layout " << static_cast<int>(layout));

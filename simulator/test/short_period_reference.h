@@ -64,8 +64,8 @@ inline Hand hand_short_period(const LinearDatabaseInput& in, const AircraftSetup
 struct Fit {
   double sigma, omega_d, rms;
 };
-inline Eigen::VectorXd projected(const std::vector<double>& tau, const Eigen::VectorXd& y,
-                                 double s, double w) {
+inline Eigen::VectorXd projected(const std::vector<double>& tau, const Eigen::VectorXd& y, double s,
+                                 double w) {
   Eigen::MatrixXd basis(y.size(), 4);
   for (Eigen::Index i = 0; i < y.size(); ++i) {
     const double t = tau[i], e = std::exp(s * t);

@@ -50,18 +50,16 @@ TEST_CASE("substeps land on every output time", "[simulation]") {
   CHECK(substeps(0.0, 0.001, 0.02) == 1);
   CHECK_THROWS_AS(check_time_base(std::vector<double>{}), std::invalid_argument);
   CHECK_THROWS_AS(check_time_base(std::vector<double>{0.0, 0.1, 0.1}), std::invalid_argument);
-  CHECK_THROWS_AS(check_time_base(std::vector<double>{0.0, std::nan("")}),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(check_time_base(std::vector<double>{0.0, std::nan("")}), std::invalid_argument);
 }
 
 TEST_CASE("a run on its step's time base is the plain RK4 integration", "[simulation]") {
   const Trimmed f;
   REQUIRE(f.trim.converged);
   const double de = f.trim.elevator;
-  const AircraftModel model(
-      f.db, f.setup,
-      inputs(PitchInputMode::elevator, {0.0, 1.0, 1.5, 2.0}, {de, de, de + 0.03, de},
-             f.trim.thrust_coefficient, 0.01));
+  const AircraftModel model(f.db, f.setup,
+                            inputs(PitchInputMode::elevator, {0.0, 1.0, 1.5, 2.0},
+                                   {de, de, de + 0.03, de}, f.trim.thrust_coefficient, 0.01));
   const AircraftState<double> x0 = model.steady_state(f.trim.body, de);
   const std::vector<double> times = regular_time_base(0.0, kDefaultTimeStep, 150);
   const SimulationHistory<double> h = simulate(model, x0, times);
@@ -123,15 +121,15 @@ TEST_CASE("a run in substeps, inputs on several time bases, is plain RK4 bit for
   // output), rudder on the pitch table's time base, aileron on a base of its own.
   const Trimmed f;
   REQUIRE(f.trim.converged);
-  const AircraftModel probe(f.db, f.setup,
-                            inputs(PitchInputMode::elevator, {0.0}, {f.trim.elevator},
-                                   f.trim.thrust_coefficient));
+  const AircraftModel probe(
+      f.db, f.setup,
+      inputs(PitchInputMode::elevator, {0.0}, {f.trim.elevator}, f.trim.thrust_coefficient));
   const double hold =
       probe.evaluate(0.0, probe.steady_state(f.trim.body, f.trim.elevator)).stick_force;
   const std::vector<double> base{0.0, 0.3, 0.6, 0.9, 1.2};
-  AircraftInputs in = inputs(PitchInputMode::stick_force, base,
-                             {hold, hold + 40.0, hold - 40.0, hold, hold},
-                             f.trim.thrust_coefficient);
+  AircraftInputs in =
+      inputs(PitchInputMode::stick_force, base, {hold, hold + 40.0, hold - 40.0, hold, hold},
+             f.trim.thrust_coefficient);
   in.rudder = time_table("rudder", "rad", base, {0.0, 0.0, 0.01, 0.0, 0.0});
   in.aileron = time_table("aileron", "rad", {0.0, 0.25, 0.5}, {0.0, 0.02, 0.0});
   const AircraftModel model(f.db, f.setup, std::move(in));
@@ -163,9 +161,9 @@ TEST_CASE("off-step output times: the run steps to them exactly", "[simulation]"
   // agree to the O(h^4) error, measured ~1e-9 rad; bar 1e-7 rad.
   const Trimmed f;
   REQUIRE(f.trim.converged);
-  const AircraftModel model(f.db, f.setup,
-                            inputs(PitchInputMode::elevator, {0.0}, {f.trim.elevator + 0.02},
-                                   f.trim.thrust_coefficient));
+  const AircraftModel model(
+      f.db, f.setup,
+      inputs(PitchInputMode::elevator, {0.0}, {f.trim.elevator + 0.02}, f.trim.thrust_coefficient));
   const AircraftState<double> x0 = model.steady_state(f.trim.body, f.trim.elevator);
   const std::vector<double> odd{0.0, 0.013, 0.05, 0.0731, 0.5, 1.0, 1.999, 2.0};
   const SimulationHistory<double> h = simulate(model, x0, odd, 0.005);
@@ -257,9 +255,9 @@ TEST_CASE("a Jet state flows through the run", "[simulation]") {
   AircraftState<double> up = x0, down = x0;
   up[rb::kW] += step;
   down[rb::kW] -= step;
-  const double fd =
-      (simulate(model, up, times).outputs.back().alpha -
-       simulate(model, down, times).outputs.back().alpha) / (2 * step);
+  const double fd = (simulate(model, up, times).outputs.back().alpha -
+                     simulate(model, down, times).outputs.back().alpha) /
+                    (2 * step);
   CHECK(hj.outputs.back().alpha.v[0] == Approx(fd).epsilon(1e-3));
   CHECK(std::abs(fd) > 1e-4);
 }

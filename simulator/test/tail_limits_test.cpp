@@ -9,7 +9,7 @@
 
 #include "core/input_error.h"
 #include "core/units.h"
-#include "database_builder/reference_twin_otter.h"
+#include "synthetic/reference_twin_otter.h"
 
 namespace {
 
@@ -112,9 +112,8 @@ TEST_CASE("tail limits: not found, clamping and bad options", "[tail_limits]") {
   CHECK_FALSE(tail_stall_angle(flat, 0.0).found);
 }
 
-TEST_CASE("tail limits: reference database, iced tail stalls and breaks earlier",
-          "[tail_limits]") {
-  const AeroDatabase db = database_builder::reference_twin_otter();
+TEST_CASE("tail limits: reference database, iced tail stalls and breaks earlier", "[tail_limits]") {
+  const AeroDatabase db = synthetic::reference_twin_otter();
   for (double de_deg : {-10.0, 0.0, 10.0}) {
     const double de = de_deg * kDeg;
     const TailLimits clean = tail_limits(db.tail(IceState::clean), de);
@@ -138,7 +137,7 @@ TEST_CASE("tail limits: reference database, iced tail stalls and breaks earlier"
 
 TEST_CASE("tail limit schedule: the exact angles on the elevator breakpoints, linear between",
           "[tail_limits]") {
-  const AeroDatabase db = database_builder::reference_twin_otter();
+  const AeroDatabase db = synthetic::reference_twin_otter();
   const TailTables& iced = db.tail(IceState::iced);
   const TailLimitSchedule s = tail_limit_schedule(iced);
   REQUIRE(s.elevator.size() >= 2);

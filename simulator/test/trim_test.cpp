@@ -21,7 +21,7 @@ namespace rb = tailsim::simulator::rigid_body;
 namespace {
 
 constexpr double kG = units::kStandardGravity;
-constexpr double kSpeed = 55.0;                       // m/s TAS, about 107 kt
+constexpr double kSpeed = 55.0;                      // m/s TAS, about 107 kt
 constexpr double kAltitude = 7000.0 * units::kFoot;  // the seed's analysis altitude
 
 AircraftSetup twin_otter() {
@@ -45,8 +45,7 @@ AircraftState<double> rates(const AeroDatabase& db, const AircraftSetup& s, cons
 
 }  // namespace
 
-TEST_CASE("trim: 1-g level flight against a hand balance of the linear derivatives",
-          "[trim]") {
+TEST_CASE("trim: 1-g level flight against a hand balance of the linear derivatives", "[trim]") {
   // The fixture reproduces its linear totals exactly at its reference point (alpha_r, de_r).
   // Rebuild it about the last trim until the trim sits on its reference point; then the
   // balance can be written from the totals alone (no build-up code):
@@ -80,10 +79,9 @@ TEST_CASE("trim: 1-g level flight against a hand balance of the linear derivativ
   const double w = setup.mass.mass * kG, a = t.alpha, de = t.elevator;
   // Bar: 1e-9 of the weight. The trim's residual (< 1e-10 m/s^2) is 5e-7 N of 44 kN, i.e.
   // 1e-11 W; the totals are summed in a different order than the build-up (rounding 1e-15).
-  CHECK(std::abs(qs * (d.cx0 + d.cx_alpha * a + d.cx_alpha2 * a * a) +
-                 t.thrust_coefficient * qs - w * std::sin(a)) < 1e-9 * w);
-  CHECK(std::abs(qs * (d.cz0 + d.cz_alpha * a + d.cz_elevator * de) + w * std::cos(a)) <
-        1e-9 * w);
+  CHECK(std::abs(qs * (d.cx0 + d.cx_alpha * a + d.cx_alpha2 * a * a) + t.thrust_coefficient * qs -
+                 w * std::sin(a)) < 1e-9 * w);
+  CHECK(std::abs(qs * (d.cz0 + d.cz_alpha * a + d.cz_elevator * de) + w * std::cos(a)) < 1e-9 * w);
   CHECK(std::abs(qs * in.wing.chord * (d.cm0 + d.cm_alpha * a + d.cm_elevator * de)) <
         1e-9 * w * in.wing.chord);
   CHECK(t.body[rb::kTheta] == Approx(a).margin(1e-15));
@@ -108,8 +106,8 @@ TEST_CASE("trim: a 60-s run from a KCAS trim holds alpha", "[trim]") {
   const TrimResult t = trim(db, setup, r);
   REQUIRE(t.trimmed());
   // KCAS to KTAS through the standard atmosphere (core/airspeed.h, tested there).
-  CHECK(t.true_airspeed == Approx(tas_from_cas(r.airspeed, standard_atmosphere(kAltitude)))
-                               .epsilon(1e-14));
+  CHECK(t.true_airspeed ==
+        Approx(tas_from_cas(r.airspeed, standard_atmosphere(kAltitude))).epsilon(1e-14));
   CHECK(t.true_airspeed > r.airspeed);  // TAS > CAS at 7,000 ft
   const AircraftModel model(db, setup, trim_inputs(t));
   AircraftState<double> x = model.steady_state(t.body, t.elevator);
@@ -120,7 +118,8 @@ TEST_CASE("trim: a 60-s run from a KCAS trim holds alpha", "[trim]") {
   double worst = 0.0;
   for (long k = 0; k < std::lround(60.0 / dt); ++k) {
     x = rk4_step(f, k * dt, x, dt);
-    worst = std::max(worst, std::abs(angle_of_attack<double>(aircraft_model::Body::get(x)) - t.alpha));
+    worst =
+        std::max(worst, std::abs(angle_of_attack<double>(aircraft_model::Body::get(x)) - t.alpha));
   }
   INFO("worst alpha drift " << worst << " rad");
   CHECK(worst < 1e-6);  // the issue's bar
@@ -205,7 +204,7 @@ TEST_CASE("trim: coordinated turn has load factor 1/cos(bank)", "[trim]") {
     CHECK(std::abs(e.derivative[rb::kTheta]) < 1e-12);
     CHECK(e.derivative[rb::kPsi] == Approx(kG * std::tan(r.bank) / kSpeed).epsilon(1e-12));
     CHECK(std::abs(e.derivative[rb::kAltitude]) < 1e-9);  // level
-    CHECK(t.body[rb::kPhi] * r.bank > 0.0);                // banked the right way
+    CHECK(t.body[rb::kPhi] * r.bank > 0.0);               // banked the right way
   }
 }
 
@@ -254,7 +253,8 @@ TEST_CASE("trim: no trim is a status with the reason", "[trim]") {
     const double a12 = 12.0 * units::kDegree;
     for (double a : alpha.breakpoints) {
       const double x = std::min(a, a12);
-      values.push_back(wb.cz(x, in.flap, in.thrust_coefficient) + (a > a12 ? 3.0 * (a - a12) : 0.0));
+      values.push_back(wb.cz(x, in.flap, in.thrust_coefficient) +
+                       (a > a12 ? 3.0 * (a - a12) : 0.0));
     }
     WingBodyTables stall = wb;
     stall.cz = GriddedTable("CZ_wb", "1", "stalled test wing", wb.cz.grid().axes(), values);

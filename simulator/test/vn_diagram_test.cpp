@@ -7,10 +7,10 @@
 
 #include "core/atmosphere.h"
 #include "core/units.h"
-#include "database_builder/reference_twin_otter.h"
 #include "simulator/linear_database.h"
 #include "simulator/trim.h"
 #include "simulator/twin_otter_mass.h"
+#include "synthetic/reference_twin_otter.h"
 
 namespace {
 
@@ -69,8 +69,8 @@ TEST_CASE("vn: linear database against the closed-form steady pull-up", "[vn]") 
   const double kcas = 100.0 * kKt;
   const VnCondition c{.flap = 0.0, .thrust_coefficient = std::nullopt, .calibrated_airspeed = kcas};
   // The 1-g trim's alpha_t, then two limits 3 and 1.5 deg below it.
-  const VnPoint p0 = vn_point(make_linear_database(in), c, o, [](double) { return -1.0; },
-                              [](double) { return -1.0; });
+  const VnPoint p0 = vn_point(
+      make_linear_database(in), c, o, [](double) { return -1.0; }, [](double) { return -1.0; });
   REQUIRE(p0.trim_status == TrimStatus::converged);
   const double stall = p0.trim_alpha_tail - 3.0 * kDeg, brk = p0.trim_alpha_tail - 1.5 * kDeg;
   // The fixture equals its linear totals (value and slopes) only at its reference point:
@@ -80,13 +80,13 @@ TEST_CASE("vn: linear database against the closed-form steady pull-up", "[vn]") 
   for (int k = 0; k < 8; ++k) {
     in.reference_alpha = p.stall.alpha;
     in.reference_elevator = p.stall.elevator;
-    p = vn_point(make_linear_database(in), c, o, [&](double) { return stall; },
-                 [&](double) { return brk; });
+    p = vn_point(
+        make_linear_database(in), c, o, [&](double) { return stall; }, [&](double) { return brk; });
   }
   REQUIRE(p.stall.status == VnStatus::reached);
   REQUIRE(p.hinge_break.status == VnStatus::reached);
-  const ClosedForm cf{in, p.true_airspeed,
-                      standard_atmosphere(o.altitude).density_kg_m3, o.mass.mass * kG};
+  const ClosedForm cf{in, p.true_airspeed, standard_atmosphere(o.altitude).density_kg_m3,
+                      o.mass.mass * kG};
   const double q_stall = cf.pitch_rate_at(stall);
   const double n_stall = 1.0 + q_stall * p.true_airspeed / kG;
   WARN("closed form: q " << q_stall / kDeg << " deg/s, n " << n_stall << "; vn: q "
@@ -119,7 +119,7 @@ TEST_CASE("a push-over trim past the reference tail's elevator stop is an elevat
   // The tail tables end at the stops (-26.6 .. +14.2 deg) and clamp there: a steady push that
   // needs more trailing-edge-down elevator cannot converge, and stalls at the stop. That is
   // the elevator limit (the V-n diagram's elevator_limit), not a failure to converge.
-  const AeroDatabase db = database_builder::reference_twin_otter();
+  const AeroDatabase db = synthetic::reference_twin_otter();
   AircraftSetup setup;
   setup.mass = twin_otter_mass();
   TrimRequest r;
@@ -134,7 +134,7 @@ TEST_CASE("a push-over trim past the reference tail's elevator stop is an elevat
 }
 
 TEST_CASE("vn: reference database, parallel equals serial and the seed's trends", "[vn]") {
-  const AeroDatabase db = database_builder::reference_twin_otter();
+  const AeroDatabase db = synthetic::reference_twin_otter();
   VnGrid g = seed_grid();
   const std::vector<VnPoint> iced = vn_diagram(db, g, options(IceState::iced), 2);
   const std::vector<VnPoint> serial = vn_diagram(db, g, options(IceState::iced), 1);
@@ -182,8 +182,9 @@ TEST_CASE("vn: reference database, parallel equals serial and the seed's trends"
   const std::vector<VnPoint> clean = vn_diagram(db, some, options(IceState::clean), 2);
   const std::vector<VnPoint> ice = vn_diagram(db, some, options(IceState::iced), 2);
   for (std::size_t i = 0; i < clean.size(); ++i) {
-    INFO("flap " << clean[i].condition.flap / kDeg << " CT " << *clean[i].condition.thrust_coefficient
-                 << " KCAS " << clean[i].condition.calibrated_airspeed / kKt << ": clean "
+    INFO("flap " << clean[i].condition.flap / kDeg << " CT "
+                 << *clean[i].condition.thrust_coefficient << " KCAS "
+                 << clean[i].condition.calibrated_airspeed / kKt << ": clean "
                  << to_string(clean[i].stall.status) << " nz " << clean[i].stall.nz << ", iced "
                  << to_string(ice[i].stall.status) << " nz " << ice[i].stall.nz);
     CHECK(clean[i].stall.status != VnStatus::at_trim);

@@ -1,0 +1,29 @@
+# tailsim_workflows: what combines the domain modules into a user's jobs: the pipeline
+# (pipeline_run.h), campaign estimation per configuration and alpha bin, the build
+# campaign and sim case files, equation-error and output-error model presets, replay of
+# flight records through the simulator, and tuning a database against them. May use every
+# module below; nothing below may include it (tests/check_module_dependencies.cmake). The
+# command line (app/) adds argument parsing and terminal and JSON output only.
+find_package(tomlplusplus REQUIRED)
+add_library(tailsim_workflows STATIC
+  toml_reader.cpp
+  build_campaign.cpp
+  campaign_estimation.cpp
+  database_source.cpp
+  equation_error_model.cpp
+  output_error_fit.cpp
+  sim_case.cpp
+  maneuver_replay.cpp
+  replay_start_window.cpp
+  tuning_parameters.cpp
+  tuning_model.cpp
+  database_tuning.cpp
+  pipeline_campaign.cpp
+  pipeline_run.cpp
+  pipeline_report.cpp
+)
+tailsim_module(tailsim_workflows workflows)
+target_link_libraries(tailsim_workflows
+  PUBLIC tailsim_core tailsim_flight_data tailsim_estimation tailsim_windtunnel_data
+         tailsim_database_builder tailsim_simulator tailsim_report tailsim_synthetic
+  PRIVATE $<BUILD_INTERFACE:tailsim_version> tomlplusplus::tomlplusplus fmt::fmt Ceres::ceres)

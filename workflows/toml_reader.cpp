@@ -1,0 +1,117 @@
+#include "workflows/toml_reader.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/input_error.h"
+
+namespace tailsim::workflows {
+
+toml::table TomlReader::parse(std::string_view docs) const {
+  try {
+    return toml::parse_file(file_.string());
+  } catch (const toml::parse_error& e) {
+    fail(e.source(), {}, std::string(e.description()),
+         fmt::format("fix the TOML syntax ({} shows a valid file)", docs));
+  }
+}
+
+void TomlReader::fail(const toml::source_region& where, const std::string& key,
+                      const std::string& problem, const std::string& fix) const {
+  InputLocation at;
+  at.file = file_.string();
+  if (where.begin.line > 0) at.line = where.begin.line;
+  if (where.begin.column > 0) at.column = where.begin.column;
+  at.channel = key;
+  throw InputError(at, problem, fix);
+}
+
+void TomlReader::known(const toml::table& t, const std::vector<std::string_view>& keys,
+                       const std::string& where) const {
+  for (const auto& [key, node] : t) {
+    if (std::find(keys.begin(), keys.end(), key.str()) != keys.end()) continue;
+    std::string list;
+    for (const auto k : keys) list.append(list.empty() ? "" : ", ").append(k);
+    fail(key.source(), std::string(key.str()),
+         fmt::format("unknown key '{}' in {}", key.str(), where), fmt::format("use only {}", list));
+  }
+}
+
+const toml::table& TomlReader::table(const toml::table& t, const char* key, bool required) const {
+  static const toml::table empty;
+  const toml::node* n = t.get(key);
+  if (!n) {
+    if (required) fail(t.source(), key, fmt::format("missing table [{}]", key), "add it");
+    return empty;
+  }
+  if (!n->is_table())
+    fail(n->source(), key, fmt::format("{} is not a table", key), "write a table");
+  return *n->as_table();
+}
+
+std::vector<const toml::table*> TomlReader::tables(const toml::table& t, const char* key,
+                                                   bool required) const {
+  std::vector<const toml::table*> out;
+  const toml::node* n = t.get(key);
+  if (!n) {
+    if (required) fail(t.source(), key, fmt::format("no [[{}]] entries", key), "add them");
+    return out;
+  }
+  const toml::array* list = n->as_array();
+  if (!list)
+    fail(n->source(), key, fmt::format("{} is not an array of tables", key),
+         fmt::format("write [[{}]]", key));
+  for (const toml::node& e : *list) {
+    const toml::table* entry = e.as_table();
+    if (!entry)
+      fail(e.source(), key, fmt::format("a {} entry is not a table", key),
+           fmt::format("write [[{}]]", key));
+    out.push_back(entry);
+  }
+  if (required && out.empty())
+    fail(n->source(), key, fmt::format("no [[{}]] entries", key), "add them");
+  return out;
+}
+
+std::optional<double> TomlReader::number(const toml::table& t, const char* key,
+                                         bool required) const {
+  const toml::node* n = t.get(key);
+  if (!n) {
+    if (required) fail(t.source(), key, fmt::format("missing key '{}'", key), "add it");
+    return std::nullopt;
+  }
+  const auto v = n->value<double>();
+  if (!v || !std::isfinite(*v))
+    fail(n->source(), key, fmt::format("{} is not a finite number", key), "write a number");
+  return *v;
+}
+
+std::optional<std::string> TomlReader::text(const toml::table& t, const char* key,
+                                            bool required) const {
+  const toml::node* n = t.get(key);
+  if (!n) {
+    if (required) fail(t.source(), key, fmt::format("missing key '{}'", key), "add it");
+    return std::nullopt;
+  }
+  const auto v = n->value<std::string>();
+  if (!v) fail(n->source(), key, fmt::format("{} is not a string", key), "write a quoted string");
+  return *v;
+}
+
+std::optional<bool> TomlReader::boolean(const toml::table& t, const char* key) const {
+  const toml::node* n = t.get(key);
+  if (!n) return std::nullopt;
+  const auto v = n->value<bool>();
+  if (!v)
+    fail(n->source(), key, fmt::format("{} is not true or false", key), "write true or false");
+  return *v;
+}
+
+std::filesystem::path TomlReader::relative(const std::string& p) const {
+  const std::filesystem::path f(p);
+  return f.is_absolute() ? f : file_.parent_path() / f;
+}
+
+}  // namespace tailsim::workflows
