@@ -19,6 +19,7 @@ option(TAILSIM_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF
 option(TAILSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TAILSIM_BUILD_TESTS "Build the test suite" ON)
 option(TAILSIM_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
+option(TAILSIM_FUZZ "Build the libFuzzer targets (clang; fuzz preset, docs/fuzzing.md)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(TailsimOptions)
@@ -71,6 +72,7 @@ if(TAILSIM_BUILD_TESTS)
   add_subdirectory(synthetic/test)
   add_subdirectory(tests)
 endif()
+add_subdirectory(fuzz)
 
 if(TAILSIM_BUILD_BENCH)
   find_package(benchmark QUIET)

@@ -2,6 +2,7 @@
 # calling workflows/ (or a domain module) and writing the terminal and JSON output.
 add_library(tailsim_cli STATIC
   cli_app.cpp
+  error_report.cpp
   build_command.cpp
   check_command.cpp
   data_commands.cpp

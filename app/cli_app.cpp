@@ -1,15 +1,20 @@
 #include "app/cli_app.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 #include "app/build_command.h"
 #include "app/check_command.h"
 #include "app/data_commands.h"
 #include "app/db_commands.h"
+#include "app/error_report.h"
 #include "app/estimate_command.h"
 #include "app/exit_code.h"
 #include "app/linear_command.h"
@@ -20,8 +25,6 @@
 #include "app/trim_command.h"
 #include "app/tune_command.h"
 #include "app/vn_command.h"
-#include "core/input_error.h"
-#include "core/numerical_error.h"
 #include "tailsim_version.h"
 
 namespace tailsim::cli {
@@ -48,6 +51,11 @@ int run(int argc, char** argv) {
   add_tune_command(app, result);
   add_db_commands(app, result);
 
+  // A write past a file-size limit (ulimit -f) fails with EFBIG and is reported like a
+  // full disk, instead of the default SIGXFSZ killing the process mid-write.
+  std::signal(SIGXFSZ, SIG_IGN);
+  const bool json = std::any_of(argv + 1, argv + argc,
+                                [](const char* a) { return std::string_view(a) == "--json"; });
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -58,20 +66,15 @@ int run(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "tailsim: %s (see 'tailsim --help' or '<command> --help')\n", e.what());
+    if (json)
+      std::fprintf(stdout, "%s\n",
+                   nlohmann::json{
+                       {"error", {{"message", e.what()}, {"kind", "bad_usage"}, {"exit_code", 2}}}}
+                       .dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
+                       .c_str());
     return kBadUsage;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "tailsim: error: %s\n", e.what());
-    return kBadInput;
-  } catch (const NumericalError& e) {
-    std::fprintf(stderr, "tailsim: numerical failure (%s): %s\n",
-                 std::string(to_string(e.failure())).c_str(), e.what());
-    return kNumericalFailure;
   } catch (const std::exception& e) {
-    std::fprintf(stderr,
-                 "tailsim: internal error (a bug in tailsim, not in your input; please report "
-                 "it with the command line): %s\n",
-                 e.what());
-    return kInternalError;
+    return report_error(e, json);
   }
   return result;
 }

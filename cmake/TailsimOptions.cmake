@@ -13,3 +13,10 @@ if(TAILSIM_SANITIZE)
     -Wno-maybe-uninitialized)
   target_link_options(tailsim_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(TAILSIM_FUZZ)
+  # Coverage for libFuzzer in every tailsim object; the fuzz targets link -fsanitize=fuzzer.
+  target_compile_options(tailsim_options INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  target_link_options(tailsim_options INTERFACE -fsanitize=address,undefined)
+endif()

@@ -11,8 +11,13 @@ add_library(tailsim_core STATIC
   hdf5_file.cpp
   table_hdf5.cpp
   atomic_file.cpp
+  sha256.cpp
+  hdf5_seal.cpp
+  hdf5_probe.cpp
   aero_database.cpp
 )
 tailsim_module(tailsim_core core)
+find_package(OpenSSL REQUIRED)
 target_link_libraries(tailsim_core
-  PUBLIC Eigen3::Eigen hdf5::hdf5)
+  PUBLIC Eigen3::Eigen hdf5::hdf5
+  PRIVATE OpenSSL::Crypto)

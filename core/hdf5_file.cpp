@@ -1,13 +1,20 @@
 #include "core/hdf5_file.h"
 
+#include <fcntl.h>
 #include <hdf5.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <functional>
 #include <numeric>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
+
+#include "core/hdf5_probe.h"
+#include "core/hdf5_seal.h"
 
 namespace tailsim::hdf5 {
 
@@ -133,6 +140,11 @@ OpenAttribute open_attribute(const Object& at, std::string_view name, H5T_class_
     throw at.error("attribute '" + key + "' has the wrong shape (expected " +
                        (scalar ? "one value" : "a 1-D array") + ")",
                    kCheckFile);
+  if (static_cast<std::size_t>(count) > kMaxAttributeValues)
+    throw at.error("attribute '" + key + "' declares " + std::to_string(count) +
+                       " values, more than the " + std::to_string(kMaxAttributeValues) +
+                       " an attribute may hold",
+                   kCheckFile);
   a.count = static_cast<std::size_t>(count);
   return a;
 }
@@ -152,6 +164,10 @@ std::vector<std::string> read_string_values(const Object& at, std::string_view n
     H5Dvlen_reclaim(mem.id(), a.space.id(), H5P_DEFAULT, buffer.data());
   } else {
     const std::size_t size = H5Tget_size(a.type.id());
+    if (size == 0 || size > (std::size_t{1} << 16))
+      throw at.error("attribute '" + std::string(name) + "' has strings of " +
+                         std::to_string(size) + " bytes (at most 65536)",
+                     kCheckFile);
     const Handle mem(H5Tcopy(a.type.id()), H5Tclose);
     std::vector<char> buffer(a.count * size);
     check(H5Aread(a.attr.id(), mem.id(), buffer.data()), at, what);
@@ -174,6 +190,74 @@ std::vector<T> read_numbers(const Object& at, std::string_view name, H5T_class_t
     check(H5Aread(a.attr.id(), mem_type, out.data()), at,
           "cannot read attribute '" + std::string(name) + "'");
   return out;
+}
+
+// Refuses a dataset whose declared size cannot be real before its buffer is allocated:
+// unfiltered values are stored in the file, so they cannot outnumber its bytes.
+void check_fits_in_file(const Object& dataset, std::size_t count, std::size_t value_size) {
+  if (count > kMaxValues)
+    throw dataset.error("dataset declares " + std::to_string(count) + " values, more than the " +
+                            std::to_string(kMaxValues) + " tailsim reads",
+                        kCheckFile);
+  const Handle dcpl = checked(H5Dget_create_plist(dataset.id()), H5Pclose, dataset,
+                              "cannot read the storage properties");
+  if (H5Pget_nfilters(dcpl.id()) > 0) return;  // compressed: bounded by kMaxValues only
+  const Handle file = checked(H5Iget_file_id(dataset.id()), H5Fclose, dataset, "H5Iget_file_id");
+  hsize_t file_size = 0;
+  check(H5Fget_filesize(file.id(), &file_size), dataset, "cannot read the file size");
+  if (value_size == 0 || count > file_size / value_size)
+    throw dataset.error("dataset declares " + std::to_string(count) + " values of " +
+                            std::to_string(value_size) + " bytes, more than the file's " +
+                            std::to_string(file_size) + " bytes hold",
+                        kCheckFile);
+}
+
+// Writes all of `bytes` to `path` (an existing empty temporary file); errno becomes the
+// message (ENOSPC, EFBIG, EDQUOT...).
+void write_image(const fs::path& path, const std::string& target, const std::string& bytes) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+  if (fd < 0)
+    fail(target, "", std::string("cannot write the file: ") + std::strerror(errno), kCheckWrite);
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = n < 0 ? errno : EIO;
+      ::close(fd);
+      fail(target, "",
+           std::string("cannot write the file: ") + std::strerror(err) + " after " +
+               std::to_string(done) + " of " + std::to_string(bytes.size()) + " bytes",
+           "free disk space (or raise the file size limit) and run the command again");
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0)
+    fail(target, "", std::string("cannot write the file: ") + std::strerror(errno), kCheckWrite);
+}
+
+// A file access property list for an in-memory file (HDF5's core driver, no backing store).
+Handle memory_access(const std::string& name) {
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  if (fapl.id() < 0 || H5Pset_fapl_core(fapl.id(), std::size_t{1} << 20, 0) < 0)
+    fail(name, "", "cannot set up an in-memory HDF5 file" + hdf5_reason(), "");
+  return fapl;
+}
+
+// The name an in-memory file has inside HDF5: never a path on disk, so HDF5 does not take
+// it for a file it already has open (it compares names for files without a backing store).
+std::string memory_name(const std::string& name) { return "tailsim-memory:" + name; }
+
+// The bytes of an open in-memory file, after flushing it, with its seal.
+std::string sealed_image(hid_t file, const std::string& name) {
+  if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0)
+    fail(name, "", "cannot complete the HDF5 file" + hdf5_reason(), "");
+  const ssize_t size = H5Fget_file_image(file, nullptr, 0);
+  if (size <= 0) fail(name, "", "cannot read back the HDF5 image" + hdf5_reason(), "");
+  std::string image(static_cast<std::size_t>(size), '\0');
+  if (H5Fget_file_image(file, image.data(), image.size()) != size)
+    fail(name, "", "cannot read back the HDF5 image" + hdf5_reason(), "");
+  return sealed_file(image);
 }
 
 }  // namespace
@@ -313,6 +397,7 @@ std::vector<double> Dataset::read() const {
   const Handle space = checked(H5Dget_space(id()), H5Sclose, *this, "cannot read the shape");
   const hssize_t count = H5Sget_simple_extent_npoints(space.id());
   if (count < 0) throw error("cannot read the size" + hdf5_reason(), kCheckFile);
+  check_fits_in_file(*this, static_cast<std::size_t>(count), H5Tget_size(type.id()));
   std::vector<double> values(static_cast<std::size_t>(count));
   if (!values.empty())
     check(H5Dread(id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), *this,
@@ -425,17 +510,21 @@ std::vector<double> Group::read_array(std::string_view name) const {
   return dataset.read();
 }
 
-File File::open(const fs::path& path) { return open_mode(path, false); }
-File File::open_for_update(const fs::path& path) { return open_mode(path, true); }
+File File::open(const fs::path& path) { return open_checked(path, true); }
+File File::open_unprobed(const fs::path& path) { return open_checked(path, false); }
 
-File File::open_mode(const fs::path& path, bool writable) {
+File File::open_checked(const fs::path& path, bool probe) {
   const QuietErrors quiet;
   const std::string name = path.string();
   std::error_code ignored;
   if (!fs::exists(path, ignored)) fail(name, "", "file not found", "check the path");
+  if (!fs::is_regular_file(path, ignored))
+    fail(name, "", "not a regular file (a directory, device or pipe)",
+         "give the path of a tailsim HDF5 file");
+  if (probe && check_seal(path) == Seal::absent) probe_in_child(path);
   if (H5Fis_hdf5(name.c_str()) <= 0)
     fail(name, "", "not an HDF5 file" + hdf5_reason(), "give the path of a tailsim HDF5 file");
-  const hid_t id = H5Fopen(name.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t id = H5Fopen(name.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (id < 0) fail(name, "", "cannot open the HDF5 file" + hdf5_reason(), kCheckFile);
   return File(Handle(id, H5Fclose), name);
 }
@@ -450,9 +539,14 @@ Group File::root() const {
 void write_file(const fs::path& target, Publish mode,
                 const std::function<void(const Group& root)>& write) {
   const std::string name = target.string();
-  write_file_atomically(target, mode, [&](const fs::path& temp) {
+  std::string image;
+  {
     const QuietErrors quiet;
-    const hid_t id = H5Fcreate(temp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    const Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+    if (fcpl.id() < 0 || H5Pset_userblock(fcpl.id(), kSealBlockSize) < 0)
+      fail(name, "", "cannot reserve the seal block" + hdf5_reason(), "");
+    const Handle fapl = memory_access(name);
+    const hid_t id = H5Fcreate(memory_name(name).c_str(), H5F_ACC_TRUNC, fcpl.id(), fapl.id());
     if (id < 0) fail(name, "", "cannot create the HDF5 file" + hdf5_reason(), "");
     const Handle file(id, H5Fclose);
     {
@@ -460,10 +554,30 @@ void write_file(const fs::path& target, Publish mode,
       if (root < 0) fail(name, "/", "cannot open the root group" + hdf5_reason(), "");
       write(Group(Handle(root, H5Gclose), name, "/"));
     }
-    // Everything must be on disk before write_file_atomically syncs and publishes.
-    if (H5Fflush(id, H5F_SCOPE_GLOBAL) < 0)
-      fail(name, "", "cannot flush the HDF5 file" + hdf5_reason(), "check the disk");
-  });
+    image = sealed_image(id, name);
+  }
+  write_file_atomically(target, mode,
+                        [&](const fs::path& temp) { write_image(temp, name, image); });
+}
+
+std::string updated_image(const std::string& name, const std::string& file,
+                          const std::function<void(const Group& root)>& change) {
+  const QuietErrors quiet;
+  const std::string_view hdf5 = hdf5_image(file);
+  if (hdf5.empty()) fail(name, "", "not an HDF5 file", "give the path of a tailsim HDF5 file");
+  const Handle fapl = memory_access(name);
+  // HDF5 copies the buffer (no H5LT callbacks): the caller's bytes are never modified.
+  if (H5Pset_file_image(fapl.id(), const_cast<char*>(hdf5.data()), hdf5.size()) < 0)
+    fail(name, "", "cannot load the HDF5 image" + hdf5_reason(), kCheckFile);
+  const hid_t id = H5Fopen(memory_name(name).c_str(), H5F_ACC_RDWR, fapl.id());
+  if (id < 0) fail(name, "", "cannot open the HDF5 image" + hdf5_reason(), kCheckFile);
+  const Handle opened(id, H5Fclose);
+  {
+    const hid_t root = H5Gopen2(id, "/", H5P_DEFAULT);
+    if (root < 0) fail(name, "/", "cannot open the root group" + hdf5_reason(), kCheckFile);
+    change(Group(Handle(root, H5Gclose), name, "/"));
+  }
+  return sealed_image(id, name);
 }
 
 }  // namespace tailsim::hdf5

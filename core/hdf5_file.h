@@ -6,11 +6,21 @@
 /// of each call (a scoped guard restores the previous handler); any HDF5 failure, missing
 /// object or wrong type becomes tailsim::InputError naming the file and the object path.
 ///
+/// Reading untrusted files: File::open refuses anything but a regular file, checks the
+/// tailsim seal (hdf5_seal.h) before HDF5 sees the file, and reads an unsealed file in a
+/// child process first (hdf5_probe.h). Sizes are checked before anything is allocated: a
+/// dataset's values must fit in the file (kMaxValues at most), an attribute holds at most
+/// kMaxAttributeValues values.
+///
+/// Writing: files are built whole in memory (HDF5's core driver), sealed, and written by
+/// write_file() through write_file_atomically (atomic_file.h), so a full disk or a size
+/// limit is an ordinary write error: the HDF5 library never writes to disk itself.
+///
 /// Storage choices, so h5py and h5dump read the files plainly:
 ///   - strings are variable-length UTF-8 (h5py returns str, h5dump prints the text);
 ///   - doubles are IEEE little-endian 64-bit; integers are little-endian signed 64-bit;
-///   - N-D datasets are row-major (last dimension fastest), as in C and NumPy.
-/// Files are only ever written whole, through write_file() (atomic, see atomic_file.h).
+///   - N-D datasets are row-major (last dimension fastest), as in C and NumPy;
+///   - a 512-byte user block carries the seal (HDF5 readers skip it).
 /// Attributes use HDF5's compact storage, so each attribute must stay under 64 KiB.
 /// The Debian HDF5 build is not thread-safe: use this layer from one thread at a time.
 
@@ -27,6 +37,11 @@
 #include "core/input_error.h"
 
 namespace tailsim::hdf5 {
+
+/// The most values a dataset may hold (2 GiB of doubles): larger is refused, not allocated.
+inline constexpr std::size_t kMaxValues = std::size_t{1} << 28;
+/// The most values an attribute may hold (strings or numbers).
+inline constexpr std::size_t kMaxAttributeValues = std::size_t{1} << 20;
 
 /// Owns one HDF5 identifier and releases it with its matching close function.
 class Handle {
@@ -61,7 +76,7 @@ class Object {
   bool has_attribute(std::string_view name) const;
   /// Names of this object's attributes, sorted by name.
   std::vector<std::string> attribute_names() const;
-  /// Deletes the attribute (files opened with File::open_for_update); InputError if missing.
+  /// Deletes the attribute (files being changed by updated_image); InputError if missing.
   void remove_attribute(std::string_view name) const;
 
   // Writers fail if the attribute already exists.
@@ -130,31 +145,40 @@ class Group : public Object {
   friend class File;
   friend void write_file(const std::filesystem::path&, Publish,
                          const std::function<void(const Group&)>&);
+  friend std::string updated_image(const std::string&, const std::string&,
+                                   const std::function<void(const Group&)>&);
   using Object::Object;
 };
 
-/// An HDF5 file opened read-only (open) or read-write (open_for_update).
+/// An HDF5 file opened read-only.
 class File {
  public:
-  /// InputError if the file is missing or not HDF5.
+  /// InputError if the file is missing, not a regular file, not HDF5, its seal is broken,
+  /// or (unsealed) the trial read in a child process failed.
   static File open(const std::filesystem::path& path);
-  /// Read-write, for completing a private copy before it is published (the publisher's
-  /// temporary file); never use it on a file others may read. Same errors as open().
-  static File open_for_update(const std::filesystem::path& path);
+  /// open() without the seal check and the trial read: for the trial read itself only.
+  static File open_unprobed(const std::filesystem::path& path);
   Group root() const;
   const std::string& name() const noexcept { return name_; }
 
  private:
   File(Handle handle, std::string name) : handle_(std::move(handle)), name_(std::move(name)) {}
-  static File open_mode(const std::filesystem::path& path, bool writable);
+  static File open_checked(const std::filesystem::path& path, bool probe);
   Handle handle_;
   std::string name_;
 };
 
-/// Creates a new HDF5 file at `target` atomically: `write` fills the root group of a
-/// temporary file, which is closed, synced and published as `mode` says. If `write` throws
-/// nothing appears at `target`. `write` must not keep objects beyond its return.
+/// Creates a new HDF5 file at `target` atomically: `write` fills the root group of an
+/// in-memory file, whose sealed image is written, synced and published as `mode` says.
+/// If `write` throws or the disk is full nothing appears at `target`. `write` must not keep
+/// objects beyond its return.
 void write_file(const std::filesystem::path& target, Publish mode,
                 const std::function<void(const Group& root)>& write);
+
+/// The bytes of the HDF5 file whose bytes are `file` (sealed or not; named `name` in
+/// messages) after `change` has modified its root group in memory, sealed: how a publisher
+/// completes a copy of a candidate without writing through the HDF5 library.
+std::string updated_image(const std::string& name, const std::string& file,
+                          const std::function<void(const Group& root)>& change);
 
 }  // namespace tailsim::hdf5

@@ -63,6 +63,8 @@ constexpr std::array kSymbols{
     Symbol{"fps", kFoot, dim::kSpeed, false},
     Symbol{"dps", kDegree, dim::kAngularRate, false},
     Symbol{"dps2", kDegree, dim::kAngularAcceleration, false},
+    // The CLI contract's CSV column suffix for a hinge moment (hinge_moment_ftlbf).
+    Symbol{"ftlbf", kFoot * kPoundForce, dim::kMoment, false},
     Symbol{"W", 1.0, kPower},
     Symbol{"hp", kHorsepower, kPower},
     Symbol{"shp", kHorsepower, kPower},

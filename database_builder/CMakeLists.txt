@@ -10,7 +10,6 @@ add_library(tailsim_database_builder STATIC
   drag_polar.cpp
   database_build.cpp
   estimated_totals_csv.cpp
-  sha256.cpp
   semantic_version.cpp
   published_database.cpp
   registry_lock.cpp

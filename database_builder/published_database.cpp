@@ -81,25 +81,27 @@ void complete_valid_ranges(const hdf5::Dataset& ds) {
   ds.write_strings_attribute("valid_range_source", source);
 }
 
-void complete(const fs::path& temp, const ReleaseRequest& request, const PublishedFile& meta,
-              const std::string& candidate_name) {
-  const hdf5::File file = hdf5::File::open_for_update(temp);
-  const hdf5::Group root = file.root();
-  if (root.has_attribute("release_version"))
-    throw root.error("the candidate already carries release metadata",
-                     "publish the candidate written by 'tailsim build', not a published file");
-  root.remove_attribute("kind");
-  root.write_string_attribute("kind", to_string(DatabaseKind::published));
-  root.write_string_attribute("release_version", meta.version);
-  root.write_string_attribute("release_created_utc", meta.created_utc);
-  root.write_string_attribute("release_tailsim_version", request.tailsim_version);
-  root.write_string_attribute("release_tailsim_git_hash", request.tailsim_git_hash);
-  root.write_string_attribute("release_notes", request.notes);
-  root.write_string_attribute("release_candidate_file", candidate_name);
-  root.write_string_attribute("release_candidate_sha256", meta.candidate_sha256);
-  std::vector<std::string> tables;
-  collect_tables(root, tables);
-  for (const std::string& path : tables) complete_valid_ranges(root.open_dataset(path.substr(1)));
+// The candidate's image with the release metadata added (in memory, sealed anew).
+std::string completed(const fs::path& temp, const std::string& candidate,
+                      const ReleaseRequest& request, const PublishedFile& meta,
+                      const std::string& candidate_name) {
+  return hdf5::updated_image(temp.string(), candidate, [&](const hdf5::Group& root) {
+    if (root.has_attribute("release_version"))
+      throw root.error("the candidate already carries release metadata",
+                       "publish the candidate written by 'tailsim build', not a published file");
+    root.remove_attribute("kind");
+    root.write_string_attribute("kind", to_string(DatabaseKind::published));
+    root.write_string_attribute("release_version", meta.version);
+    root.write_string_attribute("release_created_utc", meta.created_utc);
+    root.write_string_attribute("release_tailsim_version", request.tailsim_version);
+    root.write_string_attribute("release_tailsim_git_hash", request.tailsim_git_hash);
+    root.write_string_attribute("release_notes", request.notes);
+    root.write_string_attribute("release_candidate_file", candidate_name);
+    root.write_string_attribute("release_candidate_sha256", meta.candidate_sha256);
+    std::vector<std::string> tables;
+    collect_tables(root, tables);
+    for (const std::string& path : tables) complete_valid_ranges(root.open_dataset(path.substr(1)));
+  });
 }
 
 }  // namespace
@@ -129,14 +131,16 @@ PublishedFile write_published_database(const fs::path& candidate, const fs::path
       if (db.identity().kind == DatabaseKind::published)
         throw InputError({}, "the file is already a published database",
                          "publish the candidate written by 'tailsim build'");
-      complete(temp, request, meta, candidate.filename().string());
+      const std::string published =
+          completed(temp, bytes, request, meta, candidate.filename().string());
+      write_bytes(temp, published);
       (void)read_aero_database(temp);  // the finished file reads back
+      meta.sha256 = sha256_hex(published);
     } catch (const InputError& e) {
       InputLocation where = e.where();
       where.file = candidate.string();
       throw InputError(std::move(where), e.problem(), e.fix());
     }
-    meta.sha256 = sha256_file(temp);
   });
   return meta;
 }

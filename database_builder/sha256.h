@@ -1,23 +1,13 @@
 #pragma once
-/// SHA-256 (FIPS 180-4) of bytes and of files, as 64 lower-case hex digits: the fingerprint
-/// of every input of a database build and of every published database file. Computed by
-/// OpenSSL's EVP interface; files are read in 1 MiB blocks, so any size is fine.
+/// The builder's and registry's fingerprints are core's SHA-256 (core/sha256.h), which the
+/// HDF5 seal also uses; the names stay reachable here for the builder's callers.
 
-#include <filesystem>
-#include <span>
-#include <string>
-#include <string_view>
+#include "core/sha256.h"
 
 namespace tailsim::database_builder {
 
-/// Hex SHA-256 of `bytes`.
-std::string sha256_hex(std::span<const unsigned char> bytes);
-std::string sha256_hex(std::string_view text);
-
-/// Hex SHA-256 of the whole file. InputError naming the file if it cannot be read.
-std::string sha256_file(const std::filesystem::path& path);
-
-/// True if `text` is 64 lower-case hex digits (the form the functions above return).
-bool is_sha256_hex(std::string_view text);
+using tailsim::is_sha256_hex;
+using tailsim::sha256_file;
+using tailsim::sha256_hex;
 
 }  // namespace tailsim::database_builder

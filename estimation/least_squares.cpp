@@ -78,6 +78,21 @@ std::pair<FitStatus, std::string> screen(const RegressorMatrix& regressors,
       return {FitStatus::non_finite_data, "response is not finite at sample " + std::to_string(i)};
     }
   }
+  // Finite but so large that sums of squares over the record overflow to infinity.
+  const auto out_of_scale = [&](const auto& column, const std::string& what) {
+    Eigen::Index at = 0;
+    const double largest = column.cwiseAbs().maxCoeff(&at);
+    if (!(largest > kMaxMagnitude)) return std::string();
+    std::ostringstream msg;
+    msg << what << " reaches " << largest << " at sample " << at << ", beyond the +-"
+        << kMaxMagnitude << " a least-squares fit can square and sum; check its units and values";
+    return msg.str();
+  };
+  for (Eigen::Index c = 0; c < p; ++c)
+    if (auto m = out_of_scale(x.col(c), "regressor '" + regressors.names[c] + "'"); !m.empty())
+      return {FitStatus::out_of_scale, m};
+  if (auto m = out_of_scale(response, "the response"); !m.empty())
+    return {FitStatus::out_of_scale, m};
   std::vector<std::string> constant;
   for (Eigen::Index c = 0; c < p; ++c) {
     const bool zero = x.col(c).cwiseAbs().maxCoeff() == 0.0;
@@ -107,6 +122,8 @@ const char* to_string(FitStatus status) {
     case FitStatus::constant_regressor: return "constant regressor";
     case FitStatus::constant_response: return "constant response";
     case FitStatus::collinear: return "collinear regressors";
+    case FitStatus::out_of_scale: return "data out of scale";
+    case FitStatus::non_finite_result: return "non-finite result";
   }
   return "unknown";
 }
@@ -191,6 +208,19 @@ LeastSquaresFit least_squares(const RegressorMatrix& regressors, const Eigen::Ve
     term.partial_f =
         variance > 0.0 ? theta[c] * theta[c] / variance : (theta[c] == 0.0 ? 0.0 : kInf);
     fit.terms.push_back(std::move(term));
+  }
+  // The screen keeps the sums finite; should rounding still overflow, no number is reported.
+  const bool finite = std::isfinite(fit.sse) && std::isfinite(fit.r2) &&
+                      std::all_of(fit.terms.begin(), fit.terms.end(), [](const TermEstimate& t) {
+                        return std::isfinite(t.value) && std::isfinite(t.std_error) &&
+                               std::isfinite(t.std_error_corrected);
+                      });
+  if (!finite) {
+    LeastSquaresFit failed;
+    failed.samples = n;
+    failed.status = FitStatus::non_finite_result;
+    failed.message = "the estimates or their errors overflowed (data scale out of range)";
+    return failed;
   }
   return fit;
 }

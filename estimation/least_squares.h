@@ -10,7 +10,8 @@
 ///   R² = 1 − vᵀv / Σ(z − z̄)²;  PRESS = Σ (v_i / (1 − h_ii))², h_ii = x(i)ᵀ(XᵀX)⁻¹x(i).
 /// Problems with the data are a status with a message naming the terms, never NaN
 /// estimates: too few samples, non-finite values, a constant regressor (other than the
-/// term named "bias"), a constant response, collinear regressors. Calls that cannot be
+/// term named "bias"), a constant response, collinear regressors, values so large that
+/// their squares overflow (out_of_scale). Calls that cannot be
 /// meant (mismatched sizes, duplicate names) throw std::invalid_argument.
 
 #include <Eigen/Core>
@@ -34,7 +35,13 @@ enum class FitStatus {
   constant_regressor,  ///< a column other than "bias" does not vary (it would alias the bias)
   constant_response,   ///< the response does not vary: nothing to explain, R² undefined
   collinear,           ///< reciprocal condition of the equilibrated X below the tolerance
+  out_of_scale,        ///< a finite value beyond ±kMaxMagnitude: its squares would overflow
+  non_finite_result,   ///< an estimate or error overflowed anyway; nothing is reported
 };
+
+/// The largest magnitude a regressor or response value may have: 1e100 squared and summed
+/// over any record stays far below the largest double (1.8e308).
+inline constexpr double kMaxMagnitude = 1e100;
 
 /// Text for a status ("ok", "too few samples", ...).
 const char* to_string(FitStatus status);

@@ -46,7 +46,7 @@ class Search {
     std::vector<std::pair<std::size_t, std::string>> dropped;
     for (std::size_t c = 0; c < p; ++c) {
       const Eigen::VectorXd col = pool_.columns.col(static_cast<Eigen::Index>(c));
-      const bool finite = col.allFinite();
+      const bool finite = col.allFinite() && col.cwiseAbs().maxCoeff() <= kMaxMagnitude;
       const bool varies =
           finite && (col.maxCoeff() - col.minCoeff() >
                      8.0 * std::numeric_limits<double>::epsilon() * col.cwiseAbs().maxCoeff());
@@ -54,10 +54,13 @@ class Search {
         in_[c] = true;
       } else if (!finite || !varies) {
         excluded_[c] = true;
-        dropped.emplace_back(c, finite ? "does not vary over the data" : "has non-finite samples");
+        dropped.emplace_back(c, finite ? "does not vary over the data"
+                                       : "has non-finite or out-of-scale (beyond 1e100) samples");
       }
     }
     if (!z_.allFinite()) return fail(FitStatus::non_finite_data, "the response is not finite");
+    if (z_.cwiseAbs().maxCoeff() > kMaxMagnitude)
+      return fail(FitStatus::out_of_scale, "the response has values beyond 1e100");
     if (!(sst_ > 0.0)) return fail(FitStatus::constant_response, "the response does not vary");
     if (terms() > 0) {
       const auto start = least_squares(model_matrix(), z_, quick());

@@ -100,3 +100,10 @@ tailsim_add_nasa_test(NAME cli_nasa_pipeline_test
   LIBS tailsim_flight_data nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_nasa_pipeline_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
 add_dependencies(cli_nasa_pipeline_test tailsim)
+
+tailsim_add_test(NAME cli_disk_full_test
+  SOURCES cli_disk_full_test.cpp
+  LIBS tailsim_simulator)
+target_compile_definitions(cli_disk_full_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>"
+  TAILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(cli_disk_full_test tailsim)

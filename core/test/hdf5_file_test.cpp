@@ -1,4 +1,5 @@
 #include "core/hdf5_file.h"
+#include "core/hdf5_seal.h"
 #include "tests/temp_dir.h"
 
 #include <fcntl.h>
@@ -12,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -115,7 +117,7 @@ TEST_CASE("hdf5_file: groups, datasets and attributes round-trip", "[hdf5_file]"
   CHECK(g.read_array("time") == std::vector<double>{0.0, 0.05, 0.1});
 }
 
-TEST_CASE("hdf5_file: attributes are listed, and edited in a file opened for update",
+TEST_CASE("hdf5_file: attributes are listed, and edited in memory by updated_image",
           "[hdf5_file]") {
   const TempDir dir;
   const fs::path file = dir.path() / "sample.h5";
@@ -128,21 +130,90 @@ TEST_CASE("hdf5_file: attributes are listed, and edited in a file opened for upd
     CHECK(f.root().attribute_names().empty());
     CHECK_THROWS_AS(g.remove_attribute("note"), InputError);  // read-only file
   }
-  {
-    const h5::File f = h5::File::open_for_update(file);
-    const h5::Group g = f.root().open_group("flight/maneuver_01");
+  const std::string before = slurp(file);
+  const std::string after = h5::updated_image(file.string(), before, [](const h5::Group& root) {
+    const h5::Group g = root.open_group("flight/maneuver_01");
     g.remove_attribute("note");
     g.write_string_attribute("note", "replaced");
-    f.root().write_int_attribute("added", 7);
+    root.write_int_attribute("added", 7);
     CHECK_THROWS_WITH(g.remove_attribute("absent"), Contains("missing attribute 'absent'"));
-  }
-  const h5::File f = h5::File::open(file);
+  });
+  CHECK(slurp(file) == before);  // the image was changed in memory only
+  const fs::path edited = dir.path() / "edited.h5";
+  std::ofstream(edited, std::ios::binary) << after;
+  const h5::File f = h5::File::open(edited);  // sealed anew: the seal check passes
   CHECK(f.root().read_int_attribute("added") == 7);
   const h5::Group g = f.root().open_group("flight/maneuver_01");
   CHECK(g.read_string_attribute("note") == "replaced");
   CHECK(g.read_double_attribute("rate") == 1.0 / 3.0);  // the rest untouched
   CHECK(g.open_dataset("matrix").read() == kMatrix);
-  CHECK_THROWS_AS(h5::File::open_for_update(dir.path() / "absent.h5"), InputError);
+  CHECK_THROWS_WITH(h5::updated_image("x.h5", "not hdf5 at all", [](const h5::Group&) {}),
+                    Contains("not an HDF5 file"));
+}
+
+TEST_CASE("hdf5_file: a sealed file that changed is refused before HDF5 reads it", "[hdf5_file]") {
+  const TempDir dir;
+  const fs::path file = dir.path() / "sample.h5";
+  write_sample(file);
+  const std::string bytes = slurp(file);
+  REQUIRE(bytes.compare(0, 19, "tailsim-hdf5-seal 1") == 0);
+  CHECK(tailsim::hdf5::check_seal(file) == tailsim::hdf5::Seal::intact);
+  // Every truncation and a flipped bit anywhere after the block: an InputError naming the
+  // file, never garbage values.
+  const fs::path damaged = dir.path() / "damaged.h5";
+  for (const std::size_t size : {std::size_t{0}, std::size_t{100}, std::size_t{512},
+                                 std::size_t{600}, bytes.size() / 2, bytes.size() - 1}) {
+    std::ofstream(damaged, std::ios::binary | std::ios::trunc) << bytes.substr(0, size);
+    INFO("truncated to " << size);
+    if (size < 19) {
+      CHECK_THROWS_AS(h5::File::open(damaged), InputError);  // not sealed, not HDF5
+    } else {
+      CHECK_THROWS_WITH(h5::File::open(damaged), Contains("damaged.h5") && Contains("seal"));
+    }
+  }
+  for (const std::size_t at : {std::size_t{520}, bytes.size() / 3, bytes.size() - 8}) {
+    std::string flipped = bytes;
+    flipped[at] = static_cast<char>(flipped[at] ^ 0x10);
+    std::ofstream(damaged, std::ios::binary | std::ios::trunc) << flipped;
+    INFO("bit flipped at " << at);
+    CHECK_THROWS_WITH(h5::File::open(damaged), Contains("does not match its tailsim seal"));
+  }
+  // Not a regular file: refused without reading (a FIFO would block a reader forever).
+  CHECK_THROWS_WITH(h5::File::open(dir.path()), Contains("not a regular file"));
+}
+
+TEST_CASE("hdf5_file: a dataset declaring more values than the file holds is not allocated",
+          "[hdf5_file]") {
+  // Written by the C API (unsealed, as another tool would): contiguous datasets whose
+  // storage is never allocated, so the file is a few KiB whatever the declared shape.
+  const TempDir dir;
+  const fs::path file = dir.path() / "huge.h5";
+  {
+    const hid_t f = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    for (const auto& [name, count] : {std::pair<const char*, hsize_t>{"big", hsize_t{1} << 27},
+                                      std::pair<const char*, hsize_t>{"huge", 2147483708}}) {
+      const hid_t space = H5Screate_simple(1, &count, nullptr);
+      const hid_t d =
+          H5Dcreate2(f, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+      H5Dclose(d);
+      H5Sclose(space);
+    }
+    const hsize_t three = 3;
+    const hid_t space = H5Screate_simple(1, &three, nullptr);
+    const hid_t d =
+        H5Dcreate2(f, "small", H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const double v[] = {1.0, 2.0, 3.0};
+    H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v);
+    H5Dclose(d);
+    H5Sclose(space);
+    H5Fclose(f);
+  }
+  REQUIRE(fs::file_size(file) < 100000);
+  const h5::Group root = h5::File::open(file).root();  // unsealed: trial read in a child
+  CHECK(root.read_array("small") == std::vector<double>{1.0, 2.0, 3.0});
+  CHECK_THROWS_WITH(root.read_array("big"), Contains("/big") && Contains("the file's"));
+  CHECK_THROWS_WITH(root.read_array("huge"),
+                    Contains("2147483708") && Contains("more than the 268435456"));
 }
 
 TEST_CASE("hdf5_file: failures are InputErrors naming file and object", "[hdf5_file]") {

@@ -84,6 +84,7 @@ const std::vector<Case> kOtherUnits{
     {"shp", 550.0 * 0.3048 * 0.45359237 * 9.80665, u::Dimension{2, 1, -3, 0, 0}, 7.456999e2},
     {"percent", 1e-2, dim::kNone, 0.0},
     {"ft-lbf", 0.3048 * 0.45359237 * 9.80665, dim::kMoment, 1.355818},
+    {"ftlbf", 0.3048 * 0.45359237 * 9.80665, dim::kMoment, 1.355818},
     {"m^-1", 1.0, u::Dimension{-1, 0, 0, 0, 0}, 0.0},
     {"1/s", 1.0, u::Dimension{0, 0, -1, 0, 0}, 0.0},
     {"m/s^2", 1.0, dim::kAcceleration, 0.0},

@@ -10,7 +10,7 @@ tailsim_add_test(NAME database_build_test
 # Publishing: SHA-256, versions, published files, the registry. Candidate files come from
 # the simulator's linear database (tests may link the simulator; the library does not).
 tailsim_add_test(NAME publishing_test
-  SOURCES sha256_test.cpp semantic_version_test.cpp registry_test.cpp table_diff_test.cpp
+  SOURCES semantic_version_test.cpp registry_test.cpp table_diff_test.cpp
     truth_recovery_test.cpp
   LIBS tailsim_database_builder tailsim_simulator tailsim_synthetic nlohmann_json::nlohmann_json)
 

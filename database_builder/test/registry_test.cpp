@@ -21,6 +21,7 @@
 #include "database_builder/published_database.h"
 #include "database_builder/sha256.h"
 #include "tests/candidate_database.h"
+#include "tests/edit_hdf5.h"
 #include "tests/temp_dir.h"
 
 namespace {
@@ -106,13 +107,12 @@ TEST_CASE("publish writes a published copy with release metadata and an index en
 TEST_CASE("a candidate's own fitted ranges and provenance attributes are kept") {
   const TempDir dir;
   const fs::path candidate = write_candidate(dir.path() / "candidate.h5");
-  {
-    const hdf5::File f = hdf5::File::open_for_update(candidate);
-    f.root().write_string_attribute("input_sha256_campaign", std::string(64, 'a'));
-    const hdf5::Dataset ds = f.root().open_dataset("wing_body/CX_wb");
+  tailsim::test::edit_hdf5(candidate, [&](const hdf5::Group& root) {
+    root.write_string_attribute("input_sha256_campaign", std::string(64, 'a'));
+    const hdf5::Dataset ds = root.open_dataset("wing_body/CX_wb");
     const double fitted[] = {-0.1, 0.2};
     ds.write_doubles_attribute("valid_range_0", fitted);
-  }
+  });
   const Registry registry(dir.path() / "tables");
   registry.publish(candidate, request("0.1.0"));
   const hdf5::File h = hdf5::File::open(registry.folder() / "v0.1.0.h5");
@@ -152,11 +152,10 @@ TEST_CASE("a failed publish leaves nothing behind") {
   CHECK_THROWS_AS(registry.publish(dir.path() / "absent.h5", request("1.0.0")), InputError);
   // An invalid fitted range in the candidate is refused before anything is published.
   const fs::path candidate = write_candidate(dir.path() / "candidate.h5");
-  {
-    const hdf5::File f = hdf5::File::open_for_update(candidate);
+  tailsim::test::edit_hdf5(candidate, [&](const hdf5::Group& root) {
     const double inverted[] = {0.2, -0.1};
-    f.root().open_dataset("wing_body/CX_wb").write_doubles_attribute("valid_range_0", inverted);
-  }
+    root.open_dataset("wing_body/CX_wb").write_doubles_attribute("valid_range_0", inverted);
+  });
   CHECK_THROWS_WITH(registry.publish(candidate, request("1.0.0")),
                     Catch::Contains("valid_range_0"));
   REQUIRE(fs::exists(registry.folder()));
@@ -178,17 +177,16 @@ TEST_CASE("the reader refuses a published file of another major schema version")
   registry.publish(write_candidate(dir.path() / "c.h5"), request("1.0.0"));
   const fs::path copy = dir.path() / "future.h5";
   fs::copy_file(registry.folder() / "v1.0.0.h5", copy);
-  {
-    const hdf5::File f = hdf5::File::open_for_update(copy);
-    f.root().remove_attribute("version");
-    f.root().write_string_attribute("version", "2.0");
-  }
+  tailsim::test::edit_hdf5(copy, [&](const hdf5::Group& root) {
+    root.remove_attribute("version");
+    root.write_string_attribute("version", "2.0");
+  });
   CHECK_THROWS_WITH(read_aero_database(copy), Catch::Contains("'2.0' is not readable"));
-  {  // a minor version step is still read
-    const hdf5::File f = hdf5::File::open_for_update(copy);
-    f.root().remove_attribute("version");
-    f.root().write_string_attribute("version", "1.7");
-  }
+  // A minor version step is still read.
+  tailsim::test::edit_hdf5(copy, [&](const hdf5::Group& root) {
+    root.remove_attribute("version");
+    root.write_string_attribute("version", "1.7");
+  });
   CHECK_NOTHROW(read_aero_database(copy));
 }
 

@@ -1,9 +1,11 @@
-#include "database_builder/sha256.h"
+#include "core/sha256.h"
 
 #include <openssl/evp.h>
 
+#include <sys/types.h>
 #include <array>
 #include <cerrno>
+
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -12,7 +14,7 @@
 
 #include "core/input_error.h"
 
-namespace tailsim::database_builder {
+namespace tailsim {
 namespace {
 
 struct ContextDeleter {
@@ -75,9 +77,11 @@ std::string sha256_hex(std::string_view text) {
   return d.hex();
 }
 
-std::string sha256_file(const std::filesystem::path& path) {
+std::string sha256_file(const std::filesystem::path& path, std::uint64_t skip) {
   std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
   if (!f) unreadable(path, errno);
+  if (skip > 0 && ::fseeko(f.get(), static_cast<off_t>(skip), SEEK_SET) != 0)
+    unreadable(path, errno);
   Digest d;
   std::vector<unsigned char> block(1 << 20);
   for (;;) {
@@ -98,4 +102,4 @@ bool is_sha256_hex(std::string_view text) {
   return true;
 }
 
-}  // namespace tailsim::database_builder
+}  // namespace tailsim

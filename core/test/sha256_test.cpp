@@ -1,4 +1,4 @@
-#include "database_builder/sha256.h"
+#include "core/sha256.h"
 
 #include <catch2/catch.hpp>
 #include <fstream>
@@ -9,7 +9,7 @@
 
 namespace {
 
-using namespace tailsim::database_builder;
+using namespace tailsim;
 
 // FIPS 180-2 Appendix B (B.1 "abc", B.2 the 448-bit message, B.3 one million 'a') and the
 // well-known digest of the empty message (NIST CSRC SHA-256 examples).

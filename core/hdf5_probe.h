@@ -1,0 +1,22 @@
+#pragma once
+/// A trial read of an HDF5 file that tailsim did not seal (hdf5_seal.h), run in a child
+/// process. The HDF5 library trusts the structure it parses: a damaged or hostile file can
+/// crash it (SIGSEGV in its heap readers), hang it or make it allocate without limit, and
+/// nothing inside the process can recover from that. So before such a file is opened for
+/// real, a forked child reads every group, dataset and attribute in it; the file is only
+/// opened here if the child finished cleanly within kProbeSeconds. The same reads in this
+/// process then meet a structure the library has already walked without failing.
+
+#include <filesystem>
+
+namespace tailsim::hdf5 {
+
+/// Wall-clock limit of the trial read (a sane tailsim file of any size reads in well
+/// under a second; this only catches files that make the library loop).
+inline constexpr unsigned kProbeSeconds = 30;
+
+/// Returns if a child process read every object of `path` without crashing, hanging or
+/// exceeding the size limits; otherwise an InputError naming the file and what happened.
+void probe_in_child(const std::filesystem::path& path);
+
+}  // namespace tailsim::hdf5

@@ -1,0 +1,127 @@
+// Every writer on a full disk: the file-size limit of the process (RLIMIT_FSIZE, `ulimit -f`
+// in the shell; SIGXFSZ is ignored by tailsim) makes each write fail as a full disk does.
+// Each command must exit 1 with one line naming the file, leave neither the target nor a
+// temporary behind, and not crash (a crash is exit code -1 or >= 128 here).
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "tests/candidate_database.h"
+#include "tests/run_command.h"
+#include "tests/temp_dir.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using tailsim::test::CommandResult;
+using tailsim::test::run_tailsim;
+using tailsim::test::slurp;
+using tailsim::test::TempDir;
+
+const fs::path kSource = TAILSIM_SOURCE_DIR;
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+// Runs tailsim under a file-size limit of `blocks` 512-byte blocks (dash's ulimit unit).
+CommandResult run_limited(const TempDir& dir, int blocks, const std::string& args) {
+  const fs::path out = dir.path() / "limited.out", err = dir.path() / "limited.err";
+  const std::string cmd = "ulimit -f " + std::to_string(blocks) + "; exec '" + TAILSIM_EXE + "' " +
+                          args + " >" + q(out) + " 2>" + q(err) + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  CommandResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
+
+// Names in `dir` other than the ones given (temporaries left behind show up here).
+std::vector<std::string> extra_files(const fs::path& dir, const std::vector<std::string>& known) {
+  std::vector<std::string> extra;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string rel = fs::relative(e.path(), dir).string();
+    if (std::find(known.begin(), known.end(), rel) == known.end()) extra.push_back(rel);
+  }
+  return extra;
+}
+
+void check_refused(const CommandResult& r, const fs::path& target) {
+  INFO(r.err);
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find(target.string()) != std::string::npos);
+  CHECK(r.err.find("cannot write") != std::string::npos);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK_FALSE(fs::exists(target));
+}
+
+const char* kCase = R"(duration_s = 4.0
+[trim]
+kcas = 100.0
+alt_ft = 7000.0
+flap_deg = 0.0
+ice = "clean"
+weight_lb = 10000.0
+gamma_deg = 0.0
+[inputs]
+elevator_deg = [[0.0, 0.0], [1.0, 0.0], [1.5, -2.0], [2.0, 2.0], [2.5, 0.0]]
+)";
+
+}  // namespace
+
+TEST_CASE("sim --out and data convert on a full disk: exit 1, nothing left", "[cli][disk]") {
+  const TempDir dir;
+  const fs::path db = tailsim::test::write_candidate(dir.path() / "db.h5");
+  const fs::path sim_case = dir.write("case.toml", kCase);
+  const fs::path csv = dir.path() / "record.csv";
+  REQUIRE(
+      run_tailsim("sim --db " + q(db) + " --case " + q(sim_case) + " --out " + q(csv)).exit_code ==
+      0);
+  const std::vector<std::string> known = {"db.h5", "case.toml", "record.csv"};
+
+  const fs::path h5 = dir.path() / "record.h5";
+  check_refused(
+      run_limited(dir, 4, "sim --db " + q(db) + " --case " + q(sim_case) + " --out " + q(h5)), h5);
+  CHECK(extra_files(dir.path(), known).empty());
+
+  const fs::path campaign = dir.path() / "campaign.h5";
+  check_refused(run_limited(dir, 4, "data convert " + q(csv) + " --out " + q(campaign)), campaign);
+  CHECK(extra_files(dir.path(), known).empty());
+
+  const fs::path corrected = dir.path() / "corrected.h5";
+  check_refused(run_limited(dir, 4, "check " + q(csv) + " --corrected " + q(corrected)), corrected);
+  CHECK(extra_files(dir.path(), known).empty());
+
+  // With room enough the same writes succeed (the limit, not the command, made them fail).
+  CHECK(run_limited(dir, 1 << 20, "data convert " + q(csv) + " --out " + q(campaign)).exit_code ==
+        0);
+}
+
+TEST_CASE("build and db publish on a full disk: exit 1, registry unchanged", "[cli][disk]") {
+  const TempDir dir;
+  const fs::path out = dir.path() / "candidate.h5";
+  check_refused(
+      run_limited(dir, 8,
+                  "build " + q(kSource / "data/campaigns/twin_otter.toml") + " --out " + q(out)),
+      out);
+  CHECK(extra_files(dir.path(), {}).empty());
+
+  const fs::path db = tailsim::test::write_candidate(dir.path() / "db.h5");
+  const fs::path registry = dir.path() / "registry";
+  const auto r =
+      run_limited(dir, 8, "db publish " + q(db) + " --version 1.0.0 --registry " + q(registry));
+  INFO(r.err);
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find("cannot write") != std::string::npos);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  // Nothing published: the version is not listed and no database file remains.
+  CHECK(run_tailsim("db list --registry " + q(registry)).out.find("1.0.0") == std::string::npos);
+  for (const auto& e : fs::recursive_directory_iterator(dir.path()))
+    CHECK(e.path().extension() != ".tmp");
+}
