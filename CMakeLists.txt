@@ -69,6 +69,7 @@ if(TAILSIM_BUILD_TESTS)
   add_subdirectory(database_builder/test)
   add_subdirectory(report/test)
   add_subdirectory(synthetic/test)
+  add_subdirectory(workflows/test)
   add_subdirectory(tests)
 endif()
 

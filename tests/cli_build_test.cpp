@@ -100,6 +100,49 @@ TEST_CASE("tailsim build refuses an unknown campaign key, naming it, and writes 
   CHECK_FALSE(fs::exists(out));
 }
 
+TEST_CASE("tailsim build refuses numbers outside their allowed ranges, naming file and key",
+          "[cli][build]") {
+  const TempDir dir;
+  std::string shipped = read_text(kSource / "data/campaigns/twin_otter.toml");
+  shipped.replace(shipped.find("\"reference_totals.csv\""), 22,
+                  std::string("\"")
+                      .append((kSource / "data/campaigns/reference_totals.csv").string())
+                      .append("\""));
+  shipped.replace(shipped.find("\"../windtunnel/"), 15,
+                  std::string("\"").append((kSource / "data/windtunnel/").string()));
+  const auto run = [&](const std::string& from, const std::string& to) {
+    std::string campaign = shipped;
+    REQUIRE(campaign.find(from) != std::string::npos);
+    campaign.replace(campaign.find(from), from.size(), to);
+    const fs::path out = dir.path() / "c.h5";
+    const auto r = run_tailsim(std::string("build ")
+                                   .append(quoted(dir.write("hostile.toml", campaign)))
+                                   .append(" --out ")
+                                   .append(quoted(out)));
+    INFO(r.err);
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find("hostile.toml:") != std::string::npos);
+    CHECK_FALSE(fs::exists(out));
+    return r.err;
+  };
+  // Once gigabytes, then a bare std::bad_alloc naming nothing.
+  CHECK(run("alpha_extent_deg = 20.0", "alpha_extent_deg = 1e9")
+            .find("channel 'alpha_extent_deg': alpha_extent_deg = 1e+09 is outside the allowed "
+                  "range 1..90 deg") != std::string::npos);
+  CHECK(run("alpha_step_deg = 1.0", "alpha_step_deg = 1e-9").find("'alpha_step_deg'") !=
+        std::string::npos);
+  // Once an unrelated downwash error naming no file; and 1e9 ft^2 once accepted.
+  CHECK(
+      run("wing_area_ft2 = 420.0", "wing_area_ft2 = -420.0").find("allowed range 5..21500 ft^2") !=
+      std::string::npos);
+  CHECK(run("wing_area_ft2 = 420.0", "wing_area_ft2 = 1e9").find("'wing_area_ft2'") !=
+        std::string::npos);
+  // Once accepted.
+  CHECK(run("flap_deg = 10\n", "flap_deg = 0\n").find("flap 0 deg is listed twice") !=
+        std::string::npos);
+  CHECK(run("drag_cl_min = 0.2", "drag_cl_min = nan").find("'drag_cl_min'") != std::string::npos);
+}
+
 TEST_CASE("tailsim build: a missing campaign is bad input, a stray option bad usage",
           "[cli][build]") {
   const TempDir dir;

@@ -145,9 +145,9 @@ TEST_CASE("the shipped campaign passes, publishes, and reruns bit for bit", "[pi
 
 TEST_CASE("a campaign whose limits fail exits 1 and publishes nothing", "[pipeline]") {
   const TempDir dir;
-  // A Theil U limit no replay can meet.
+  // A Theil U limit no replay can meet (the strictest allowed).
   const fs::path campaign =
-      campaign_copy(dir.path(), "theil_u_max = { alpha = 0.10,", "theil_u_max = { alpha = 1e-6,");
+      campaign_copy(dir.path(), "theil_u_max = { alpha = 0.10,", "theil_u_max = { alpha = 0.001,");
   const auto r = run_tailsim(pipeline(campaign, dir.path() / "out", dir.path() / "tables"));
   INFO(r.err);
   CHECK(r.exit_code == 1);
@@ -181,6 +181,51 @@ TEST_CASE("a bad pipeline campaign is an error naming file, line and key", "[pip
     const auto r = run_tailsim(pipeline(campaign, dir.path() / "out", dir.path() / "tables"));
     CHECK(r.exit_code == 1);
     CHECK(r.err.find("channel 'zeta', which no replay compares") != std::string::npos);
+    CHECK(r.err.find("use a channel of the longitudinal axis: V alpha q theta alt ax az") !=
+          std::string::npos);
+  }
+  SECTION("a limit on the other axis's channel") {
+    const fs::path campaign = campaign_copy(dir.path(), "theil_u_max = { beta = 0.15,",
+                                            "theil_u_max = { q = 0.15, beta = 0.15,");
+    const auto r = run_tailsim(pipeline(campaign, dir.path() / "out", dir.path() / "tables"));
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find("channel 'q': [acceptance.lateral] names channel 'q', which is not a "
+                     "channel of the lateral axis") != std::string::npos);
+  }
+  SECTION("an unknown ice state") {
+    const fs::path campaign =
+        campaign_copy(dir.path(), "ice = \"clean\"", "ice = \"slush\"", "[[maneuver]]");
+    const auto r = run_tailsim(pipeline(campaign, dir.path() / "out", dir.path() / "tables"));
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find("channel 'ice': unknown ice state 'slush'") != std::string::npos);
+  }
+  SECTION("a negative kcas_kt") {
+    const fs::path campaign = campaign_copy(dir.path(), "kcas_kt = 160", "kcas_kt = -160");
+    const auto r = run_tailsim(pipeline(campaign, dir.path() / "out", dir.path() / "tables"));
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find("channel 'kcas_kt': kcas_kt = -160 is outside the allowed range 10..400 kt") !=
+          std::string::npos);
+  }
+  SECTION("a negative peak_time_s") {
+    const fs::path campaign = campaign_copy(dir.path(), "peak_time_s = 0.1", "peak_time_s = -0.1");
+    const auto r = run_tailsim(pipeline(campaign, dir.path() / "out", dir.path() / "tables"));
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find("channel 'peak_time_s'") != std::string::npos);
+    CHECK(r.err.find("allowed range 0.001..10 s") != std::string::npos);
+  }
+  SECTION("an unknown key in [campaign]") {
+    const fs::path campaign =
+        campaign_copy(dir.path(), "synthetic = true", "synthetic = true\nsynthtic = false");
+    const auto r = run_tailsim(pipeline(campaign, dir.path() / "out", dir.path() / "tables"));
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find("unknown key 'synthtic' in [campaign]") != std::string::npos);
+  }
+  SECTION("a Theil U limit of nan") {
+    const fs::path campaign =
+        campaign_copy(dir.path(), "theil_u_max = { alpha = 0.10,", "theil_u_max = { alpha = nan,");
+    const auto r = run_tailsim(pipeline(campaign, dir.path() / "out", dir.path() / "tables"));
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find("alpha = nan is outside the allowed range 0.001..1") != std::string::npos);
   }
   SECTION("a maneuver id given twice") {
     const fs::path campaign =
@@ -188,6 +233,8 @@ TEST_CASE("a bad pipeline campaign is an error naming file, line and key", "[pip
                       "\nid = \"f00_ct000_clean_cmb_e3211_a211_rdbl_160kt\"");
     const auto r = run_tailsim(pipeline(campaign, dir.path() / "out", dir.path() / "tables"));
     CHECK(r.exit_code == 1);
+    CHECK(r.err.find("campaign.toml:") != std::string::npos);
+    CHECK(r.err.find("channel 'id': maneuver id") != std::string::npos);
     CHECK(r.err.find("is listed twice") != std::string::npos);
   }
   SECTION("an unknown replay start") {

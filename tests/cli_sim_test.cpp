@@ -184,6 +184,34 @@ TEST_CASE("tailsim sim parses case files strictly", "[cli][sim]") {
   CHECK(ext.exit_code == 2);
 }
 
+TEST_CASE("tailsim sim refuses numbers outside their allowed ranges, naming file and key",
+          "[cli][sim]") {
+  const Fixture f;
+  const auto run = [&](const std::string& from, const std::string& to) {
+    std::string text = kDoubletToml;
+    REQUIRE(text.find(from) != std::string::npos);
+    text.replace(text.find(from), from.size(), to);
+    const auto r = run_tailsim(f.args("hostile.toml", text));
+    INFO(r.err);
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find("hostile.toml:") != std::string::npos);
+    return r.err;
+  };
+  // Once gigabytes, then a bare std::bad_alloc naming nothing.
+  CHECK(run("duration_s = 6.0", "duration_s = 1e9")
+            .find("channel 'duration_s': duration_s = 1e+09 is outside the allowed range "
+                  "0.01..3600 s") != std::string::npos);
+  CHECK(run("duration_s = 6.0", "duration_s = 3600.0\noutput_rate_hz = 1000.0")
+            .find("more than the 360001 allowed") != std::string::npos);
+  // Once an error without file or key.
+  CHECK(run("kcas = 100.0", "kcas = 1e9").find("channel 'kcas'") != std::string::npos);
+  // Once run.
+  CHECK(run("[1.5, -2.0]", "[1.5, -1e9]").find("allowed range -60..60 deg") != std::string::npos);
+  CHECK(run("alt_ft = 7000.0", "alt_ft = nan").find("channel 'alt_ft'") != std::string::npos);
+  CHECK(run("weight_lb = 10000.0", "weight_lb = inf").find("channel 'weight_lb'") !=
+        std::string::npos);
+}
+
 TEST_CASE("tailsim replay of a simulated run matches it", "[cli][replay]") {
   const Fixture f;
   const fs::path run = f.dir.path() / "doublet.h5";

@@ -6,6 +6,7 @@
 # command line (app/) adds argument parsing and terminal and JSON output only.
 find_package(tomlplusplus REQUIRED)
 add_library(tailsim_workflows STATIC
+  range.cpp
   toml_reader.cpp
   build_campaign.cpp
   campaign_estimation.cpp

@@ -33,6 +33,40 @@ using units::kFoot;
 
 using Reader = TomlReader;
 
+// The allowed range of every number in a build campaign, in the file's units: generous for
+// any small or medium aircraft (a 1 m model to a 100 t transport), not tuned to the Twin
+// Otter. docs/database-build.md "Allowed ranges" states them and why.
+struct BuildCampaignRanges {
+  Range wing_area{5.0, 21500.0, "ft^2"};  // 0.46 .. 2000 m^2
+  Range wing_span{3.0, 330.0, "ft"};      // 0.9 .. 100 m
+  Range wing_chord{0.3, 50.0, "ft"};
+  Range tail_area{0.5, 5000.0, "ft^2"};
+  Range tail_span{1.0, 130.0, "ft"};
+  Range tail_chord{0.15, 35.0, "ft"};
+  Range tail_arm{1.0, 200.0, "ft"};
+  Range tail_incidence{-15.0, 15.0, "deg"};
+  Range elevator_area{0.05, 5000.0, "ft^2"};  // and at most the tail's
+  Range elevator_chord{0.05, 35.0, "ft"};     // and at most the tail's
+  Range downwash_lag_length{0.0, 200.0, "ft"};
+  Range aspect_ratio{0.5, 50.0, ""};  // b^2/S of the wing and of the tail
+  Range speed{10.0, 400.0, "kt"};     // section_speed_kt, downwash_speed_kt
+  Range elevator{-60.0, 60.0, "deg"};
+  Range tail_alpha{-40.0, 40.0, "deg"};  // the fairing angles of [[tail.override]]
+  Range alpha_extent{1.0, 90.0, "deg"};
+  Range alpha_step{0.05, 10.0, "deg"};
+  Range drag_cl_min{-0.5, 1.5, ""};
+  Range iced_eta_factor{0.5, 2.0, ""};
+  Range body_normal_force_slope{0.0, 5.0, "/rad"};
+  Range flap{-15.0, 60.0, "deg"};
+  Range cl_max{0.5, 6.0, ""};
+  Range cd_min_increment{0.0, 0.5, ""};
+};
+constexpr BuildCampaignRanges kRange{};
+// Breakpoints of the alpha grid, 2 extent / step + 1 (the fitted breakpoints replace those
+// inside the fitted range): 90 deg at 0.1 deg, a 2.3 MB candidate built in 0.2 s. Each
+// range allows more (90 deg at 0.05 deg); no table needs it.
+constexpr long kMaxAlphaPoints = 1801;
+
 std::vector<DeflectionConstants> constants(const Reader& r, const toml::table& t, const char* key,
                                            const char* fallback) {
   const std::string name = r.text(t, key).value_or(fallback);
@@ -57,8 +91,8 @@ EstimatedTotals estimate_totals(const std::vector<std::filesystem::path>& files,
 }  // namespace
 
 Campaign read_campaign(const std::filesystem::path& path, const EstimatedTotals* totals) {
-  const Reader r(path);
-  const toml::table root = r.parse("docs/database-build.md");
+  const Reader r(path, "docs/database-build.md");
+  const toml::table root = r.parse();
   r.known(root, {"campaign", "inputs", "tail", "geometry", "options", "flaps"}, "the campaign");
   const auto relative = [&](const std::string& p) { return r.relative(p); };
 
@@ -106,17 +140,46 @@ Campaign read_campaign(const std::filesystem::path& path, const EstimatedTotals*
            "elevator_chord_ft", "downwash_lag_length_ft"},
           "[geometry]");
   const double ft2 = kFoot * kFoot;
-  const WingGeometry wing{r.need(g, "wing_area_ft2") * ft2, r.need(g, "wing_span_ft") * kFoot,
-                          r.need(g, "wing_chord_ft") * kFoot, std::nullopt};
+  const double wing_area = r.need_in(g, "wing_area_ft2", kRange.wing_area);
+  const double wing_span = r.need_in(g, "wing_span_ft", kRange.wing_span);
+  const double tail_area = r.need_in(g, "tail_area_ft2", kRange.tail_area);
+  const double tail_span = r.need_in(g, "tail_span_ft", kRange.tail_span);
+  const double tail_chord = r.need_in(g, "tail_chord_ft", kRange.tail_chord);
+  const double elevator_area = r.need_in(g, "elevator_area_ft2", kRange.elevator_area);
+  const double elevator_chord = r.need_in(g, "elevator_chord_ft", kRange.elevator_chord);
+  const auto aspect_ratio = [&](const char* span_key, double span, double area,
+                                const char* surface) {
+    const double ar = span * span / area;
+    if (!kRange.aspect_ratio.contains(ar))
+      r.fail(g.get(span_key)->source(), span_key,
+             fmt::format("the {} aspect ratio span^2/area is {:.3g}, outside {}", surface, ar,
+                         kRange.aspect_ratio.text()),
+             fmt::format("check the {}'s span and area (both in ft)", surface));
+  };
+  aspect_ratio("wing_span_ft", wing_span, wing_area, "wing");
+  aspect_ratio("tail_span_ft", tail_span, tail_area, "tail");
+  if (elevator_area > tail_area)
+    r.fail(g.get("elevator_area_ft2")->source(), "elevator_area_ft2",
+           fmt::format("the elevator's area {:g} ft^2 exceeds the tail's {:g} ft^2", elevator_area,
+                       tail_area),
+           "give the elevator's area behind the hinge line, part of tail_area_ft2");
+  if (elevator_chord > tail_chord)
+    r.fail(g.get("elevator_chord_ft")->source(), "elevator_chord_ft",
+           fmt::format("the elevator's chord {:g} ft exceeds the tail's {:g} ft", elevator_chord,
+                       tail_chord),
+           "give the elevator's chord behind the hinge line, part of tail_chord_ft");
+  const WingGeometry wing{wing_area * ft2, wing_span * kFoot,
+                          r.need_in(g, "wing_chord_ft", kRange.wing_chord) * kFoot, std::nullopt};
   const ::tailsim::TailGeometry tail{
-      .area = r.need(g, "tail_area_ft2") * ft2,
-      .span = r.need(g, "tail_span_ft") * kFoot,
-      .chord = r.need(g, "tail_chord_ft") * kFoot,
-      .arm = r.need(g, "tail_arm_ft") * kFoot,
-      .incidence = r.need(g, "tail_incidence_deg") * kDegree,
-      .elevator_area = r.need(g, "elevator_area_ft2") * ft2,
-      .elevator_chord = r.need(g, "elevator_chord_ft") * kFoot,
-      .downwash_lag_length = r.need(g, "downwash_lag_length_ft") * kFoot};
+      .area = tail_area * ft2,
+      .span = tail_span * kFoot,
+      .chord = tail_chord * kFoot,
+      .arm = r.need_in(g, "tail_arm_ft", kRange.tail_arm) * kFoot,
+      .incidence = r.need_in(g, "tail_incidence_deg", kRange.tail_incidence) * kDegree,
+      .elevator_area = elevator_area * ft2,
+      .elevator_chord = elevator_chord * kFoot,
+      .downwash_lag_length =
+          r.need_in(g, "downwash_lag_length_ft", kRange.downwash_lag_length) * kFoot};
 
   const toml::table& t = r.table(root, "tail");
   r.known(t,
@@ -145,7 +208,7 @@ Campaign read_campaign(const std::filesystem::path& path, const EstimatedTotals*
       if (which != "clean" && which != "iced")
         r.fail(o->source(), "tail", "tail is neither clean nor iced",
                "write \"clean\" or \"iced\"");
-      const double de = r.need(*o, "elevator_deg") * kDegree;
+      const double de = r.need_in(*o, "elevator_deg", kRange.elevator) * kDegree;
       auto& list_of = which == "clean" ? clean.deflections : iced.deflections;
       const auto it = std::find_if(list_of.begin(), list_of.end(), [&](const auto& d) {
         return std::abs(d.elevator - de) < 1e-6 * kDegree;
@@ -153,11 +216,21 @@ Campaign read_campaign(const std::filesystem::path& path, const EstimatedTotals*
       if (it == list_of.end())
         r.fail(o->source(), "elevator_deg", "no deflection row at that elevator",
                "use one of -26.6, -20, -10, 0, 10, 14.2");
-      if (auto v = r.number(*o, "alpha_fairing_min_deg")) it->alpha_fairing_min = *v * kDegree;
-      if (auto v = r.number(*o, "alpha_fairing_max_deg")) it->alpha_fairing_max = *v * kDegree;
+      if (auto v = r.number_in(*o, "alpha_fairing_min_deg", kRange.tail_alpha))
+        it->alpha_fairing_min = *v * kDegree;
+      if (auto v = r.number_in(*o, "alpha_fairing_max_deg", kRange.tail_alpha))
+        it->alpha_fairing_max = *v * kDegree;
+      if (it->alpha_fairing_min > it->alpha_fairing_max)
+        r.fail(o->source(), "alpha_fairing_max_deg",
+               fmt::format("the {} tail's fairing at elevator {:g} deg starts at {:g} deg "
+                           "(negative side) and {:g} deg (positive side)",
+                           which, de / kDegree, it->alpha_fairing_min / kDegree,
+                           it->alpha_fairing_max / kDegree),
+               "give alpha_fairing_min_deg at or below alpha_fairing_max_deg");
     }
   }
-  const double speed = r.number(t, "section_speed_kt").value_or(100.0) * units::kKnot;
+  const double speed =
+      r.number_in(t, "section_speed_kt", kRange.speed).value_or(100.0) * units::kKnot;
 
   const toml::table& o = r.table(root, "options", false);
   r.known(o,
@@ -165,26 +238,38 @@ Campaign read_campaign(const std::filesystem::path& path, const EstimatedTotals*
            "body_normal_force_slope_per_rad", "downwash_speed_kt"},
           "[options]");
   BuildOptions options;
-  if (auto v = r.number(o, "alpha_extent_deg")) options.alpha_extent = *v * kDegree;
-  if (auto v = r.number(o, "alpha_step_deg")) options.alpha_step = *v * kDegree;
-  if (auto v = r.number(o, "drag_cl_min")) options.drag_cl_min = *v;
-  if (auto v = r.number(o, "iced_eta_factor")) options.iced_eta_factor = *v;
-  if (auto v = r.number(o, "body_normal_force_slope_per_rad")) options.body_normal_force_slope = *v;
-  if (auto v = r.number(o, "downwash_speed_kt")) options.downwash_speed = *v * units::kKnot;
-  if (!(options.alpha_step > 0.0) || !(options.alpha_extent > 0.0))
-    r.fail(o.source(), "alpha_step_deg", "alpha_extent_deg and alpha_step_deg must be positive",
-           "write positive angles");
+  if (auto v = r.number_in(o, "alpha_extent_deg", kRange.alpha_extent))
+    options.alpha_extent = *v * kDegree;
+  if (auto v = r.number_in(o, "alpha_step_deg", kRange.alpha_step))
+    options.alpha_step = *v * kDegree;
+  if (auto v = r.number_in(o, "drag_cl_min", kRange.drag_cl_min)) options.drag_cl_min = *v;
+  if (auto v = r.number_in(o, "iced_eta_factor", kRange.iced_eta_factor))
+    options.iced_eta_factor = *v;
+  if (auto v = r.number_in(o, "body_normal_force_slope_per_rad", kRange.body_normal_force_slope))
+    options.body_normal_force_slope = *v;
+  if (auto v = r.number_in(o, "downwash_speed_kt", kRange.speed))
+    options.downwash_speed = *v * units::kKnot;
+  if (const long points = 2 * std::lround(options.alpha_extent / options.alpha_step) + 1;
+      points > kMaxAlphaPoints)
+    r.fail(o.get("alpha_step_deg") ? o.get("alpha_step_deg")->source() : o.source(),
+           "alpha_step_deg",
+           fmt::format("alpha_extent_deg {:g} at alpha_step_deg {:g} makes {} alpha breakpoints, "
+                       "more than the {} allowed",
+                       options.alpha_extent / kDegree, options.alpha_step / kDegree, points,
+                       kMaxAlphaPoints),
+           "take a larger alpha_step_deg or a smaller alpha_extent_deg");
 
-  const toml::node* flaps = root.get("flaps");
-  const toml::array* flap_list = flaps ? flaps->as_array() : nullptr;
-  if (!flap_list || flap_list->empty())
-    r.fail(root.source(), "flaps", "no [[flaps]] entries", "give every flap setting's cl_max");
-  for (const toml::node& e : *flap_list) {
-    const toml::table* f = e.as_table();
-    if (!f) r.fail(e.source(), "flaps", "a flaps entry is not a table", "write [[flaps]]");
+  for (const toml::table* f : r.tables(root, "flaps")) {
     r.known(*f, {"flap_deg", "cl_max", "cd_min_increment"}, "[[flaps]]");
-    options.flaps.push_back({r.need(*f, "flap_deg") * kDegree, r.need(*f, "cl_max"),
-                             r.number(*f, "cd_min_increment").value_or(0.0)});
+    const double flap = r.need_in(*f, "flap_deg", kRange.flap) * kDegree;
+    for (const FlapOption& other : options.flaps)
+      if (std::abs(other.flap - flap) < 1e-6 * kDegree)
+        r.fail(f->get("flap_deg")->source(), "flap_deg",
+               fmt::format("flap {:g} deg is listed twice in [[flaps]]", flap / kDegree),
+               "give each flap setting one [[flaps]] entry");
+    options.flaps.push_back(
+        {flap, r.need_in(*f, "cl_max", kRange.cl_max),
+         r.number_in(*f, "cd_min_increment", kRange.cd_min_increment).value_or(0.0)});
   }
 
   const windtunnel_data::SectionDataSet sections = windtunnel_data::read_section_csv(section_path);

@@ -1,7 +1,9 @@
 #pragma once
 /// A build campaign file (docs/database-build.md "Campaign file"): the estimated totals
 /// (CSV) or the maneuvers to estimate them from, the tail section data (CSV), geometry and
-/// build options, read strictly (an unknown key is an InputError naming file, line and key).
+/// build options, read strictly: an unknown key, a number outside its allowed range, a flap
+/// listed twice or an alpha grid of more breakpoints than allowed (docs/database-build.md
+/// "Allowed ranges") is an InputError naming file, line and key.
 
 #include <filesystem>
 #include <string>

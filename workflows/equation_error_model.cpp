@@ -18,43 +18,35 @@ using flight_data::Maneuver;
 
 // ---- SPEC file (TOML), parsed strictly ----
 
-[[noreturn]] void spec_error(const std::string& file, const toml::source_region& where,
-                             const std::string& key, const std::string& problem,
-                             const std::string& fix) {
-  TomlReader(file).fail(where, key, problem, fix);
-}
+// The allowed range of every number in a model file (docs/estimation.md "tailsim
+// estimate"): F thresholds from a lenient 0.1 to a strict 1000 (SIDPAC's default 4..20,
+// and large data sets' computed thresholds reach a few hundred), knots inside the alpha
+// range of any flight data.
+struct ModelFileRanges {
+  Range f{0.1, 1000.0, ""};
+  Range knot{-30.0, 90.0, "deg"};
+};
+constexpr ModelFileRanges kRange{};
 
-void reject_unknown_keys(const std::string& file, const toml::table& table,
-                         const std::vector<std::string_view>& known, const std::string& where) {
-  TomlReader(file).known(table, known, where);
-}
-
-double spec_number(const std::string& file, const toml::node& node, const std::string& key) {
-  const auto value = node.value<double>();
-  if (!value) spec_error(file, node.source(), key, key + " is not a number", "write a number");
-  return *value;
-}
-
-std::vector<std::string> spec_terms(const std::string& file, const toml::node& node,
+std::vector<std::string> spec_terms(const TomlReader& r, const toml::node& node,
                                     const std::string& key) {
   const auto* array = node.as_array();
   if (!array)
-    spec_error(file, node.source(), key, key + " is not an array",
-               "write a list of term names, like [\"beta\", \"bias\"]");
+    r.fail(node.source(), key, key + " is not an array",
+           "write a list of term names, like [\"beta\", \"bias\"]");
   std::vector<std::string> terms;
   for (const auto& element : *array) {
     const auto text = element.value<std::string>();
     if (!text)
-      spec_error(file, element.source(), key, key + " holds a non-string",
-                 "write term names as strings");
+      r.fail(element.source(), key, key + " holds a non-string", "write term names as strings");
     try {
       estimation::parse_term(*text);
     } catch (const InputError& e) {
-      spec_error(file, element.source(), *text, e.problem(), e.fix());
+      r.fail(element.source(), *text, e.problem(), e.fix());
     }
     if (std::find(terms.begin(), terms.end(), *text) != terms.end()) {
-      spec_error(file, element.source(), *text, "term '" + *text + "' is listed twice",
-                 "list each term once");
+      r.fail(element.source(), *text, "term '" + *text + "' is listed twice",
+             "list each term once");
     }
     terms.push_back(*text);
   }
@@ -103,67 +95,62 @@ Model builtin_longitudinal() {
 }
 
 Model read_model_file(const std::string& file) {
-  toml::table root;
-  try {
-    root = toml::parse_file(file);
-  } catch (const toml::parse_error& e) {
-    spec_error(file, e.source(), {}, std::string(e.description()),
-               "fix the TOML syntax (docs/estimation.md shows a model file)");
-  }
-  reject_unknown_keys(file, root, {"equations", "swr"}, "the model file");
+  const TomlReader r(file, "docs/estimation.md");
+  const toml::table root = r.parse();
+  r.known(root, {"equations", "swr"}, "the model file");
   Model model;
   if (const auto* swr = root["swr"].as_table()) {
-    reject_unknown_keys(file, *swr, {"f_in", "f_out", "sigma_max", "knots_deg"}, "[swr]");
-    for (const auto& [key, node] : *swr) {
-      const std::string k(key.str());
-      if (k == "f_in") model.swr.f_in = spec_number(file, node, k);
-      if (k == "f_out") model.swr.f_out = spec_number(file, node, k);
-      if (k == "sigma_max") {
-        const auto text = node.value<std::string>();
-        if (text == "response_variance") {
-          model.swr.sigma_max = estimation::SigmaMax::response_variance;
-        } else if (text == "full_pool_residual") {
-          model.swr.sigma_max = estimation::SigmaMax::full_pool_residual;
-        } else {
-          spec_error(file, node.source(), k, "sigma_max is not a known choice",
-                     "write \"response_variance\" or \"full_pool_residual\"");
-        }
+    r.known(*swr, {"f_in", "f_out", "sigma_max", "knots_deg"}, "[swr]");
+    model.swr.f_in = r.number_in(*swr, "f_in", kRange.f).value_or(model.swr.f_in);
+    model.swr.f_out = r.number_in(*swr, "f_out", kRange.f).value_or(model.swr.f_out);
+    if (const auto text = r.text(*swr, "sigma_max")) {
+      if (*text == "response_variance") {
+        model.swr.sigma_max = estimation::SigmaMax::response_variance;
+      } else if (*text == "full_pool_residual") {
+        model.swr.sigma_max = estimation::SigmaMax::full_pool_residual;
+      } else {
+        r.fail(swr->get("sigma_max")->source(), "sigma_max", "sigma_max is not a known choice",
+               "write \"response_variance\" or \"full_pool_residual\"");
       }
-      if (k == "knots_deg") {
-        const auto* array = node.as_array();
-        if (!array)
-          spec_error(file, node.source(), k, "knots_deg is not an array",
-                     "write a list of knots in degrees, like [0.0, 2.0]");
-        for (const auto& element : *array) {
-          model.knots_deg.push_back(spec_number(file, element, k));
-        }
+    }
+    if (const toml::node* knots = swr->get("knots_deg")) {
+      const auto* array = knots->as_array();
+      if (!array)
+        r.fail(knots->source(), "knots_deg", "knots_deg is not an array",
+               "write a list of knots in degrees, like [0.0, 2.0]");
+      for (const auto& element : *array) {
+        const double k = r.value_in(element, "knots_deg", kRange.knot);
+        if (std::find(model.knots_deg.begin(), model.knots_deg.end(), k) != model.knots_deg.end())
+          r.fail(element.source(), "knots_deg", fmt::format("knot {:g} deg is listed twice", k),
+                 "list each knot once");
+        model.knots_deg.push_back(k);
       }
     }
     if (const auto broken = model.swr.validate(); !broken.empty()) {
-      spec_error(file, swr->source(), "swr", "[swr]: " + broken, "change f_in or f_out");
+      r.fail(swr->source(), "swr", "[swr]: " + broken, "change f_in or f_out");
     }
   } else if (root.contains("swr")) {
-    spec_error(file, root["swr"].node()->source(), "swr", "swr is not a table",
-               "write the stepwise options under a [swr] header");
+    r.fail(root["swr"].node()->source(), "swr", "swr is not a table",
+           "write the stepwise options under a [swr] header");
   }
   const auto* equations = root["equations"].as_table();
   if (!equations || equations->empty()) {
-    spec_error(file, root.source(), "equations", "the model file names no equation",
-               "add a table like [equations.Cn] with terms = [\"beta\", \"bias\"]");
+    r.fail(root.source(), "equations", "the model file names no equation",
+           "add a table like [equations.Cn] with terms = [\"beta\", \"bias\"]");
   }
   for (const auto& [key, node] : *equations) {
     const std::string channel(key.str());
     const auto* eq = node.as_table();
     if (!eq)
-      spec_error(file, node.source(), channel, channel + " is not a table",
-                 "write [equations." + channel + "] with terms = [...]");
-    reject_unknown_keys(file, *eq, {"terms", "candidates"}, "[equations." + channel + "]");
+      r.fail(node.source(), channel, channel + " is not a table",
+             "write [equations." + channel + "] with terms = [...]");
+    r.known(*eq, {"terms", "candidates"}, "[equations." + channel + "]");
     if (!eq->contains("terms")) {
-      spec_error(file, eq->source(), channel, "equation " + channel + " has no terms",
-                 "add terms = [...] (the least-squares regressors)");
+      r.fail(eq->source(), channel, "equation " + channel + " has no terms",
+             "add terms = [...] (the least-squares regressors)");
     }
-    Equation e{channel, spec_terms(file, *eq->get("terms"), "terms"), {}};
-    if (const auto* c = eq->get("candidates")) e.candidates = spec_terms(file, *c, "candidates");
+    Equation e{channel, spec_terms(r, *eq->get("terms"), "terms"), {}};
+    if (const auto* c = eq->get("candidates")) e.candidates = spec_terms(r, *c, "candidates");
     model.equations.push_back(std::move(e));
   }
   return model;

@@ -31,7 +31,9 @@ struct Model {
 
 Model builtin_lateral();
 Model builtin_longitudinal();
-/// A model file (TOML). InputError naming the file, line and key for a bad one.
+/// A model file (TOML). InputError naming the file, line and key for a bad one: an unknown
+/// key, a term that does not parse or is listed twice, a threshold or knot outside its
+/// allowed range (docs/estimation.md).
 Model read_model_file(const std::string& file);
 /// "lat", "lon" or the path of a model file.
 Model model_for(const std::string& name);

@@ -5,7 +5,9 @@
 /// the acceptance thresholds, and the real NASA maneuvers to estimate and replay when their
 /// folder is present. The shipped file is data/campaign/campaign.toml, written by the
 /// campaign generator; the sections the generator adds for its own record ([sensors],
-/// [biases], [turbulence]) are accepted and not used here. Parsed strictly.
+/// [biases], [turbulence], the [campaign] seed, rate and altitude) are checked and not used
+/// here. Parsed strictly: unknown keys, and numbers outside their allowed ranges
+/// (docs/pipeline.md "Allowed ranges"), are errors.
 
 #include <filesystem>
 #include <map>

@@ -18,10 +18,29 @@
 namespace tailsim::workflows {
 namespace {
 
-[[noreturn]] void fail(const std::string& file, const toml::source_region& where,
-                       const std::string& key, const std::string& problem, const std::string& fix) {
-  TomlReader(file).fail(where, key, problem, fix);
-}
+// The allowed range of every number in a case file, in the file's units: generous for any
+// small or medium aircraft, not tuned to the Twin Otter. docs/simulator.md "Case files"
+// states them and why.
+struct SimCaseRanges {
+  Range airspeed{10.0, 400.0, "kt"};       // kcas, ktas
+  Range altitude{-5000.0, 49000.0, "ft"};  // -1500 .. 15000 m
+  Range flap{-15.0, 60.0, "deg"};
+  Range weight{1.0, 330000.0, "lb"};  // 0.45 kg .. 150 t
+  Range flight_path_angle{-45.0, 45.0, "deg"};
+  Range duration{0.01, 3600.0, "s"};
+  Range output_rate{0.1, 1000.0, "Hz"};
+  Range time{0.0, 3600.0, "s"};       // input table times
+  Range surface{-60.0, 60.0, "deg"};  // elevator, aileron, rudder increments
+  Range stick_force{-300.0, 300.0, "lbf"};
+  Range load_factor{-5.0, 10.0, ""};
+  Range thrust_coefficient{-1.0, 2.0, ""};
+};
+constexpr SimCaseRanges kRange{};
+// Output samples of a run, duration x rate + 1: an hour at 100 Hz, about 90 MB in memory
+// and a second of run time (3600 s at 1000 Hz, 3.6 million samples, would be about 0.9 GB).
+constexpr long kMaxSamples = 360001;
+
+constexpr const char* kDocs = "docs/simulator.md";
 
 void from_json(const nlohmann::json& j, toml::table& out);
 
@@ -67,7 +86,8 @@ void from_json(const nlohmann::json& j, toml::table& out) {
   }
 }
 
-toml::table parse(const std::string& file) {
+toml::table parse(const TomlReader& r) {
+  const std::string file = r.file();
   const bool json = file.size() >= 5 && file.substr(file.size() - 5) == ".json";
   std::ifstream in(file);
   if (!in)
@@ -77,50 +97,38 @@ toml::table parse(const std::string& file) {
     try {
       return toml::parse(in, file);
     } catch (const toml::parse_error& e) {
-      fail(file, e.source(), {}, std::string(e.description()),
-           "fix the TOML syntax (docs/simulator.md shows a case file)");
+      r.fail(e.source(), {}, std::string(e.description()),
+             "fix the TOML syntax (docs/simulator.md shows a case file)");
     }
   }
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {
-    fail(file, {}, {}, std::string("JSON syntax: ").append(e.what()),
-         "fix the JSON syntax (docs/simulator.md shows a case file)");
+    r.fail({}, {}, std::string("JSON syntax: ").append(e.what()),
+           "fix the JSON syntax (docs/simulator.md shows a case file)");
   }
   if (!j.is_object())
-    fail(file, {}, {}, "the case file is not a JSON object", "write {\"trim\": {...}, ...}");
+    r.fail({}, {}, "the case file is not a JSON object", "write {\"trim\": {...}, ...}");
   toml::table t;
   from_json(j, t);
   return t;
 }
 
-void reject_unknown(const std::string& file, const toml::table& table,
-                    const std::vector<std::string_view>& known, const std::string& where) {
-  TomlReader(file).known(table, known, where);
-}
-
-double number(const std::string& file, const toml::node& node, const std::string& key) {
-  const std::optional<double> v = node.value<double>();
-  if (!v || !std::isfinite(*v) || node.is_boolean() || node.is_string())
-    fail(file, node.source(), key, fmt::format("{} is not a finite number", key), "write a number");
-  return *v;
-}
-
-CaseTable table(const std::string& file, const toml::node& node, const std::string& key,
-                double scale) {
+CaseTable table(const TomlReader& r, const toml::node& node, const std::string& key,
+                const Range& range, double scale) {
   const std::string fix = fmt::format("write {} as [[t_s, value], ...] with increasing t", key);
   const toml::array* rows = node.as_array();
-  if (!rows || rows->empty())
-    fail(file, node.source(), key, key + " is not a non-empty array", fix);
+  if (!rows || rows->empty()) r.fail(node.source(), key, key + " is not a non-empty array", fix);
   CaseTable t;
   for (const toml::node& row : *rows) {
     const toml::array* pair = row.as_array();
     if (!pair || pair->size() != 2)
-      fail(file, row.source(), key, fmt::format("{} has a row that is not [t, value]", key), fix);
-    const double time = number(file, *pair->get(0), key), value = number(file, *pair->get(1), key);
+      r.fail(row.source(), key, fmt::format("{} has a row that is not [t, value]", key), fix);
+    const double time = r.value_in(*pair->get(0), key + " time", kRange.time);
+    const double value = r.value_in(*pair->get(1), key, range);
     if (!t.times.empty() && !(time > t.times.back()))
-      fail(file, row.source(), key, fmt::format("{}: time {} s does not increase", key, time), fix);
+      r.fail(row.source(), key, fmt::format("{}: time {} s does not increase", key, time), fix);
     t.times.push_back(time);
     t.values.push_back(value * scale);
   }
@@ -130,91 +138,88 @@ CaseTable table(const std::string& file, const toml::node& node, const std::stri
 }  // namespace
 
 SimCase read_sim_case(const std::string& file) {
-  const toml::table root = parse(file);
-  reject_unknown(file, root, {"trim", "inputs", "duration_s", "output_rate_hz"}, "the case file");
+  const TomlReader r(file, kDocs);
+  const toml::table root = parse(r);
+  r.known(root, {"trim", "inputs", "duration_s", "output_rate_hz"}, "the case file");
   SimCase c;
   c.path = file;
 
-  const toml::table* trim = root["trim"].as_table();
+  const toml::node* trim_node = root.get("trim");
+  const toml::table* trim = trim_node ? trim_node->as_table() : nullptr;
   if (!trim)
-    fail(file, root.source(), "trim", "the case has no [trim] table",
-         "add [trim] with kcas or ktas and alt_ft");
-  reject_unknown(file, *trim,
-                 {"kcas", "ktas", "alt_ft", "flap_deg", "ice", "weight_lb", "gamma_deg"}, "[trim]");
-  for (const auto& [key, node] : *trim) {
-    const std::string k(key.str());
-    if (k == "ice") {
-      const std::optional<std::string> s = node.value<std::string>();
-      if (s == "clean") {
-        c.ice = IceState::clean;
-      } else if (s == "iced") {
-        c.ice = IceState::iced;
-      } else {
-        fail(file, node.source(), k, "ice is not \"clean\" or \"iced\"",
+    r.fail(trim_node ? trim_node->source() : root.source(), "trim", "the case has no [trim] table",
+           "add [trim] with kcas or ktas and alt_ft");
+  r.known(*trim, {"kcas", "ktas", "alt_ft", "flap_deg", "ice", "weight_lb", "gamma_deg"}, "[trim]");
+  if (const auto ice = r.text(*trim, "ice")) {
+    if (*ice == "clean") {
+      c.ice = IceState::clean;
+    } else if (*ice == "iced") {
+      c.ice = IceState::iced;
+    } else {
+      r.fail(trim->get("ice")->source(), "ice", fmt::format("unknown ice state '{}'", *ice),
              "write ice = \"clean\" or \"iced\"");
-      }
-      continue;
     }
-    const double v = number(file, node, k);
-    if (k == "kcas") c.calibrated_airspeed = v * units::kKnot;
-    if (k == "ktas") c.true_airspeed = v * units::kKnot;
-    if (k == "alt_ft") c.altitude = v * units::kFoot;
-    if (k == "flap_deg") c.flap = units::deg_to_rad(v);
-    if (k == "weight_lb") c.mass = v * units::kPoundMass;
-    if (k == "gamma_deg") c.flight_path_angle = units::deg_to_rad(v);
-    if ((k == "kcas" || k == "ktas" || k == "weight_lb") && !(v > 0.0))
-      fail(file, node.source(), k, fmt::format("{} must be positive", k),
-           "write a positive number");
   }
+  if (const auto v = r.number_in(*trim, "kcas", kRange.airspeed))
+    c.calibrated_airspeed = *v * units::kKnot;
+  if (const auto v = r.number_in(*trim, "ktas", kRange.airspeed))
+    c.true_airspeed = *v * units::kKnot;
   if (c.calibrated_airspeed.has_value() == c.true_airspeed.has_value())
-    fail(file, trim->source(), "kcas", "[trim] needs exactly one of kcas and ktas",
-         "give the airspeed as kcas or as ktas");
-  if (!trim->contains("alt_ft"))
-    fail(file, trim->source(), "alt_ft", "[trim] has no alt_ft", "give the altitude in ft");
+    r.fail(trim->source(), "kcas", "[trim] needs exactly one of kcas and ktas",
+           "give the airspeed as kcas or as ktas");
+  c.altitude = r.need_in(*trim, "alt_ft", kRange.altitude) * units::kFoot;
+  c.flap = units::deg_to_rad(r.number_in(*trim, "flap_deg", kRange.flap).value_or(0.0));
+  if (const auto v = r.number_in(*trim, "weight_lb", kRange.weight))
+    c.mass = *v * units::kPoundMass;
+  c.flight_path_angle =
+      units::deg_to_rad(r.number_in(*trim, "gamma_deg", kRange.flight_path_angle).value_or(0.0));
 
-  if (const toml::node* d = root.get("duration_s")) {
-    c.duration = number(file, *d, "duration_s");
-    if (!(c.duration > 0.0))
-      fail(file, d->source(), "duration_s", "duration_s must be positive",
-           "write the run length in s");
-  } else {
-    fail(file, root.source(), "duration_s", "the case has no duration_s",
-         "give the run length in s");
-  }
-  if (const toml::node* r = root.get("output_rate_hz")) {
-    c.output_rate_hz = number(file, *r, "output_rate_hz");
-    if (!(c.output_rate_hz > 0.0 && c.output_rate_hz <= 1000.0))
-      fail(file, r->source(), "output_rate_hz", "output_rate_hz must be in (0, 1000]",
-           "write an output rate in Hz");
-  }
+  c.duration = r.need_in(root, "duration_s", kRange.duration);
+  c.output_rate_hz = r.number_in(root, "output_rate_hz", kRange.output_rate).value_or(50.0);
+  if (const long samples = std::lround(c.duration * c.output_rate_hz) + 1; samples > kMaxSamples)
+    r.fail(root.get("duration_s")->source(), "duration_s",
+           fmt::format("duration_s {:g} at output_rate_hz {:g} makes {} output samples, more "
+                       "than the {} allowed",
+                       c.duration, c.output_rate_hz, samples, kMaxSamples),
+           "shorten the run or lower output_rate_hz");
 
   if (const toml::node* node = root.get("inputs")) {
     const toml::table* in = node->as_table();
-    if (!in) fail(file, node->source(), "inputs", "inputs is not a table", "write [inputs]");
-    reject_unknown(
-        file, *in,
-        {"elevator_deg", "stick_force_lbf", "load_factor", "aileron_deg", "rudder_deg", "ct"},
-        "[inputs]");
-    int pitch_inputs = 0;
-    for (const auto& [key, value] : *in) {
-      const std::string k(key.str());
-      using simulator::PitchInputMode;
-      if (k == "elevator_deg")
-        c.mode = PitchInputMode::elevator, c.pitch = table(file, value, k, units::kDegree),
-        ++pitch_inputs;
-      if (k == "stick_force_lbf")
-        c.mode = PitchInputMode::stick_force, c.pitch = table(file, value, k, units::kPoundForce),
-        ++pitch_inputs;
-      if (k == "load_factor")
-        c.mode = PitchInputMode::load_factor, c.pitch = table(file, value, k, 1.0), ++pitch_inputs;
-      if (k == "aileron_deg") c.aileron = table(file, value, k, units::kDegree);
-      if (k == "rudder_deg") c.rudder = table(file, value, k, units::kDegree);
-      if (k == "ct") c.thrust_coefficient = table(file, value, k, 1.0);
+    if (!in) r.fail(node->source(), "inputs", "inputs is not a table", "write [inputs]");
+    r.known(*in,
+            {"elevator_deg", "stick_force_lbf", "load_factor", "aileron_deg", "rudder_deg", "ct"},
+            "[inputs]");
+    // One pitch input at most: an elevator, a stick-force or a load-factor table.
+    struct PitchInput {
+      const char* key;
+      simulator::PitchInputMode mode;
+      Range range;
+      double scale;
+    };
+    const toml::node* pitch = nullptr;
+    for (const PitchInput& p :
+         {PitchInput{"elevator_deg", simulator::PitchInputMode::elevator, kRange.surface,
+                     units::kDegree},
+          PitchInput{"stick_force_lbf", simulator::PitchInputMode::stick_force, kRange.stick_force,
+                     units::kPoundForce},
+          PitchInput{"load_factor", simulator::PitchInputMode::load_factor, kRange.load_factor,
+                     1.0}}) {
+      const toml::node* n = in->get(p.key);
+      if (!n) continue;
+      if (pitch)
+        r.fail(n->source(), p.key,
+               "[inputs] has more than one of elevator_deg, stick_force_lbf and load_factor",
+               "give one pitch input");
+      pitch = n;
+      c.mode = p.mode;
+      c.pitch = table(r, *n, p.key, p.range, p.scale);
     }
-    if (pitch_inputs > 1)
-      fail(file, in->source(), "inputs",
-           "[inputs] has more than one of elevator_deg, stick_force_lbf and load_factor",
-           "give one pitch input");
+    if (const toml::node* n = in->get("aileron_deg"))
+      c.aileron = table(r, *n, "aileron_deg", kRange.surface, units::kDegree);
+    if (const toml::node* n = in->get("rudder_deg"))
+      c.rudder = table(r, *n, "rudder_deg", kRange.surface, units::kDegree);
+    if (const toml::node* n = in->get("ct"))
+      c.thrust_coefficient = table(r, *n, "ct", kRange.thrust_coefficient, 1.0);
   }
   return c;
 }

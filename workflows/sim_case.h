@@ -1,8 +1,10 @@
 #pragma once
 /// A simulation case file for `tailsim sim` (docs/simulator.md, "Case files"): a trim point
 /// plus input tables and a duration, in TOML or JSON (by extension: .json is JSON, anything
-/// else TOML), parsed strictly: an unknown key, a wrong type, a missing required key or a
-/// malformed table is an InputError naming the file, the key and (TOML) the line.
+/// else TOML), parsed strictly: an unknown key, a wrong type, a missing required key, a
+/// malformed table, a number outside its allowed range or a run of more output samples than
+/// allowed (docs/simulator.md "Case files") is an InputError naming the file, the key and
+/// (TOML) the line.
 /// Values here are SI and radians; the file's are in the units its keys name.
 
 #include <optional>

@@ -9,12 +9,12 @@
 
 namespace tailsim::workflows {
 
-toml::table TomlReader::parse(std::string_view docs) const {
+toml::table TomlReader::parse() const {
   try {
     return toml::parse_file(file_.string());
   } catch (const toml::parse_error& e) {
     fail(e.source(), {}, std::string(e.description()),
-         fmt::format("fix the TOML syntax ({} shows a valid file)", docs));
+         fmt::format("fix the TOML syntax ({} shows a valid file)", docs_));
   }
 }
 
@@ -75,16 +75,30 @@ std::vector<const toml::table*> TomlReader::tables(const toml::table& t, const c
   return out;
 }
 
-std::optional<double> TomlReader::number(const toml::table& t, const char* key,
-                                         bool required) const {
+std::optional<double> TomlReader::number_in(const toml::table& t, const char* key,
+                                            const Range& range, bool required) const {
   const toml::node* n = t.get(key);
   if (!n) {
-    if (required) fail(t.source(), key, fmt::format("missing key '{}'", key), "add it");
+    if (required)
+      fail(t.source(), key, fmt::format("missing key '{}'", key),
+           fmt::format("add it ({}; allowed range {})", docs_, range.text()));
     return std::nullopt;
   }
-  const auto v = n->value<double>();
-  if (!v || !std::isfinite(*v))
-    fail(n->source(), key, fmt::format("{} is not a finite number", key), "write a number");
+  return value_in(*n, key, range);
+}
+
+double TomlReader::value_in(const toml::node& n, const std::string& key, const Range& range) const {
+  // Integers through int64 (value<double>() refuses those beyond 2^53), never booleans.
+  std::optional<double> v;
+  if (const auto i = n.as_integer()) v = static_cast<double>(i->get());
+  if (const auto f = n.as_floating_point()) v = f->get();
+  if (!v)
+    fail(n.source(), key, fmt::format("{} is not a number", key),
+         fmt::format("write a number in the allowed range {}", range.text()));
+  if (!range.contains(*v))
+    fail(n.source(), key,
+         fmt::format("{} = {:g} is outside the allowed range {}", key, *v, range.text()),
+         fmt::format("give {} within {} ({} lists every key's range)", key, range.text(), docs_));
   return *v;
 }
 

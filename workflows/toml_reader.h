@@ -1,7 +1,8 @@
 #pragma once
-/// Strict reading of tailsim's TOML files (build and pipeline campaigns): every problem is
-/// an InputError naming the file, line, column and key, with the fix. An unknown key is an
-/// error (a misspelt option must not be ignored silently).
+/// Strict reading of tailsim's TOML files (build and pipeline campaigns, sim cases, model
+/// files): every problem is an InputError naming the file, line, column and key, with the
+/// fix. An unknown key is an error (a misspelt option must not be ignored silently), and so
+/// is a number outside its allowed range (range.h): there is no unchecked number reader.
 
 #include <toml++/toml.h>
 
@@ -11,15 +12,18 @@
 #include <string_view>
 #include <vector>
 
+#include "workflows/range.h"
+
 namespace tailsim::workflows {
 
 class TomlReader {
  public:
-  explicit TomlReader(std::filesystem::path file) : file_(std::move(file)) {}
+  /// `docs` is the page that describes the file format (named in the fixes).
+  TomlReader(std::filesystem::path file, std::string docs)
+      : file_(std::move(file)), docs_(std::move(docs)) {}
 
-  /// The parsed file; a syntax error names the line and column. `docs` is the page that
-  /// shows a valid file (for the fix).
-  toml::table parse(std::string_view docs) const;
+  /// The parsed file; a syntax error names the line and column.
+  toml::table parse() const;
 
   [[noreturn]] void fail(const toml::source_region& where, const std::string& key,
                          const std::string& problem, const std::string& fix) const;
@@ -34,8 +38,18 @@ class TomlReader {
   std::vector<const toml::table*> tables(const toml::table& t, const char* key,
                                          bool required = true) const;
 
-  std::optional<double> number(const toml::table& t, const char* key, bool required = false) const;
-  double need(const toml::table& t, const char* key) const { return *number(t, key, true); }
+  /// The number `key` of `t` (an integer or a float) in `range`: anything else (not a
+  /// number, nan, inf, outside the range) fails naming the key and "allowed range lo..hi
+  /// unit". nullopt when absent and not required.
+  std::optional<double> number_in(const toml::table& t, const char* key, const Range& range,
+                                  bool required = false) const;
+  double need_in(const toml::table& t, const char* key, const Range& range) const {
+    return *number_in(t, key, range, true);
+  }
+  /// The number `node` holds (an array element, an inline table's value), `key` naming it
+  /// in the error, as number_in.
+  double value_in(const toml::node& node, const std::string& key, const Range& range) const;
+
   std::optional<std::string> text(const toml::table& t, const char* key,
                                   bool required = false) const;
   std::optional<bool> boolean(const toml::table& t, const char* key) const;
@@ -44,9 +58,11 @@ class TomlReader {
   std::filesystem::path relative(const std::string& p) const;
 
   std::string file() const { return file_.string(); }
+  const std::string& docs() const { return docs_; }
 
  private:
   std::filesystem::path file_;
+  std::string docs_;
 };
 
 }  // namespace tailsim::workflows

@@ -1,0 +1,7 @@
+# Unit tests of tailsim_workflows' configuration readers (build and pipeline campaigns, sim
+# cases, model files): the allowed range of every number, strict keys, the shipped files
+# and the docs' examples still reading.
+tailsim_add_test(NAME workflows_test
+  SOURCES toml_reader_test.cpp build_campaign_test.cpp sim_case_test.cpp
+          pipeline_campaign_test.cpp equation_error_model_test.cpp
+  LIBS tailsim_workflows)

@@ -1,0 +1,140 @@
+// The build campaign's numbers: each of the hostile values that once ran away (gigabytes,
+// then a bare std::bad_alloc) or was accepted or failed far downstream naming nothing is an
+// InputError naming the campaign file, the line and the key; the shipped campaign reads.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "core/units.h"
+#include "tests/temp_dir.h"
+#include "workflows/build_campaign.h"
+#include "workflows/test/config_error.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using tailsim::test::TempDir;
+using tailsim::workflows::read_campaign;
+using tailsim::workflows::test::check_names;
+using tailsim::workflows::test::check_range_error;
+using tailsim::workflows::test::config_error;
+
+const fs::path kCampaigns = fs::path(TAILSIM_SOURCE_DIR) / "data" / "campaigns";
+
+std::string shipped() {
+  std::ifstream in(kCampaigns / "twin_otter.toml");
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// The shipped campaign in `dir` (its inputs by absolute path) with `from` replaced by `to`.
+fs::path campaign_with(const TempDir& dir, const std::string& from, const std::string& to) {
+  std::string text = shipped();
+  const auto replace = [&](const std::string& a, const std::string& b) {
+    const auto at = text.find(a);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, a.size(), b);
+  };
+  // std::string::append: GCC 12 warns falsely (-Wrestrict, PR 105329) on "literal" + string.
+  replace("\"reference_totals.csv\"",
+          std::string("\"").append((kCampaigns / "reference_totals.csv").string()).append("\""));
+  replace("\"../windtunnel/", std::string("\"").append((kCampaigns / "../windtunnel/").string()));
+  if (!from.empty()) replace(from, to);
+  return dir.write("campaign.toml", text);
+}
+
+}  // namespace
+
+TEST_CASE("the shipped build campaign reads", "[build_campaign]") {
+  const auto c = read_campaign(kCampaigns / "twin_otter.toml");
+  CHECK(c.inputs.options.flaps.size() == 5);
+  CHECK(c.inputs.wing.area == Approx(420.0 * tailsim::units::kFoot * tailsim::units::kFoot));
+  const TempDir dir;
+  CHECK(read_campaign(campaign_with(dir, "", "")).inputs.options.alpha_step ==
+        Approx(tailsim::units::kDegree));
+}
+
+TEST_CASE("a runaway alpha grid is an error naming the key, before any memory goes",
+          "[build_campaign]") {
+  const TempDir dir;
+  SECTION("alpha_extent_deg = 1e9") {
+    const auto f = campaign_with(dir, "alpha_extent_deg = 20.0", "alpha_extent_deg = 1e9");
+    check_range_error(config_error([&] { read_campaign(f); }), f, "alpha_extent_deg", "1..90 deg");
+  }
+  SECTION("alpha_step_deg = 1e-9") {
+    const auto f = campaign_with(dir, "alpha_step_deg = 1.0", "alpha_step_deg = 1e-9");
+    check_range_error(config_error([&] { read_campaign(f); }), f, "alpha_step_deg", "0.05..10 deg");
+  }
+  SECTION("each in range, together too many breakpoints") {
+    const auto f = campaign_with(dir, "alpha_extent_deg = 20.0\nalpha_step_deg = 1.0",
+                                 "alpha_extent_deg = 90.0\nalpha_step_deg = 0.05");
+    const auto e = config_error([&] { read_campaign(f); });
+    check_names(e, f, "alpha_step_deg");
+    CHECK(e.problem() ==
+          "alpha_extent_deg 90 at alpha_step_deg 0.05 makes 3601 alpha breakpoints, more than "
+          "the 1801 allowed");
+  }
+  SECTION("nan and inf") {
+    const auto f = campaign_with(dir, "alpha_step_deg = 1.0", "alpha_step_deg = nan");
+    check_range_error(config_error([&] { read_campaign(f); }), f, "alpha_step_deg", "0.05..10 deg");
+    const auto g = campaign_with(dir, "drag_cl_min = 0.2", "drag_cl_min = -inf");
+    check_range_error(config_error([&] { read_campaign(g); }), g, "drag_cl_min", "-0.5..1.5");
+  }
+}
+
+TEST_CASE("implausible geometry is an error naming the key", "[build_campaign]") {
+  const TempDir dir;
+  SECTION("a negative wing area (once an unrelated downwash error naming no file)") {
+    const auto f = campaign_with(dir, "wing_area_ft2 = 420.0", "wing_area_ft2 = -420.0");
+    check_range_error(config_error([&] { read_campaign(f); }), f, "wing_area_ft2", "5..21500 ft^2");
+  }
+  SECTION("1e9 ft^2 (once accepted)") {
+    const auto f = campaign_with(dir, "wing_area_ft2 = 420.0", "wing_area_ft2 = 1e9");
+    check_range_error(config_error([&] { read_campaign(f); }), f, "wing_area_ft2", "5..21500 ft^2");
+  }
+  SECTION("a wing of aspect ratio 0.1") {
+    const auto f = campaign_with(dir, "wing_span_ft = 65.0", "wing_span_ft = 6.5");
+    const auto e = config_error([&] { read_campaign(f); });
+    check_names(e, f, "wing_span_ft");
+    CHECK(e.problem().find("wing aspect ratio") != std::string::npos);
+  }
+  SECTION("an elevator larger than its tail") {
+    const auto f = campaign_with(dir, "elevator_area_ft2 = 29.385", "elevator_area_ft2 = 129.0");
+    check_names(config_error([&] { read_campaign(f); }), f, "elevator_area_ft2");
+  }
+  SECTION("a tail incidence of inf") {
+    const auto f = campaign_with(dir, "tail_incidence_deg = 0.0", "tail_incidence_deg = inf");
+    check_range_error(config_error([&] { read_campaign(f); }), f, "tail_incidence_deg",
+                      "-15..15 deg");
+  }
+}
+
+TEST_CASE("[[flaps]] and [tail] numbers are checked", "[build_campaign]") {
+  const TempDir dir;
+  SECTION("a flap setting listed twice (once accepted)") {
+    const auto f =
+        campaign_with(dir, "flap_deg = 10\ncl_max = 1.95", "flap_deg = 0\ncl_max = 1.95");
+    const auto e = config_error([&] { read_campaign(f); });
+    check_names(e, f, "flap_deg");
+    CHECK(e.problem() == "flap 0 deg is listed twice in [[flaps]]");
+  }
+  SECTION("a CLmax of 1e9") {
+    const auto f = campaign_with(dir, "cl_max = 2.20", "cl_max = 1e9");
+    check_range_error(config_error([&] { read_campaign(f); }), f, "cl_max", "0.5..6");
+  }
+  SECTION("a section speed of -100 kt") {
+    const auto f = campaign_with(dir, "section_speed_kt = 100", "section_speed_kt = -100");
+    check_range_error(config_error([&] { read_campaign(f); }), f, "section_speed_kt", "10..400 kt");
+  }
+  SECTION("a fairing angle of nan") {
+    const auto f = campaign_with(dir, "alpha_fairing_max_deg = 4.0", "alpha_fairing_max_deg = nan");
+    check_range_error(config_error([&] { read_campaign(f); }), f, "alpha_fairing_max_deg",
+                      "-40..40 deg");
+  }
+  SECTION("a fairing that ends before it starts") {
+    const auto f = campaign_with(dir, "alpha_fairing_max_deg = 4.0", "alpha_fairing_max_deg = 2.0");
+    check_names(config_error([&] { read_campaign(f); }), f, "alpha_fairing_max_deg");
+  }
+}
