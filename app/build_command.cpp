@@ -11,6 +11,7 @@
 
 #include "app/exit_code.h"
 #include "core/units.h"
+#include "database_builder/registry_path.h"
 #include "database_builder/sha256.h"
 #include "tailsim_version.h"
 #include "workflows/build_campaign.h"
@@ -29,6 +30,7 @@ struct BuildArgs {
 };
 
 int run_build(const BuildArgs& a) {
+  database_builder::refuse_output_in_registry(a.out);  // never over a published version
   const std::filesystem::path campaign_path(a.campaign);
   const workflows::Campaign campaign = workflows::read_campaign(campaign_path);
   const BuildResult built = build_database(campaign.inputs);

@@ -18,6 +18,8 @@
 #include "database_builder/jsbsim_export.h"
 #include "database_builder/published_database.h"
 #include "database_builder/registry.h"
+#include "database_builder/registry_gc.h"
+#include "database_builder/registry_path.h"
 #include "database_builder/semantic_version.h"
 #include "database_builder/sha256.h"
 #include "database_builder/table_diff.h"
@@ -43,15 +45,18 @@ struct DbOptions {
   bool json = false;
 };
 
-/// A registry version X.Y.Z (hash checked) or an existing .h5 path.
+/// A registry version X.Y.Z or a .h5 path (checked against its index if it lies in a
+/// registry); hash checked either way.
 fs::path resolve(const db::Registry& registry, const std::string& spec) {
   if (db::parse_semantic_version(spec)) return registry.resolve(spec);
   std::error_code ec;
-  if (fs::exists(spec, ec)) return spec;
-  InputLocation where;
-  where.file = spec;
-  throw InputError(std::move(where), "neither a version X.Y.Z nor an existing file",
-                   "give a version from 'tailsim db list' or the path of a database .h5");
+  if (fs::symlink_status(spec, ec).type() == fs::file_type::not_found) {
+    InputLocation where;
+    where.file = spec;
+    throw InputError(std::move(where), "neither a version X.Y.Z nor an existing file",
+                     "give a version from 'tailsim db list' or the path of a database .h5");
+  }
+  return db::check_database_file(spec);
 }
 
 int run_publish(const DbOptions& o) {
@@ -108,7 +113,10 @@ int run_verify(const DbOptions& o) {
     for (const std::string& f : r.unindexed)
       fmt::print("{:<12} unindexed (whole; the next publish adds it to the index)\n", f);
     for (const std::string& f : r.stale_temporaries)
-      fmt::print("{:<12} stale temporary of a killed publisher (safe to delete)\n", f);
+      fmt::print(
+          "{:<12} temporary of a publisher (stale unless one is running: 'tailsim db gc' "
+          "removes it)\n",
+          f);
   }
   if (!r.ok()) {
     std::fprintf(stderr, "tailsim: error: %zu of %zu published version(s) failed verification\n",
@@ -237,7 +245,24 @@ int run_diff(const DbOptions& o) {
   return kSuccess;
 }
 
+int run_gc(const DbOptions& o) {
+  const db::GcReport r = db::collect_garbage(db::Registry(o.registry));
+  if (o.json) {
+    std::puts(json{{"removed", r.removed}, {"kept", r.kept}}.dump(2).c_str());
+  } else {
+    for (const std::string& f : r.removed)
+      fmt::print("removed {}\n", (fs::path(o.registry) / f).string());
+    for (const std::string& f : r.kept)
+      fmt::print("kept {} (not a regular file; tailsim did not write it)\n",
+                 (fs::path(o.registry) / f).string());
+  }
+  std::fprintf(stderr, "removed %zu stale temporar%s from %s\n", r.removed.size(),
+               r.removed.size() == 1 ? "y" : "ies", o.registry.c_str());
+  return kSuccess;
+}
+
 int run_export(const DbOptions& o) {
+  db::refuse_output_in_registry(o.out);
   const fs::path file = resolve(db::Registry(o.registry), o.version);
   const AeroDatabase database = read_aero_database(file);
   db::write_jsbsim_aerodynamics(o.out, database, {o.version, db::sha256_file(file)});
@@ -246,6 +271,12 @@ int run_export(const DbOptions& o) {
 }
 
 }  // namespace
+
+void add_registry_option(CLI::App& command, std::string& registry) {
+  command.add_option("--registry", registry,
+                     "Registry of published versions, for a --db given as X.Y.Z (default "
+                     "./tables)");
+}
 
 void add_db_commands(CLI::App& app, int& result) {
   auto* group = app.add_subcommand("db", "Published database versions: publish, list, check");
@@ -285,6 +316,12 @@ void add_db_commands(CLI::App& app, int& result) {
   registry_option(diff);
   diff->add_flag("--json", o->json, "Write one JSON document to stdout");
   diff->callback([o, &result] { result = run_diff(*o); });
+
+  auto* gc = group->add_subcommand(
+      "gc", "Remove the temporaries interrupted publishers left (never a published file)");
+  registry_option(gc);
+  gc->add_flag("--json", o->json, "Write one JSON document to stdout");
+  gc->callback([o, &result] { result = run_gc(*o); });
 
   auto* exporter = group->add_subcommand("export", "Write a version in another tool's format");
   exporter

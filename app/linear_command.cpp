@@ -58,7 +58,7 @@ void print_peaks(const char* name, const sim::StepPeaks& p) {
 }
 
 int run_linear(const TrimPointOptions& o) {
-  const AeroDatabase db = workflows::load_database(o.db);
+  const AeroDatabase db = workflows::load_database(o.db, o.registry);
   const sim::AircraftSetup setup = aircraft_setup(o);
   const sim::TrimResult t = sim::trim(db, setup, trim_request(o));
   if (!t.trimmed()) {

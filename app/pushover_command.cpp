@@ -11,10 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "app/db_commands.h"
 #include "app/exit_code.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
 #include "core/units.h"
+#include "database_builder/registry_path.h"
 #include "simulator/pushover_battery.h"
 #include "workflows/database_source.h"
 
@@ -28,6 +30,7 @@ using simulator::PushoverRequest;
 
 struct PushoverOptions {
   std::string db, ice = "clean", command = "pilot", out;
+  std::string registry = "tables";
   double flap_deg = 0.0, kcas = 0.0, alt_ft = 7000.0, weight_lb = 10000.0;
   double target_nz = 0.0, lightening_fraction = 0.5;
   bool alternate = false, battery = false, json = false;
@@ -161,8 +164,9 @@ void print_text(const Json& j) {
 }
 
 int run_single(const PushoverOptions& o) {
+  if (!o.out.empty()) database_builder::refuse_output_in_registry(o.out);
   check_airspeed(o.kcas);
-  const AeroDatabase db = workflows::load_database(o.db);
+  const AeroDatabase db = workflows::load_database(o.db, o.registry);
   const PushoverRequest r = base_request(o);
   const simulator::PushoverRun run = simulator::run_pushover(db, r);
   simulator::PushoverCriteria criteria;
@@ -184,7 +188,7 @@ int run_single(const PushoverOptions& o) {
 }
 
 int run_battery(const PushoverOptions& o) {
-  const AeroDatabase db = workflows::load_database(o.db);
+  const AeroDatabase db = workflows::load_database(o.db, o.registry);
   PushoverRequest base = base_request(o);
   std::vector<double> flaps, speeds;
   for (double f : o.flaps) flaps.push_back(units::deg_to_rad(f));
@@ -223,6 +227,7 @@ void add_pushover_command(CLI::App& app, int& result) {
       "Zero-g or alternate pushover (seed Ch. 6): min alpha_t, load factor, flags "
       "(docs/analyses.md)");
   cmd->add_option("--db", o->db, "Database: 'reference' or a database .h5 file")->required();
+  add_registry_option(*cmd, o->registry);
   cmd->add_option("--flap-deg", o->flap_deg, "Flap deflection, deg")->capture_default_str();
   cmd->add_option("--kcas", o->kcas, "Calibrated airspeed, kt (required without --battery)");
   o->ice_option = cmd->add_option("--ice", o->ice, "Tail ice state")

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/db_commands.h"
 #include "app/exit_code.h"
 #include "app/replay_json.h"
 #include "core/input_error.h"
@@ -27,6 +28,7 @@ using Json = nlohmann::ordered_json;
 
 struct ReplayOptions {
   std::string db;
+  std::string registry = "tables";
   std::vector<std::string> files;
   bool trim_start = false;
   double start_window = 0.0;  ///< s; 0: the measured first sample
@@ -42,6 +44,7 @@ void add_replay_command(CLI::App& app, int& result) {
       "Replay maneuvers through the model with their measured surfaces; fit metrics per channel");
   cmd->add_option("--db", o->db, "Aerodynamic database: reference or a database .h5 file")
       ->required();
+  add_registry_option(*cmd, o->registry);
   cmd->add_option("FILE", o->files, "CSV, SIDPAC .mat or tailsim campaign .h5 files")->required();
   cmd->add_flag("--trim-start", o->trim_start,
                 "Start from a trim at the measured initial airspeed, altitude and flight-path "
@@ -53,7 +56,7 @@ void add_replay_command(CLI::App& app, int& result) {
       ->excludes("--trim-start");
   cmd->add_flag("--json", o->json, "Write one JSON document to stdout");
   cmd->callback([o, &result] {
-    const AeroDatabase db = workflows::load_database(o->db);
+    const AeroDatabase db = workflows::load_database(o->db, o->registry);
     workflows::ReplayStart start;
     if (o->start_window > 0.0)
       start.window = workflows::StartWindowOptions{.max_duration = o->start_window};

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "app/db_commands.h"
 #include "app/exit_code.h"
 #include "core/airspeed.h"
 #include "core/atmosphere.h"
@@ -20,6 +21,7 @@
 #include "core/input_error.h"
 #include "core/numerical_error.h"
 #include "core/units.h"
+#include "database_builder/registry_path.h"
 #include "flight_data/campaign_hdf5.h"
 #include "flight_data/maneuver.h"
 #include "simulator/pilot_gain.h"
@@ -38,6 +40,7 @@ using Json = nlohmann::ordered_json;
 
 struct SimOptions {
   std::string db, case_file, out;
+  std::string registry = "tables";
   bool json = false;
 };
 
@@ -164,6 +167,7 @@ void add_sim_command(CLI::App& app, int& result) {
       "sim", "Run a simulation case (trim point plus input tables) through the 6-DOF model");
   cmd->add_option("--db", o->db, "Aerodynamic database: reference or a database .h5 file")
       ->required();
+  add_registry_option(*cmd, o->registry);
   cmd->add_option("--case", o->case_file, "Case file, TOML or .json (docs/simulator.md)")
       ->required();
   cmd->add_option("--out", o->out, "Write the histories to FILE.csv or FILE.h5");
@@ -171,8 +175,9 @@ void add_sim_command(CLI::App& app, int& result) {
   cmd->callback([o, &result] {
     if (!o->out.empty() && !ends_with(o->out, ".csv") && !ends_with(o->out, ".h5"))
       throw CLI::ValidationError("--out", "the output file must end in .csv or .h5");
+    if (!o->out.empty()) database_builder::refuse_output_in_registry(o->out);
     const workflows::SimCase c = workflows::read_sim_case(o->case_file);
-    const AeroDatabase db = workflows::load_database(o->db);
+    const AeroDatabase db = workflows::load_database(o->db, o->registry);
     simulator::AircraftSetup setup;
     setup.flap = c.flap;
     setup.ice = c.ice;

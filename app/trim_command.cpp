@@ -8,6 +8,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "app/db_commands.h"
 #include "app/exit_code.h"
 #include "core/input_error.h"
 #include "core/units.h"
@@ -66,7 +67,7 @@ void print_trim(const TrimResult& t) {
 }
 
 int run_trim(const TrimPointOptions& o) {
-  const AeroDatabase db = workflows::load_database(o.db);
+  const AeroDatabase db = workflows::load_database(o.db, o.registry);
   const TrimResult t = simulator::trim(db, aircraft_setup(o), trim_request(o));
   if (o.json)
     std::puts(trim_json(t).dump(2).c_str());
@@ -83,6 +84,7 @@ int run_trim(const TrimPointOptions& o) {
 
 void add_trim_point_options(CLI::App& cmd, TrimPointOptions& o, bool full) {
   cmd.add_option("--db", o.db, "Database: 'reference' or a database .h5 file")->required();
+  add_registry_option(cmd, o.registry);
   cmd.add_option("--kcas", o.kcas, "Calibrated airspeed, kt")->required();
   cmd.add_option("--alt-ft", o.alt_ft, "Pressure altitude (standard day), ft")->required();
   cmd.add_option("--flap-deg", o.flap_deg, "Flap deflection, deg")->required();

@@ -20,6 +20,7 @@ namespace tailsim::cli {
 /// The trim point as the command line gives it (edge units: kt, ft, deg, lbf).
 struct TrimPointOptions {
   std::string db;
+  std::string registry = "tables";  ///< for a --db given as a version X.Y.Z
   double kcas = 0.0;
   double alt_ft = 0.0;
   double flap_deg = 0.0;

@@ -9,8 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "app/db_commands.h"
 #include "app/exit_code.h"
 #include "core/input_error.h"
+#include "database_builder/registry_path.h"
 #include "database_builder/sha256.h"
 #include "estimation/output_error.h"
 #include "flight_data/read_maneuver.h"
@@ -24,6 +26,7 @@ using Json = nlohmann::ordered_json;
 
 struct TuneOptions {
   std::string db;
+  std::string registry = "tables";
   std::vector<std::string> files;
   std::string params;
   std::string out = "tuned.h5";
@@ -33,7 +36,8 @@ struct TuneOptions {
 };
 
 int run_tune(const TuneOptions& o) {
-  const AeroDatabase db = workflows::load_database(o.db);
+  database_builder::refuse_output_in_registry(o.out);  // never over a published version
+  const AeroDatabase db = workflows::load_database(o.db, o.registry);
   std::vector<flight_data::Maneuver> maneuvers;
   Json sources = Json::array();
   for (const std::string& file : o.files) {
@@ -137,6 +141,7 @@ void add_tune_command(CLI::App& app, int& result) {
       "Tune database tables (scale factors, per-breakpoint increments) by output error "
       "with the nonlinear simulator; write the tuned candidate");
   cmd->add_option("--db", o->db, "Starting database: reference or a database .h5 file")->required();
+  add_registry_option(*cmd, o->registry);
   cmd->add_option("--maneuvers", o->files, "CSV, SIDPAC .mat or campaign .h5 maneuver files")
       ->required();
   cmd->add_option("--params", o->params,

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "app/db_commands.h"
 #include "app/exit_code.h"
 #include "core/input_error.h"
 #include "core/units.h"
@@ -28,6 +29,7 @@ using simulator::VnStatus;
 
 struct VnCommandOptions {
   std::string db;
+  std::string registry = "tables";
   std::vector<double> flap_deg;
   std::vector<double> ct;
   std::string ice = "iced";
@@ -143,7 +145,7 @@ int run_vn(const VnCommandOptions& o) {
     throw InputError({.channel = "--kcas-min"},
                      "the airspeed range must be positive and increasing with at least one speed",
                      "e.g. --kcas-min 63 --kcas-max 150 --kcas-count 30");
-  const AeroDatabase db = workflows::load_database(o.db);
+  const AeroDatabase db = workflows::load_database(o.db, o.registry);
   simulator::VnOptions options;
   options.altitude = o.alt_ft * units::kFoot;
   options.mass = simulator::twin_otter_mass(o.weight_lb);
@@ -184,6 +186,7 @@ void add_vn_command(CLI::App& app, int& result) {
       "Tail-stall-limited V-n diagram: nz at the tail stall and hinge-moment break by "
       "trims at steady pitch rate (docs/analyses.md)");
   cmd->add_option("--db", o->db, "Database: 'reference' or a database .h5 file")->required();
+  add_registry_option(*cmd, o->registry);
   cmd->add_option("--flap-deg", o->flap_deg, "Flap deflection(s), deg")->required();
   cmd->add_option("--ct", o->ct, "Thrust coefficient(s) T/(qbar S): fixed, gamma free")->required();
   cmd->add_option("--ice", o->ice, "Tail ice state")

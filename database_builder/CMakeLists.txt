@@ -12,9 +12,12 @@ add_library(tailsim_database_builder STATIC
   estimated_totals_csv.cpp
   sha256.cpp
   semantic_version.cpp
+  regular_file.cpp
   published_database.cpp
   registry_lock.cpp
   registry.cpp
+  registry_gc.cpp
+  registry_path.cpp
   table_diff.cpp
   truth_recovery.cpp
   jsbsim_export.cpp

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <ctime>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 #include <string_view>
 
@@ -12,6 +11,7 @@
 #include "core/atomic_file.h"
 #include "core/hdf5_file.h"
 #include "core/input_error.h"
+#include "database_builder/regular_file.h"
 #include "database_builder/sha256.h"
 
 namespace tailsim::database_builder {
@@ -21,14 +21,24 @@ namespace fs = std::filesystem;
 
 constexpr std::string_view kTableMarker = "tailsim_table_schema";
 
+// The whole candidate, read once. Only a regular file is read, and only as many bytes as it
+// had when opened: a FIFO or /dev/zero given as the candidate cannot hang the publisher.
 std::string read_bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  const RegularFile file(path, "the candidate file",
+                         "give the path of a database .h5 file written by 'tailsim build'");
+  std::string bytes;
+  bytes.reserve(static_cast<std::size_t>(file.size()));
+  const RegularFile::Prefix p =
+      file.read_prefix(file.size(), [&bytes](const unsigned char* data, std::size_t n) {
+        bytes.append(reinterpret_cast<const char*>(data), n);
+      });
+  if (p.longer) {
     InputLocation where;
     where.file = path.string();
-    throw InputError(std::move(where), "cannot read the candidate file", "check the path");
+    throw InputError(std::move(where), "the candidate file grew while it was read",
+                     "publish a finished candidate, not one still being written");
   }
-  return std::string(std::istreambuf_iterator<char>(in), {});
+  return bytes;
 }
 
 void write_bytes(const fs::path& path, const std::string& bytes) {
@@ -137,6 +147,7 @@ PublishedFile write_published_database(const fs::path& candidate, const fs::path
       throw InputError(std::move(where), e.problem(), e.fix());
     }
     meta.sha256 = sha256_file(temp);
+    meta.size = fs::file_size(temp);
   });
   return meta;
 }

@@ -14,6 +14,7 @@
 /// "breakpoints" per axis (the latter: the candidate gave no fitted range, the whole table
 /// span is written).
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -38,15 +39,17 @@ struct PublishedFile {
   std::string sha256;
   std::string created_utc;
   std::string candidate_sha256;
+  std::uintmax_t size = 0;  ///< bytes of the published file
 };
 
 /// The current UTC time as "YYYY-MM-DDThh:mm:ssZ".
 std::string utc_now_iso8601();
 
 /// Writes the published form of `candidate` at `target`, atomically and refusing an
-/// existing target (Publish::no_clobber). InputError if the candidate is not a readable
-/// tailsim database of this schema's major version, is already published, or carries an
-/// invalid valid_range_<i>; nothing appears at `target` on any failure.
+/// existing target (Publish::no_clobber). InputError if the candidate is not a regular
+/// file (a FIFO or a device is refused before it is read), is not a readable tailsim
+/// database of this schema's major version, is already published, or carries an invalid
+/// valid_range_<i>; nothing appears at `target` on any failure.
 PublishedFile write_published_database(const std::filesystem::path& candidate,
                                        const std::filesystem::path& target,
                                        const ReleaseRequest& request);

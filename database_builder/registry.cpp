@@ -4,12 +4,16 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <sstream>
+#include <regex>
+#include <set>
+#include <system_error>
 
 #include "core/aero_database.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
+#include "database_builder/registry_gc.h"
 #include "database_builder/registry_lock.h"
+#include "database_builder/regular_file.h"
 #include "database_builder/sha256.h"
 
 namespace tailsim::database_builder {
@@ -20,6 +24,11 @@ using nlohmann::json;
 
 constexpr std::string_view kIndexSchema = "tailsim-database-registry";
 constexpr int kIndexSchemaVersion = 1;
+// Far above any real index (an entry is about 200 bytes), far below what would hurt.
+constexpr std::uintmax_t kMaxIndexBytes = std::uintmax_t{64} << 20;
+constexpr const char* kIndexFix =
+    "restore index.json from a backup, or remove it and publish again to rebuild it from the "
+    "version files (docs/publishing.md)";
 
 InputError file_error(const fs::path& file, std::string problem, std::string fix) {
   InputLocation where;
@@ -33,43 +42,105 @@ std::optional<SemanticVersion> version_of_file(const std::string& name) {
   return parse_semantic_version(std::string_view(name).substr(1, name.size() - 4));
 }
 
+bool is_utc_timestamp(const std::string& text) {
+  static const std::regex pattern(R"(\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ)");
+  return std::regex_match(text, pattern);
+}
+
 void sort_entries(std::vector<IndexEntry>& entries) {
   std::sort(entries.begin(), entries.end(), [](const IndexEntry& a, const IndexEntry& b) {
     return *parse_semantic_version(a.version) < *parse_semantic_version(b.version);
   });
 }
 
+// The type of what is at `path` without following a final symlink; not_found if nothing,
+// InputError if it cannot be told (permissions, I/O).
+fs::file_type entry_type(const fs::path& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(path, ec);
+  if (st.type() == fs::file_type::none)
+    throw file_error(path, "cannot look at the file: " + ec.message(),
+                     "check the registry folder's permissions");
+  return st.type();
+}
+
+// A registry folder is either absent (nothing published yet) or a directory.
+bool folder_exists(const fs::path& folder) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(folder, ec);
+  if (st.type() == fs::file_type::not_found) return false;
+  if (st.type() != fs::file_type::directory)
+    throw file_error(folder, "the registry is not a folder",
+                     "give --registry the folder that holds index.json");
+  return true;
+}
+
+// The entry's string field `key`; InputError naming the index otherwise.
+std::string string_field(const fs::path& index, const json& entry, std::size_t i, const char* key) {
+  const auto it = entry.find(key);
+  if (it == entry.end() || !it->is_string())
+    throw file_error(index, "index entry " + std::to_string(i + 1) + " has no string '" + key + "'",
+                     kIndexFix);
+  return it->get<std::string>();
+}
+
 std::vector<IndexEntry> read_index(const fs::path& path) {
   std::vector<IndexEntry> entries;
-  std::error_code ec;
-  if (!fs::exists(path, ec)) return entries;
-  std::ifstream in(path);
-  const std::string fix = "restore index.json from the version files: see docs/publishing.md";
+  if (!folder_exists(path.parent_path()) || entry_type(path) == fs::file_type::not_found)
+    return entries;
+  const RegularFile file(path, "the registry index", kIndexFix);
+  std::string text = file.read_all(kMaxIndexBytes);
+  // A UTF-8 byte order mark (some editors write one) is not part of the JSON.
+  if (text.starts_with("\xEF\xBB\xBF")) text.erase(0, 3);
   json doc;
   try {
-    doc = json::parse(in);
+    doc = json::parse(text);
   } catch (const json::exception& e) {
-    throw file_error(path, std::string("index is not valid JSON: ").append(e.what()), fix);
+    throw file_error(path, std::string("index is not valid JSON: ").append(e.what()), kIndexFix);
   }
-  if (!doc.is_object() || doc.value("schema", "") != kIndexSchema)
-    throw file_error(path, "not a tailsim registry index", fix);
-  if (doc.value("schema_version", 0) != kIndexSchemaVersion)
+  const auto schema = doc.is_object() ? doc.find("schema") : doc.end();
+  if (!doc.is_object() || schema == doc.end() || !schema->is_string() ||
+      schema->get<std::string>() != kIndexSchema)
+    throw file_error(
+        path, "not a tailsim registry index (no \"schema\": \"" + std::string(kIndexSchema) + "\")",
+        kIndexFix);
+  const auto schema_version = doc.find("schema_version");
+  if (schema_version == doc.end() || !schema_version->is_number_integer() ||
+      schema_version->get<long long>() != kIndexSchemaVersion)
     throw file_error(path, "index schema_version is not 1", "use the tailsim that wrote it");
-  if (!doc.contains("versions") || !doc["versions"].is_array())
-    throw file_error(path, "index has no 'versions' array", fix);
-  for (const json& v : doc["versions"]) {
+  const auto versions = doc.find("versions");
+  if (versions == doc.end() || !versions->is_array())
+    throw file_error(path, "index has no 'versions' array", kIndexFix);
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < versions->size(); ++i) {
+    const json& v = (*versions)[i];
+    if (!v.is_object())
+      throw file_error(path, "index entry " + std::to_string(i + 1) + " is not an object",
+                       kIndexFix);
     IndexEntry e;
-    try {
-      e.version = v.at("version").get<std::string>();
-      e.file = v.at("file").get<std::string>();
-      e.sha256 = v.at("sha256").get<std::string>();
-      e.created = v.at("created").get<std::string>();
-    } catch (const json::exception& x) {
-      throw file_error(path, std::string("malformed index entry: ").append(x.what()), fix);
+    e.version = string_field(path, v, i, "version");
+    e.file = string_field(path, v, i, "file");
+    e.sha256 = string_field(path, v, i, "sha256");
+    e.created = string_field(path, v, i, "created");
+    if (const auto size = v.find("size"); size != v.end()) {
+      if (!size->is_number_unsigned())
+        throw file_error(path,
+                         "index entry for '" + e.version + "' has a 'size' that is not a " +
+                             "whole number of bytes",
+                         kIndexFix);
+      e.size = size->get<std::uintmax_t>();
     }
+    // The version decides the file name, so no entry can point outside the folder.
     const std::optional<SemanticVersion> sv = parse_semantic_version(e.version);
-    if (!sv || !is_sha256_hex(e.sha256) || e.file != "v" + sv->to_string() + ".h5")
-      throw file_error(path, "malformed index entry for '" + e.version + "'", fix);
+    if (!sv || !is_sha256_hex(e.sha256) || e.file != "v" + sv->to_string() + ".h5" ||
+        !is_utc_timestamp(e.created))
+      throw file_error(path,
+                       "malformed index entry for '" + e.version +
+                           "' (version X.Y.Z, file vX.Y.Z.h5, 64 hex digits of sha256, created "
+                           "YYYY-MM-DDThh:mm:ssZ)",
+                       kIndexFix);
+    if (!seen.insert(e.version).second)
+      throw file_error(path, "index lists version " + e.version + " more than once", kIndexFix);
     entries.push_back(std::move(e));
   }
   sort_entries(entries);
@@ -78,9 +149,12 @@ std::vector<IndexEntry> read_index(const fs::path& path) {
 
 void write_index(const fs::path& path, const std::vector<IndexEntry>& entries) {
   json versions = json::array();
-  for (const IndexEntry& e : entries)
-    versions.push_back(
-        {{"version", e.version}, {"file", e.file}, {"sha256", e.sha256}, {"created", e.created}});
+  for (const IndexEntry& e : entries) {
+    json entry = {
+        {"version", e.version}, {"file", e.file}, {"sha256", e.sha256}, {"created", e.created}};
+    if (e.size) entry["size"] = *e.size;
+    versions.push_back(std::move(entry));
+  }
   const json doc = {
       {"schema", kIndexSchema}, {"schema_version", kIndexSchemaVersion}, {"versions", versions}};
   const std::string text = doc.dump(2) + "\n";
@@ -98,16 +172,57 @@ const IndexEntry* find(const std::vector<IndexEntry>& entries, std::string_view 
   return nullptr;
 }
 
-// A complete published file of the version its name says: what may be adopted.
+// A complete published file of the version its name says: what may be adopted. Publishers
+// only ever rename regular files into place, so nothing else is.
 std::optional<IndexEntry> adoptable(const fs::path& file, const SemanticVersion& v) {
   try {
+    if (entry_type(file) != fs::file_type::regular) return std::nullopt;
+    const RegularFile f(file, "the version file", "");
     const ReleaseInfo info = read_release_info(file);
-    if (info.version != v.to_string()) return std::nullopt;
+    if (info.version != v.to_string() || !is_utc_timestamp(info.created_utc)) return std::nullopt;
     (void)read_aero_database(file);
-    return IndexEntry{info.version, file.filename().string(), sha256_file(file), info.created_utc};
+    const BoundedDigest d = sha256_regular_file(f, f.size());
+    if (d.longer) return std::nullopt;  // still growing: not a finished publication
+    return IndexEntry{info.version, file.filename().string(), d.sha256, info.created_utc, d.bytes};
   } catch (const InputError&) {
     return std::nullopt;
   }
+}
+
+// The hash check of a listed version's file: status "ok", "missing", "unreadable" (not a
+// regular file, cannot be read) or "sha256 mismatch". Reads at most the size the index
+// states (plus one byte, to tell a longer file).
+VersionCheck check_hash(const fs::path& folder, const IndexEntry& e) {
+  VersionCheck c{e, "ok", "", ""};
+  const fs::path file = folder / e.file;
+  try {
+    if (entry_type(file) == fs::file_type::not_found) {
+      c.status = "missing";
+      c.detail = file.string() + " does not exist";
+      return c;
+    }
+    const RegularFile f(file, "the published file", "");
+    const BoundedDigest d = sha256_regular_file(f, e.size.value_or(f.size()));
+    if (d.longer) {  // the whole file's hash is unknown: reading stopped at the bound
+      c.status = "sha256 mismatch";
+      c.detail = "the file is longer than the " + std::to_string(d.bytes) +
+                 (e.size ? " bytes the index states" : " bytes it had when opened");
+      return c;
+    }
+    c.actual_sha256 = d.sha256;
+    if (d.sha256 != e.sha256) {
+      c.status = "sha256 mismatch";
+      c.detail = "the file was changed or damaged after publication";
+    } else if (e.size && d.bytes != *e.size) {  // the index's size was changed
+      c.status = "sha256 mismatch";
+      c.detail = "the file has " + std::to_string(d.bytes) + " bytes, the index states " +
+                 std::to_string(*e.size);
+    }
+  } catch (const InputError& x) {
+    c.status = x.problem().find("does not exist") != std::string::npos ? "missing" : "unreadable";
+    c.detail = x.problem();
+  }
+  return c;
 }
 
 }  // namespace
@@ -132,20 +247,33 @@ IndexEntry Registry::publish(const fs::path& candidate, const ReleaseRequest& re
                           " (the existing file is left as it is)",
                       "publish under a new version number");
   };
-  std::error_code ec;
-  fs::create_directories(folder_, ec);
-  if (find(list(), version) != nullptr) throw refuse();
-  PublishedFile written;
-  try {
-    written = write_published_database(candidate, target, request);
-  } catch (const InputError& e) {
-    if (fs::exists(target, ec) && e.where().file == target.string()) throw refuse();
-    throw;
+  if (!folder_exists(folder_)) {
+    std::error_code ec;
+    fs::create_directories(folder_, ec);
+    if (ec)
+      throw file_error(folder_, "cannot create the registry folder: " + ec.message(),
+                       "check the path and the permissions of its parent folder");
   }
-  // Committed: the file is in place. Now the index, under the registry lock.
-  const RegistryLock lock(folder_ / ".index.lock");
+  PublishedFile written;
+  {
+    // Shared: other publishers run alongside, `db gc` waits until the rename is done.
+    const RegistryLock publishing(lock_path(), LockMode::shared);
+    if (find(list(), version) != nullptr) throw refuse();
+    try {
+      written = write_published_database(candidate, target, request);
+    } catch (const InputError& e) {
+      std::error_code ec;
+      if (fs::symlink_status(target, ec).type() != fs::file_type::not_found &&
+          e.where().file == target.string())
+        throw refuse();
+      throw;
+    }
+  }
+  // Committed: the file is in place. Now the index, under the exclusive lock.
+  const RegistryLock lock(lock_path());
   std::vector<IndexEntry> entries = list();
-  const IndexEntry mine{version, target.filename().string(), written.sha256, written.created_utc};
+  const IndexEntry mine{version, target.filename().string(), written.sha256, written.created_utc,
+                        written.size};
   if (const IndexEntry* listed = find(entries, version)) {
     if (listed->sha256 != mine.sha256)
       throw file_error(index_path(), "index lists " + version + " with another SHA-256",
@@ -166,48 +294,37 @@ IndexEntry Registry::publish(const fs::path& candidate, const ReleaseRequest& re
 }
 
 VerifyReport Registry::verify() const {
+  if (!folder_exists(folder_))
+    throw file_error(folder_, "no registry folder here",
+                     "give --registry the folder that holds index.json");
   VerifyReport report;
   const std::vector<IndexEntry> entries = list();
   for (const IndexEntry& e : entries) {
-    VersionCheck c{e, "ok", "", ""};
-    const fs::path file = folder_ / e.file;
-    std::error_code ec;
-    if (!fs::exists(file, ec)) {
-      c.status = "missing";
-      c.detail = file.string() + " does not exist";
-    } else {
-      c.actual_sha256 = sha256_file(file);
-      if (c.actual_sha256 != e.sha256) {
-        c.status = "sha256 mismatch";
-        c.detail = "the file was changed or damaged after publication";
-      } else {
-        try {
-          const ReleaseInfo info = read_release_info(file);
-          (void)read_aero_database(file);
-          if (info.version != e.version) {
-            c.status = "unreadable";
-            c.detail = "the file says version " + info.version;
-          }
-        } catch (const InputError& x) {
+    VersionCheck c = check_hash(folder_, e);
+    if (c.status == "ok") {
+      const fs::path file = folder_ / e.file;
+      try {
+        const ReleaseInfo info = read_release_info(file);
+        (void)read_aero_database(file);
+        if (info.version != e.version) {
           c.status = "unreadable";
-          c.detail = x.what();
+          c.detail = "the file says version " + info.version;
         }
+      } catch (const InputError& x) {
+        c.status = "unreadable";
+        c.detail = x.what();
       }
     }
     report.versions.push_back(std::move(c));
   }
-  std::error_code ec;
-  if (fs::is_directory(folder_, ec)) {
-    std::vector<std::string> names;
-    for (const auto& item : fs::directory_iterator(folder_))
-      names.push_back(item.path().filename().string());
-    std::sort(names.begin(), names.end());
-    for (const std::string& name : names) {
-      const std::optional<SemanticVersion> v = version_of_file(name);
-      if (v && find(entries, v->to_string()) == nullptr) report.unindexed.push_back(name);
-      if (name.starts_with(".v") && name.find(".h5.tmp.") != std::string::npos)
-        report.stale_temporaries.push_back(name);
-    }
+  std::vector<std::string> names;
+  for (const auto& item : fs::directory_iterator(folder_))
+    names.push_back(item.path().filename().string());
+  std::sort(names.begin(), names.end());
+  for (const std::string& name : names) {
+    const std::optional<SemanticVersion> v = version_of_file(name);
+    if (v && find(entries, v->to_string()) == nullptr) report.unindexed.push_back(name);
+    if (is_publisher_temporary(name)) report.stale_temporaries.push_back(name);
   }
   return report;
 }
@@ -220,12 +337,20 @@ fs::path Registry::resolve(std::string_view version) const {
                      std::string("version ").append(version).append(" is not in the registry"),
                      "see 'tailsim db list' for the published versions");
   const fs::path file = folder_ / e->file;
-  std::error_code ec;
-  if (!fs::exists(file, ec))
-    throw file_error(file, "the published file is missing", "run 'tailsim db verify'");
-  if (sha256_file(file) != e->sha256)
-    throw file_error(file, "the file does not match its SHA-256 in the index",
-                     "run 'tailsim db verify'; do not use a damaged release");
+  const VersionCheck c = check_hash(folder_, *e);
+  const std::string fix = "run 'tailsim db verify'; do not use a damaged release";
+  if (c.status == "missing") throw file_error(file, "the published file is missing", fix);
+  if (c.status == "unreadable") throw file_error(file, c.detail, fix);
+  if (c.status != "ok") {
+    std::string problem = "the file does not match its SHA-256 in the index: expected " + e->sha256;
+    if (c.actual_sha256.empty())  // longer than the index says: reading stopped there
+      problem += " but " + c.detail;
+    else if (c.actual_sha256 != e->sha256)
+      problem += ", found " + c.actual_sha256;
+    else  // the bytes match, the index's size does not
+      problem = "the file does not match its index entry: " + c.detail;
+    throw file_error(file, problem, fix);
+  }
   return file;
 }
 

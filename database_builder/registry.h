@@ -9,9 +9,16 @@
 ///   - a version file without index entry (publisher killed after its rename) is complete
 ///     by construction; the next publish adopts it into the index (after checking that it
 ///     reads as a published database of the version its name says); verify lists it as
-///     unindexed meanwhile.
+///     unindexed meanwhile;
+///   - whatever a registry reads (index, version files) must be a regular file and is read
+///     only up to a bound (the index's stated size for a version file), so a FIFO or a
+///     device put in its place is refused instead of hanging the reader; a malformed index
+///     (wrong types, a version listed twice, a file name that is not the version's) is
+///     refused with a message naming index.json.
 
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,6 +33,9 @@ struct IndexEntry {
   std::string file;     ///< name inside the registry folder
   std::string sha256;   ///< of the whole file
   std::string created;  ///< ISO 8601 UTC
+  /// Bytes of the file; absent in entries written before tailsim recorded it (the file's
+  /// size when opened bounds the hashing then).
+  std::optional<std::uintmax_t> size;
 };
 
 struct VersionCheck {
@@ -38,7 +48,7 @@ struct VersionCheck {
 struct VerifyReport {
   std::vector<VersionCheck> versions;          ///< one per index entry, in index order
   std::vector<std::string> unindexed;          ///< version files the index does not list
-  std::vector<std::string> stale_temporaries;  ///< left by killed publishers, removable
+  std::vector<std::string> stale_temporaries;  ///< publisher temporaries (registry_gc.h)
   bool ok() const;                             ///< every listed version is whole and matches
 };
 
@@ -48,22 +58,27 @@ class Registry {
 
   const std::filesystem::path& folder() const noexcept { return folder_; }
   std::filesystem::path index_path() const { return folder_ / "index.json"; }
+  std::filesystem::path lock_path() const { return folder_ / ".index.lock"; }
   std::filesystem::path file_for(const SemanticVersion& v) const;
 
-  /// The index's entries sorted by version; none if there is no index yet. InputError
-  /// naming index.json if it is malformed.
+  /// The index's entries sorted by version; none if there is no index (or no folder) yet.
+  /// InputError naming index.json if it is malformed or not a regular file, naming the
+  /// folder if that is not a directory.
   std::vector<IndexEntry> list() const;
 
   /// Publishes `candidate` as request.version (creating the folder if needed). InputError
   /// if the version is already in the index or its file exists (the existing file is not
-  /// touched), or as write_published_database says.
+  /// touched), or as write_published_database says. Holds the registry lock shared while
+  /// its temporary file exists and exclusive while it updates the index.
   IndexEntry publish(const std::filesystem::path& candidate, const ReleaseRequest& request) const;
 
-  /// Re-hashes every listed file and reads it back.
+  /// Re-hashes every listed file and reads it back. InputError if the folder does not
+  /// exist (a mistyped --registry must not pass) or the index is malformed.
   VerifyReport verify() const;
 
   /// The file of a listed version after checking its SHA-256 against the index.
-  /// InputError if the version is not listed, its file is missing or does not match.
+  /// InputError if the version is not listed, its file is missing, not a regular file, or
+  /// does not match (the message names the file, the expected and the found SHA-256).
   std::filesystem::path resolve(std::string_view version) const;
 
  private:

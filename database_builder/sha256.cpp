@@ -91,6 +91,13 @@ std::string sha256_file(const std::filesystem::path& path) {
   return d.hex();
 }
 
+BoundedDigest sha256_regular_file(const RegularFile& file, std::uintmax_t max_bytes) {
+  Digest d;
+  const RegularFile::Prefix p = file.read_prefix(
+      max_bytes, [&d](const unsigned char* data, std::size_t n) { d.update(data, n); });
+  return BoundedDigest{d.hex(), p.bytes, p.longer};
+}
+
 bool is_sha256_hex(std::string_view text) {
   if (text.size() != 64) return false;
   for (char c : text)

@@ -3,10 +3,13 @@
 /// of every input of a database build and of every published database file. Computed by
 /// OpenSSL's EVP interface; files are read in 1 MiB blocks, so any size is fine.
 
+#include <cstdint>
 #include <filesystem>
 #include <span>
 #include <string>
 #include <string_view>
+
+#include "database_builder/regular_file.h"
 
 namespace tailsim::database_builder {
 
@@ -16,6 +19,17 @@ std::string sha256_hex(std::string_view text);
 
 /// Hex SHA-256 of the whole file. InputError naming the file if it cannot be read.
 std::string sha256_file(const std::filesystem::path& path);
+
+/// Hex SHA-256 of a regular file's first `max_bytes` bytes, how many there were, and
+/// whether the file holds more (then the hash is not the whole file's). Reading stops at
+/// the bound, so a file that grows while it is read cannot keep it busy. Registries hash
+/// their files this way, bounded by the size the index states.
+struct BoundedDigest {
+  std::string sha256;
+  std::uintmax_t bytes = 0;
+  bool longer = false;
+};
+BoundedDigest sha256_regular_file(const RegularFile& file, std::uintmax_t max_bytes);
 
 /// True if `text` is 64 lower-case hex digits (the form the functions above return).
 bool is_sha256_hex(std::string_view text);

@@ -1,8 +1,12 @@
 // `tailsim db ...` through the executable (../shared/docs/cli-contract.md "Database"):
 // exit codes, JSON shapes, refusal of an existing version, corruption detection, no partial
-// files. Candidate files come from the simulator's linear database.
+// files; and the same with a registry in hostile hands (tampered, mistyped or duplicated
+// index entries, FIFOs and devices in place of files, stale temporaries and db gc).
+// Candidate files come from the simulator's linear database.
 #include <libxml/parser.h>
 #include <libxml/tree.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
 
 #include <catch2/catch.hpp>
 #include <filesystem>
@@ -10,6 +14,8 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "tests/candidate_database.h"
 #include "tests/run_command.h"
@@ -59,7 +65,8 @@ TEST_CASE("db publish with a bad version or candidate leaves no file") {
   const fs::path junk = dir.write("junk.h5", "garbage");
   CHECK(run_tailsim("db publish " + q(junk) + " --version 1.0.0 --registry " + q(reg)).exit_code ==
         1);
-  CHECK(fs::is_empty(reg));
+  for (const auto& e : fs::directory_iterator(reg))  // only the empty lock file
+    CHECK(e.path().filename() == ".index.lock");
   CHECK(run_tailsim("db publish " + q(c) + " --registry " + q(reg)).exit_code == 2);  // usage
 }
 
@@ -209,3 +216,368 @@ TEST_CASE("db export --jsbsim writes well-formed JSBSim aerodynamics XML") {
 }
 
 }  // namespace
+
+// ---- A registry in hostile hands: every failure exits non-zero with one line naming the
+// file, leaves no partial file and never changes a published version. ----
+
+namespace {
+
+// Like run_tailsim, but killed after `seconds` (exit code 124 or 137 then): what used to
+// hang (a FIFO or /dev/zero where a file should be) must fail fast instead.
+tailsim::test::CommandResult run_within(const std::string& args, int seconds = 30) {
+  const TempDir io;
+  const fs::path out = io.path() / "stdout", err = io.path() / "stderr";
+  const std::string cmd = "timeout -s KILL " + std::to_string(seconds) + " '" + TAILSIM_EXE + "' " +
+                          args + " >" + q(out) + " 2>" + q(err) + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  tailsim::test::CommandResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// A registry with versions 1.0.0 and 1.1.0 published from one candidate.
+fs::path published_registry(const TempDir& dir) {
+  const fs::path c = write_candidate(dir.path() / "c.h5");
+  const fs::path reg = dir.path() / "tables";
+  for (const char* v : {"1.0.0", "1.1.0"})
+    REQUIRE(
+        run_tailsim("db publish " + q(c) + " --version " + v + " --registry " + q(reg)).exit_code ==
+        0);
+  return reg;
+}
+
+void flip_byte_near_end(const fs::path& f) {
+  std::fstream s(f, std::ios::in | std::ios::out | std::ios::binary);
+  const auto at = static_cast<std::streamoff>(fs::file_size(f) - 100);
+  s.seekg(at);
+  char b = 0;
+  s.read(&b, 1);
+  b = static_cast<char>(b ^ 0x80);
+  s.seekp(at);
+  s.write(&b, 1);
+}
+
+std::string sha256_in_index(const fs::path& reg, const std::string& version) {
+  const auto doc = nlohmann::json::parse(slurp(reg / "index.json"));
+  for (const auto& v : doc["versions"])
+    if (v["version"] == version) return v["sha256"].get<std::string>();
+  return "";
+}
+
+const std::string kTrimPoint = " --kcas 100 --alt-ft 7000 --flap-deg 0 --json";
+
+}  // namespace
+
+TEST_CASE("a tampered published file is refused when given by path, by version or by --db") {
+  const TempDir dir;
+  const fs::path reg = published_registry(dir);
+  const fs::path file = reg / "v1.1.0.h5";
+  // Whole: usable every way, by path, by version with --registry, by a relative path.
+  CHECK(run_tailsim("db show " + q(file) + " --json").exit_code == 0);
+  CHECK(run_tailsim("trim --db " + q(file) + kTrimPoint).exit_code == 0);
+  CHECK(run_tailsim("trim --db 1.1.0 --registry " + q(reg) + kTrimPoint).exit_code == 0);
+  CHECK(std::system(("cd " + q(dir.path()) + " && '" + TAILSIM_EXE +
+                     "' trim --db 1.1.0 --kcas 100 --alt-ft 7000 --flap-deg 0 >/dev/null 2>&1")
+                        .c_str()) == 0);  // default registry ./tables
+  const std::string expected = sha256_in_index(reg, "1.1.0");
+  flip_byte_near_end(file);
+  const std::string found = nlohmann::json::parse(
+      run_tailsim("db verify --json --registry " + q(reg)).out)["versions"][1]["actual_sha256"];
+  for (const std::string& args :
+       {"db show " + q(file), "db diff 1.0.0 " + q(file) + " --registry " + q(reg),
+        "trim --db " + q(file) + kTrimPoint, "trim --db 1.1.0 --registry " + q(reg) + kTrimPoint,
+        "linear --db " + q(file) + " --kcas 100 --alt-ft 7000 --flap-deg 0 --ct 0.05",
+        "trim --db " + q(dir.path() / "tables" / ".." / "tables" / "v1.1.0.h5") + kTrimPoint}) {
+    INFO(args);
+    const auto r = run_tailsim(args);
+    CHECK(r.exit_code == 1);
+    CHECK(single_line(r.err));
+    CHECK(contains(r.err, "v1.1.0.h5"));
+    CHECK(contains(r.err, "expected " + expected));
+    CHECK(contains(r.err, "found " + found));
+  }
+  // A symbolic link from elsewhere into the registry is checked like the file itself.
+  fs::create_symlink(file, dir.path() / "link.h5");
+  CHECK(run_tailsim("trim --db " + q(dir.path() / "link.h5") + kTrimPoint).exit_code == 1);
+  // The untouched version is still fine.
+  CHECK(run_tailsim("trim --db " + q(reg / "v1.0.0.h5") + kTrimPoint).exit_code == 0);
+}
+
+TEST_CASE("a file inside a registry that its index does not list is refused by path") {
+  const TempDir dir;
+  const fs::path reg = published_registry(dir);
+  fs::copy_file(dir.path() / "c.h5", reg / "c.h5");  // a candidate dropped into the folder
+  fs::create_directories(reg / "old");
+  fs::copy_file(reg / "v1.0.0.h5", reg / "old" / "v1.0.0.h5");
+  for (const fs::path& f : {reg / "c.h5", reg / "old" / "v1.0.0.h5"}) {
+    INFO(f);
+    const auto r = run_tailsim("trim --db " + q(f) + kTrimPoint);
+    CHECK(r.exit_code == 1);
+    CHECK(single_line(r.err));
+    CHECK(contains(r.err, "not a version its index lists"));
+    CHECK(run_tailsim("db show " + q(f)).exit_code == 1);
+  }
+  // Outside any registry a candidate is used as it is.
+  CHECK(run_tailsim("trim --db " + q(dir.path() / "c.h5") + kTrimPoint).exit_code == 0);
+}
+
+TEST_CASE("an index listing a version twice is refused, naming the index and the version") {
+  const TempDir dir;
+  const fs::path reg = published_registry(dir);
+  auto doc = nlohmann::json::parse(slurp(reg / "index.json"));
+  doc["versions"].push_back(doc["versions"][0]);
+  std::ofstream(reg / "index.json") << doc.dump(2);
+  for (const char* args : {"db list", "db verify", "db show 1.1.0"}) {
+    INFO(args);
+    const auto r = run_tailsim(std::string(args) + " --registry " + q(reg));
+    CHECK(r.exit_code == 1);
+    CHECK(single_line(r.err));
+    CHECK(contains(r.err, (reg / "index.json").string()));
+    CHECK(contains(r.err, "version 1.0.0 more than once"));
+  }
+}
+
+TEST_CASE("an index.json that is a directory, a FIFO, truncated or mistyped: one clear line") {
+  const TempDir dir;
+  const fs::path reg = published_registry(dir);
+  const fs::path index = reg / "index.json";
+  const std::string good = slurp(index);
+  const auto refused = [&](const std::string& why) {
+    INFO(why);
+    const auto r = run_within("db list --registry " + q(reg), 20);
+    CHECK(r.exit_code == 1);
+    CHECK(single_line(r.err));
+    CHECK(contains(r.err, index.string()));
+    CHECK_FALSE(contains(r.err, "underflow"));
+    CHECK_FALSE(contains(r.err, "internal error"));
+    return r.err;
+  };
+  fs::remove(index);
+  fs::create_directory(index);
+  CHECK(contains(refused("directory"), "is a directory, not a regular file"));
+  fs::remove(index);
+  REQUIRE(::mkfifo(index.c_str(), 0644) == 0);
+  CHECK(contains(refused("fifo"), "FIFO"));
+  fs::remove(index);
+  std::ofstream(index) << good.substr(0, good.size() / 2);
+  CHECK(contains(refused("truncated"), "not valid JSON"));
+  const auto with = [&](const std::string& key, const nlohmann::json& value) {
+    auto doc = nlohmann::json::parse(good);
+    doc[key] = value;
+    std::ofstream(index, std::ios::trunc) << doc.dump();
+  };
+  with("schema", 5);
+  refused("schema a number");
+  with("schema_version", "1");
+  refused("schema_version a string");
+  with("versions", nlohmann::json::object());
+  refused("versions an object");
+  with("versions", nlohmann::json::array({5}));
+  CHECK(contains(refused("entry a number"), "entry 1 is not an object"));
+  auto doc = nlohmann::json::parse(good);
+  doc["versions"][0]["sha256"] = 12;
+  std::ofstream(index, std::ios::trunc) << doc.dump();
+  refused("sha256 a number");
+  doc = nlohmann::json::parse(good);
+  doc["versions"][0]["size"] = "big";
+  std::ofstream(index, std::ios::trunc) << doc.dump();
+  refused("size a string");
+  doc = nlohmann::json::parse(good);
+  doc["versions"][0]["created"] = "2026-01-01T00:00:00Z\x1b[2J";  // terminal escape
+  std::ofstream(index, std::ios::trunc) << doc.dump();
+  refused("created with control characters");
+  // Path separators and '..' cannot lead an entry out of the folder.
+  for (const auto& [version, file] :
+       std::vector<std::pair<std::string, std::string>>{{"../1.0.0", "v../1.0.0.h5"},
+                                                        {"1.0.0", "../v1.0.0.h5"},
+                                                        {"1.0.0", "sub/v1.0.0.h5"},
+                                                        {"1.0.0/../2.0.0", "v1.0.0/../2.0.0.h5"}}) {
+    doc = nlohmann::json::parse(good);
+    doc["versions"][0]["version"] = version;
+    doc["versions"][0]["file"] = file;
+    std::ofstream(index, std::ios::trunc) << doc.dump();
+    refused(version + " " + file);
+  }
+  // Nothing was changed by any of it.
+  std::ofstream(index, std::ios::trunc) << good;
+  CHECK(run_tailsim("db verify --registry " + q(reg)).exit_code == 0);
+}
+
+TEST_CASE("an index.json starting with a UTF-8 byte order mark is read") {
+  const TempDir dir;
+  const fs::path reg = published_registry(dir);
+  const std::string text = slurp(reg / "index.json");
+  std::ofstream(reg / "index.json", std::ios::binary | std::ios::trunc) << "\xEF\xBB\xBF" << text;
+  const auto r = run_tailsim("db list --json --registry " + q(reg));
+  REQUIRE(r.exit_code == 0);
+  CHECK(nlohmann::json::parse(r.out)["versions"].size() == 2);
+  CHECK(run_tailsim("db verify --registry " + q(reg)).exit_code == 0);
+}
+
+TEST_CASE("db verify refuses a FIFO or a link to /dev/zero in place of a published file") {
+  const TempDir dir;
+  const fs::path reg = published_registry(dir);
+  fs::remove(reg / "v1.0.0.h5");
+  REQUIRE(::mkfifo((reg / "v1.0.0.h5").c_str(), 0644) == 0);
+  fs::remove(reg / "v1.1.0.h5");
+  fs::create_symlink("/dev/zero", reg / "v1.1.0.h5");
+  const auto r = run_within("db verify --json --registry " + q(reg), 20);
+  CHECK(r.exit_code == 1);
+  const auto doc = nlohmann::json::parse(r.out);
+  CHECK(doc["ok"] == false);
+  CHECK(doc["versions"][0]["status"] == "unreadable");
+  CHECK(contains(doc["versions"][0]["detail"].get<std::string>(), "FIFO"));
+  CHECK(doc["versions"][1]["status"] == "unreadable");
+  CHECK(contains(doc["versions"][1]["detail"].get<std::string>(), "character device"));
+  for (const std::string& args :
+       {"db show 1.0.0 --registry " + q(reg), "trim --db 1.1.0 --registry " + q(reg) + kTrimPoint,
+        "trim --db " + q(reg / "v1.0.0.h5") + kTrimPoint}) {
+    INFO(args);
+    const auto s = run_within(args, 20);
+    CHECK(s.exit_code == 1);
+    CHECK(single_line(s.err));
+    CHECK(contains(s.err, "not a regular file"));
+  }
+}
+
+TEST_CASE("db verify bounds its hashing by the size the index states") {
+  const TempDir dir;
+  const fs::path reg = published_registry(dir);
+  const auto size = nlohmann::json::parse(slurp(reg / "index.json"))["versions"][0]["size"];
+  REQUIRE(size.is_number_unsigned());
+  CHECK(size.get<std::uintmax_t>() == fs::file_size(reg / "v1.0.0.h5"));
+  std::ofstream(reg / "v1.0.0.h5", std::ios::binary | std::ios::app) << std::string(4096, 'x');
+  const auto r = run_tailsim("db verify --json --registry " + q(reg));
+  CHECK(r.exit_code == 1);
+  const auto doc = nlohmann::json::parse(r.out);
+  CHECK(doc["versions"][0]["status"] == "sha256 mismatch");
+  CHECK(contains(doc["versions"][0]["detail"].get<std::string>(), "longer than the"));
+}
+
+TEST_CASE("db verify on a registry folder that does not exist, or is a file, fails") {
+  const TempDir dir;
+  const auto missing = run_tailsim("db verify --registry " + q(dir.path() / "typo"));
+  CHECK(missing.exit_code == 1);
+  CHECK(single_line(missing.err));
+  const fs::path file = dir.write("not_a_folder", "x");
+  for (const char* cmd : {"db verify", "db list"}) {
+    const auto r = run_tailsim(std::string(cmd) + " --registry " + q(file));
+    CHECK(r.exit_code == 1);
+    CHECK(contains(r.err, "not a folder"));
+  }
+}
+
+TEST_CASE("a deleted published file is reported missing and refused") {
+  const TempDir dir;
+  const fs::path reg = published_registry(dir);
+  fs::remove(reg / "v1.0.0.h5");
+  const auto v = run_tailsim("db verify --json --registry " + q(reg));
+  CHECK(v.exit_code == 1);
+  CHECK(nlohmann::json::parse(v.out)["versions"][0]["status"] == "missing");
+  for (const std::string& args :
+       {"db show 1.0.0 --registry " + q(reg), "trim --db 1.0.0 --registry " + q(reg) + kTrimPoint,
+        "trim --db " + q(reg / "v1.0.0.h5") + kTrimPoint}) {
+    INFO(args);
+    const auto r = run_tailsim(args);
+    CHECK(r.exit_code == 1);
+    CHECK(single_line(r.err));
+    CHECK(contains(r.err, "v1.0.0.h5"));
+  }
+}
+
+TEST_CASE("a lock file that is a directory stops a publish before any file is written") {
+  const TempDir dir;
+  const fs::path c = write_candidate(dir.path() / "c.h5");
+  const fs::path reg = dir.path() / "tables";
+  fs::create_directories(reg / ".index.lock");
+  const auto r = run_tailsim("db publish " + q(c) + " --version 1.0.0 --registry " + q(reg));
+  CHECK(r.exit_code == 1);
+  CHECK(single_line(r.err));
+  CHECK(contains(r.err, (reg / ".index.lock").string()));
+  CHECK(contains(r.err, "directory"));
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(reg)) names.push_back(e.path().filename());
+  CHECK(names == std::vector<std::string>{".index.lock"});
+}
+
+TEST_CASE("db publish refuses a FIFO as candidate without blocking, leaving nothing") {
+  const TempDir dir;
+  const fs::path reg = dir.path() / "tables";
+  const fs::path fifo = dir.path() / "c.h5";
+  REQUIRE(::mkfifo(fifo.c_str(), 0644) == 0);
+  const auto r = run_within("db publish " + q(fifo) + " --version 1.0.0 --registry " + q(reg), 20);
+  CHECK(r.exit_code == 1);
+  CHECK(single_line(r.err));
+  CHECK(contains(r.err, "FIFO"));
+  CHECK_FALSE(fs::exists(reg / "v1.0.0.h5"));
+  CHECK_FALSE(fs::exists(reg / "index.json"));
+}
+
+TEST_CASE("db export, build, tune and sim refuse to write inside a registry") {
+  const TempDir dir;
+  const fs::path reg = published_registry(dir);
+  const std::string index = slurp(reg / "index.json"), file = slurp(reg / "v1.0.0.h5");
+  for (const fs::path& out : {reg / "index.json", reg / "v1.0.0.h5", reg / "aero.xml"}) {
+    INFO(out);
+    const auto r =
+        run_tailsim("db export --jsbsim 1.1.0 --out " + q(out) + " --registry " + q(reg));
+    CHECK(r.exit_code == 1);
+    CHECK(single_line(r.err));
+    CHECK(contains(r.err, "inside the registry"));
+  }
+  // Checked before any input is read, so the inputs here need not exist.
+  for (const std::string& args : {"build --out " + q(reg / "v1.0.0.h5"),
+                                  "tune --db reference --maneuvers " + q(dir.path() / "m.csv") +
+                                      " --params CX_wb --out " + q(reg / "v1.0.0.h5"),
+                                  "sim --db reference --case " + q(dir.path() / "case.toml") +
+                                      " --out " + q(reg / "v1.0.0.h5")}) {
+    INFO(args);
+    const auto r = run_tailsim(args);
+    CHECK(r.exit_code == 1);
+    CHECK(single_line(r.err));
+    CHECK(contains(r.err, "inside the registry"));
+  }
+  CHECK(slurp(reg / "index.json") == index);
+  CHECK(slurp(reg / "v1.0.0.h5") == file);
+  CHECK_FALSE(fs::exists(reg / "aero.xml"));
+}
+
+TEST_CASE("db gc removes stale publisher temporaries and nothing else") {
+  const TempDir dir;
+  const fs::path reg = published_registry(dir);
+  const std::string index = slurp(reg / "index.json"), file = slurp(reg / "v1.0.0.h5");
+  // What killed publishers leave, and look-alikes that are not theirs.
+  fs::copy_file(reg / "v1.0.0.h5", reg / ".v1.2.0.h5.tmp.4242.99");
+  std::ofstream(reg / ".index.json.tmp.4242.7") << "{";
+  std::ofstream(reg / ".v1.2.0.h5.tmp.x.1") << "not ours";
+  std::ofstream(reg / "notes.txt") << "keep";
+  fs::create_directory(reg / ".v1.3.0.h5.tmp.1.2");
+  const auto before =
+      nlohmann::json::parse(run_tailsim("db verify --json --registry " + q(reg)).out);
+  CHECK(before["stale_temporaries"].size() == 3);
+  const auto r = run_tailsim("db gc --registry " + q(reg));
+  REQUIRE(r.exit_code == 0);
+  CHECK(contains(r.out, "removed " + (reg / ".v1.2.0.h5.tmp.4242.99").string()));
+  CHECK(contains(r.out, "removed " + (reg / ".index.json.tmp.4242.7").string()));
+  CHECK(contains(r.out, "kept " + (reg / ".v1.3.0.h5.tmp.1.2").string()));
+  CHECK_FALSE(fs::exists(reg / ".v1.2.0.h5.tmp.4242.99"));
+  CHECK_FALSE(fs::exists(reg / ".index.json.tmp.4242.7"));
+  CHECK(fs::exists(reg / ".v1.2.0.h5.tmp.x.1"));
+  CHECK(fs::exists(reg / "notes.txt"));
+  CHECK(fs::is_directory(reg / ".v1.3.0.h5.tmp.1.2"));
+  CHECK(slurp(reg / "index.json") == index);
+  CHECK(slurp(reg / "v1.0.0.h5") == file);
+  CHECK(run_tailsim("db verify --registry " + q(reg)).exit_code == 0);
+  const auto again = run_tailsim("db gc --json --registry " + q(reg));
+  REQUIRE(again.exit_code == 0);
+  CHECK(nlohmann::json::parse(again.out)["removed"].empty());
+  const auto nowhere = run_tailsim("db gc --registry " + q(dir.path() / "typo"));
+  CHECK(nowhere.exit_code == 1);
+  CHECK(single_line(nowhere.err));
+}

@@ -1,12 +1,15 @@
 #include "database_builder/registry.h"
 
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <fstream>
+#include <future>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <regex>
@@ -19,6 +22,9 @@
 #include "core/input_error.h"
 #include "core/table_hdf5.h"
 #include "database_builder/published_database.h"
+#include "database_builder/registry_gc.h"
+#include "database_builder/registry_lock.h"
+#include "database_builder/registry_path.h"
 #include "database_builder/sha256.h"
 #include "tests/candidate_database.h"
 #include "tests/temp_dir.h"
@@ -160,7 +166,9 @@ TEST_CASE("a failed publish leaves nothing behind") {
   CHECK_THROWS_WITH(registry.publish(candidate, request("1.0.0")),
                     Catch::Contains("valid_range_0"));
   REQUIRE(fs::exists(registry.folder()));
-  CHECK(fs::is_empty(registry.folder()));
+  // Only the empty lock file (registry_lock.h), taken before the candidate is read.
+  for (const auto& e : fs::directory_iterator(registry.folder()))
+    CHECK(e.path().filename() == ".index.lock");
 }
 
 TEST_CASE("a published file cannot be published again") {
@@ -357,6 +365,313 @@ TEST_CASE("a publisher killed at any instant leaves no version or a whole one") 
   CHECK(r.ok());
   CHECK(r.unindexed.empty());
   for (const std::string& t : r.stale_temporaries) CHECK(t.find(".tmp.") != std::string::npos);
+}
+
+// ---- The registry in hostile hands (docs/publishing.md "Hostile input") ----
+
+// A registry with 1.0.0 and 1.1.0; returns it.
+Registry two_versions(const TempDir& dir) {
+  const fs::path candidate = write_candidate(dir.path() / "candidate.h5");
+  const Registry registry(dir.path() / "tables");
+  registry.publish(candidate, request("1.0.0"));
+  registry.publish(candidate, request("1.1.0"));
+  return registry;
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary | std::ios::trunc) << text;
+}
+
+TEST_CASE("an index listing a version twice is refused, naming the index and the version") {
+  const TempDir dir;
+  const Registry registry = two_versions(dir);
+  nlohmann::json doc = nlohmann::json::parse(slurp(registry.index_path()));
+  doc["versions"].push_back(doc["versions"][1]);
+  write_text(registry.index_path(), doc.dump());
+  try {
+    (void)registry.list();
+    FAIL("a duplicated version was accepted");
+  } catch (const InputError& e) {
+    CHECK(e.where().file == registry.index_path().string());
+    CHECK_THAT(e.problem(), Catch::Contains("1.1.0 more than once"));
+  }
+  CHECK_THROWS_AS(registry.verify(), InputError);
+  CHECK_THROWS_AS(registry.resolve("1.0.0"), InputError);
+  CHECK_THROWS_AS(registry.publish(dir.path() / "candidate.h5", request("2.0.0")), InputError);
+  CHECK_FALSE(fs::exists(registry.folder() / "v2.0.0.h5"));
+}
+
+TEST_CASE("an index with wrong types or a bad entry is an InputError, never another error") {
+  const TempDir dir;
+  const Registry registry = two_versions(dir);
+  const std::string good = slurp(registry.index_path());
+  const auto refused = [&](const std::string& text) {
+    write_text(registry.index_path(), text);
+    CHECK_THROWS_AS(registry.list(), InputError);
+  };
+  for (const char* text :
+       {"", "{", "[]", "null", R"({"schema": 5, "schema_version": 1, "versions": []})",
+        R"({"schema": "tailsim-database-registry", "schema_version": "1", "versions": []})",
+        R"({"schema": "tailsim-database-registry", "schema_version": 1.5, "versions": []})",
+        R"({"schema": "tailsim-database-registry", "schema_version": 1, "versions": {}})",
+        R"({"schema": "tailsim-database-registry", "schema_version": 1, "versions": [null]})"}) {
+    INFO(text);
+    refused(text);
+  }
+  for (const auto& [key, value] :
+       std::vector<std::pair<std::string, nlohmann::json>>{{"version", 1},
+                                                           {"version", "1.0"},
+                                                           {"version", "../1.0.0"},
+                                                           {"file", "../v1.0.0.h5"},
+                                                           {"file", "/etc/passwd"},
+                                                           {"sha256", std::string(64, 'A')},
+                                                           {"size", -1},
+                                                           {"size", 1.5},
+                                                           {"created", "yesterday"},
+                                                           {"created", nullptr}}) {
+    INFO(key << " = " << value.dump());
+    nlohmann::json doc = nlohmann::json::parse(good);
+    doc["versions"][0][key] = value;
+    refused(doc.dump());
+  }
+  write_text(registry.index_path(), good.substr(0, good.size() - 10));  // truncated
+  CHECK_THROWS_WITH(registry.list(), Catch::Contains("not valid JSON"));
+}
+
+TEST_CASE("an index.json with a UTF-8 byte order mark is read, a directory there is refused") {
+  const TempDir dir;
+  const Registry registry = two_versions(dir);
+  const std::string text = slurp(registry.index_path());
+  write_text(registry.index_path(), "\xEF\xBB\xBF" + text);
+  CHECK(registry.list().size() == 2);
+  CHECK(registry.verify().ok());
+  fs::remove(registry.index_path());
+  fs::create_directory(registry.index_path());
+  CHECK_THROWS_WITH(registry.list(), Catch::Contains("is a directory, not a regular file"));
+  fs::remove(registry.index_path());
+  REQUIRE(::mkfifo(registry.index_path().c_str(), 0644) == 0);  // open would block
+  CHECK_THROWS_WITH(registry.list(), Catch::Contains("FIFO"));
+}
+
+TEST_CASE("verify and resolve refuse what is not a regular file without reading it") {
+  const TempDir dir;
+  const Registry registry = two_versions(dir);
+  const fs::path a = registry.folder() / "v1.0.0.h5", b = registry.folder() / "v1.1.0.h5";
+  fs::remove(a);
+  REQUIRE(::mkfifo(a.c_str(), 0644) == 0);
+  fs::remove(b);
+  fs::create_symlink("/dev/zero", b);
+  const VerifyReport r = registry.verify();  // returns: neither blocks nor reads forever
+  REQUIRE(r.versions.size() == 2);
+  CHECK(r.versions[0].status == "unreadable");
+  CHECK_THAT(r.versions[0].detail, Catch::Contains("FIFO"));
+  CHECK(r.versions[1].status == "unreadable");
+  CHECK_THAT(r.versions[1].detail, Catch::Contains("character device"));
+  CHECK_THROWS_WITH(registry.resolve("1.0.0"), Catch::Contains("not a regular file"));
+  CHECK_THROWS_WITH(registry.resolve("1.1.0"), Catch::Contains("not a regular file"));
+  // A dangling symlink counts as missing.
+  fs::remove(b);
+  fs::create_symlink(dir.path() / "nowhere.h5", b);
+  CHECK(registry.verify().versions[1].status == "missing");
+}
+
+TEST_CASE("hashing stops at the size the index states, and a mismatch names both hashes") {
+  const TempDir dir;
+  const Registry registry = two_versions(dir);
+  const std::vector<IndexEntry> entries = registry.list();
+  const fs::path a = registry.folder() / "v1.0.0.h5";
+  REQUIRE(entries[0].size);
+  CHECK(*entries[0].size == fs::file_size(a));
+  { std::ofstream(a, std::ios::binary | std::ios::app) << "appended"; }
+  VerifyReport r = registry.verify();
+  CHECK(r.versions[0].status == "sha256 mismatch");
+  CHECK_THAT(r.versions[0].detail, Catch::Contains("longer than the"));
+  CHECK_THROWS_WITH(registry.resolve("1.0.0"), Catch::Contains("expected " + entries[0].sha256) &&
+                                                   Catch::Contains("longer than the"));
+  // Same size, one byte changed: expected and found hash in the message.
+  const fs::path b = registry.folder() / "v1.1.0.h5";
+  std::string bytes = slurp(b);
+  bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x04);
+  write_text(b, bytes);
+  CHECK_THROWS_WITH(registry.resolve("1.1.0"), Catch::Contains("expected " + entries[1].sha256) &&
+                                                   Catch::Contains("found " + sha256_hex(bytes)));
+}
+
+TEST_CASE("an index whose size disagrees with the file fails verification") {
+  const TempDir dir;
+  const Registry registry = two_versions(dir);
+  nlohmann::json doc = nlohmann::json::parse(slurp(registry.index_path()));
+  doc["versions"][0]["size"] = std::numeric_limits<std::uint64_t>::max();  // no overflow
+  doc["versions"][1]["size"] = 0;
+  write_text(registry.index_path(), doc.dump());
+  const VerifyReport r = registry.verify();
+  CHECK(r.versions[0].status == "sha256 mismatch");
+  CHECK(r.versions[0].actual_sha256 == sha256_file(registry.folder() / "v1.0.0.h5"));
+  CHECK_THAT(r.versions[0].detail, Catch::Contains("the index states"));
+  CHECK(r.versions[1].status == "sha256 mismatch");
+  CHECK_THAT(r.versions[1].detail, Catch::Contains("longer than the 0 bytes"));
+  CHECK_THROWS_AS(registry.resolve("1.0.0"), InputError);
+}
+
+TEST_CASE("an index written before sizes were recorded still verifies") {
+  const TempDir dir;
+  const Registry registry = two_versions(dir);
+  nlohmann::json doc = nlohmann::json::parse(slurp(registry.index_path()));
+  for (auto& v : doc["versions"]) v.erase("size");
+  write_text(registry.index_path(), doc.dump());
+  CHECK_FALSE(registry.list()[0].size);
+  CHECK(registry.verify().ok());
+  CHECK(registry.resolve("1.0.0") == registry.folder() / "v1.0.0.h5");
+}
+
+TEST_CASE("a path inside a registry is checked against its index") {
+  const TempDir dir;
+  const Registry registry = two_versions(dir);
+  const fs::path a = registry.folder() / "v1.0.0.h5";
+  REQUIRE(registry_place(a));
+  CHECK(registry_place(a)->folder == registry.folder());
+  CHECK(registry_place(a)->relative == "v1.0.0.h5");
+  CHECK(check_database_file(a) == a);
+  CHECK_FALSE(registry_place(dir.path() / "candidate.h5"));
+  CHECK(check_database_file(dir.path() / "candidate.h5") == dir.path() / "candidate.h5");
+
+  fs::create_directories(registry.folder() / "sub");
+  fs::copy_file(a, registry.folder() / "sub" / "v1.0.0.h5");
+  CHECK(registry_place(registry.folder() / "sub" / "v1.0.0.h5")->folder == registry.folder());
+  CHECK_THROWS_WITH(check_database_file(registry.folder() / "sub" / "v1.0.0.h5"),
+                    Catch::Contains("not a version its index lists"));
+  // A symlink from outside into the registry, and one from inside to outside.
+  fs::create_symlink(a, dir.path() / "link.h5");
+  CHECK(registry_place(dir.path() / "link.h5")->folder == registry.folder());
+  fs::create_symlink(dir.path() / "candidate.h5", registry.folder() / "v9.0.0.h5");
+  CHECK_THROWS_AS(check_database_file(registry.folder() / "v9.0.0.h5"), InputError);
+
+  std::string bytes = slurp(a);
+  bytes[bytes.size() - 50] = static_cast<char>(bytes[bytes.size() - 50] ^ 0x10);
+  write_text(a, bytes);
+  CHECK_THROWS_WITH(check_database_file(a), Catch::Contains("does not match its SHA-256"));
+  CHECK_THROWS_WITH(check_database_file(dir.path() / "link.h5"),
+                    Catch::Contains("does not match its SHA-256"));
+  CHECK_THROWS_AS(refuse_output_in_registry(registry.folder() / "x.xml"), InputError);
+  CHECK_NOTHROW(refuse_output_in_registry(dir.path() / "x.xml"));
+
+  // An index.json of another program does not make its folder a registry.
+  const fs::path web = dir.path() / "web";
+  fs::create_directories(web);
+  write_text(web / "index.json", R"({"name": "a web page"})");
+  fs::copy_file(dir.path() / "candidate.h5", web / "c.h5");
+  CHECK_FALSE(registry_place(web / "c.h5"));
+  CHECK_NOTHROW(check_database_file(web / "c.h5"));
+  // One of the registry schema without a lock file does.
+  write_text(web / "index.json",
+             R"({"schema": "tailsim-database-registry", "schema_version": 1, "versions": []})");
+  CHECK_THROWS_WITH(check_database_file(web / "c.h5"),
+                    Catch::Contains("not a version its index lists"));
+}
+
+TEST_CASE("a symlink under a version name is not adopted") {
+  const TempDir dir;
+  const fs::path candidate = write_candidate(dir.path() / "candidate.h5");
+  const Registry elsewhere(dir.path() / "elsewhere");
+  elsewhere.publish(candidate, request("5.0.0"));
+  const Registry registry(dir.path() / "tables");
+  registry.publish(candidate, request("1.0.0"));
+  fs::create_symlink(elsewhere.folder() / "v5.0.0.h5", registry.folder() / "v5.0.0.h5");
+  registry.publish(candidate, request("1.1.0"));
+  CHECK(registry.list().size() == 2);
+  CHECK(registry.verify().unindexed == std::vector<std::string>{"v5.0.0.h5"});
+}
+
+TEST_CASE("the lock file as a directory, a symlink or a FIFO is refused before publishing") {
+  const TempDir dir;
+  const fs::path candidate = write_candidate(dir.path() / "candidate.h5");
+  const Registry registry(dir.path() / "tables");
+  fs::create_directories(registry.folder());
+  const auto setups = std::vector<std::pair<std::string, std::function<void()>>>{
+      {"directory", [&] { fs::create_directory(registry.lock_path()); }},
+      {"symbolic link",
+       [&] { fs::create_symlink(dir.path() / "elsewhere.lock", registry.lock_path()); }},
+      {"not a regular file", [&] { REQUIRE(::mkfifo(registry.lock_path().c_str(), 0644) == 0); }}};
+  for (const auto& [what, setup] : setups) {
+    INFO(what);
+    fs::remove_all(registry.lock_path());
+    setup();
+    try {
+      registry.publish(candidate, request("1.0.0"));
+      FAIL("published despite the broken lock file");
+    } catch (const InputError& e) {
+      CHECK(e.where().file == registry.lock_path().string());
+      CHECK_THAT(e.problem(), Catch::Contains(what));
+    }
+    CHECK_FALSE(fs::exists(registry.folder() / "v1.0.0.h5"));
+    CHECK_FALSE(fs::exists(registry.index_path()));
+    CHECK_FALSE(fs::exists(dir.path() / "elsewhere.lock"));  // not created through the link
+  }
+}
+
+TEST_CASE("publisher temporaries are told from every other name") {
+  for (const char* name : {".v1.2.3.h5.tmp.123.456", ".index.json.tmp.9.0", ".v0.0.0.h5.tmp.1.1"})
+    CHECK(is_publisher_temporary(name));
+  for (const char* name :
+       {"v1.2.3.h5", "index.json", ".index.lock", ".v1.2.3.h5.tmp.123", ".v1.2.3.h5.tmp.x.4",
+        ".v1.2.h5.tmp.1.2", ".notes.txt.tmp.1.2", "v1.2.3.h5.tmp.1.2", ".v1.2.3.h5.tmp.1.2.3",
+        ".v01.2.3.h5.tmp.1.2", ".aero.xml.tmp.1.2"})
+    CHECK_FALSE(is_publisher_temporary(name));
+}
+
+TEST_CASE("gc removes stale temporaries, waits for live publishers, keeps everything else") {
+  const TempDir dir;
+  const Registry registry = two_versions(dir);
+  const std::string index = slurp(registry.index_path());
+  const std::string file = slurp(registry.folder() / "v1.0.0.h5");
+  write_text(registry.folder() / ".v1.2.0.h5.tmp.77.1", "half a file");
+  write_text(registry.folder() / ".index.json.tmp.77.2", "{");
+  write_text(registry.folder() / "README", "keep me");
+  GcReport r;
+  {
+    // A live publisher between creating its temporary and renaming it holds the lock
+    // shared: gc waits for it.
+    std::optional<RegistryLock> publisher(std::in_place, registry.lock_path(), LockMode::shared);
+    auto gc = std::async(std::launch::async, [&registry] { return collect_garbage(registry); });
+    CHECK(gc.wait_for(std::chrono::milliseconds(300)) == std::future_status::timeout);
+    CHECK(fs::exists(registry.folder() / ".v1.2.0.h5.tmp.77.1"));
+    publisher.reset();
+    r = gc.get();
+  }
+  CHECK(r.removed == std::vector<std::string>{".index.json.tmp.77.2", ".v1.2.0.h5.tmp.77.1"});
+  CHECK(r.kept.empty());
+  CHECK_FALSE(fs::exists(registry.folder() / ".v1.2.0.h5.tmp.77.1"));
+  CHECK(fs::exists(registry.folder() / "README"));
+  CHECK(slurp(registry.index_path()) == index);
+  CHECK(slurp(registry.folder() / "v1.0.0.h5") == file);
+  CHECK(registry.verify().ok());
+  CHECK(registry.verify().stale_temporaries.empty());
+  CHECK_THROWS_AS(collect_garbage(Registry(dir.path() / "absent")), InputError);
+  CHECK_FALSE(fs::exists(dir.path() / "absent"));
+}
+
+TEST_CASE("after the kill test's stale temporaries, gc leaves a clean registry") {
+  const TempDir dir;
+  const fs::path candidate = write_candidate(dir.path() / "candidate.h5");
+  const Registry registry(dir.path() / "tables");
+  registry.publish(candidate, request("0.0.1"));
+  // A publisher killed in step 2 holds no lock any more: its temporary is stale.
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const RegistryLock shared(registry.lock_path(), LockMode::shared);
+    std::ofstream(registry.folder() / ".v0.0.2.h5.tmp.1.1") << "partial";
+    ::pause();
+    ::_exit(0);
+  }
+  for (int i = 0; i < 500 && !fs::exists(registry.folder() / ".v0.0.2.h5.tmp.1.1"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ::kill(pid, SIGKILL);
+  wait_exit(pid);
+  CHECK(collect_garbage(registry).removed == std::vector<std::string>{".v0.0.2.h5.tmp.1.1"});
+  const VerifyReport r = registry.verify();
+  CHECK(r.ok());
+  CHECK(r.stale_temporaries.empty());
+  CHECK(only_registry_files(registry.folder()));
 }
 
 }  // namespace
