@@ -1,6 +1,7 @@
 #include "app/check_command.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -117,10 +118,13 @@ void add_check_command(CLI::App& app, int& result) {
     }
     nlohmann::json files = nlohmann::json::array();
     std::vector<Maneuver> corrected;
-    bool all_converged = true;
+    std::vector<std::string> not_converged;
     for (const auto& m : maneuvers) {
       const auto r = estimation::reconstruct_flight_path(m, compatibility_options(m, *o));
-      all_converged = all_converged && r.status == CompatibilityStatus::converged;
+      if (r.status != CompatibilityStatus::converged)
+        not_converged.push_back(fmt::format("{} (maneuver {}): {}", m.metadata().source_file,
+                                            m.metadata().maneuver_id,
+                                            estimation::to_string(r.status)));
       if (r.corrected) corrected.push_back(*r.corrected);
       if (o->json) {
         files.push_back(result_json(m, r));
@@ -129,9 +133,14 @@ void add_check_command(CLI::App& app, int& result) {
       }
     }
     if (o->json) std::puts(nlohmann::json{{"files", files}}.dump(2).c_str());
-    if (!all_converged) {
-      std::fprintf(stderr, "tailsim: check: not every maneuver converged (see status)\n");
-      result = kBadInput;
+    if (!not_converged.empty()) {
+      // Nothing is written: a corrected record from a reconstruction that failed is not one.
+      std::fprintf(stderr,
+                   "tailsim: check: %zu of %zu maneuvers did not converge, nothing written: %s "
+                   "(fix: check those records' channels and units, or try --scale-factors none)\n",
+                   not_converged.size(), maneuvers.size(),
+                   fmt::format("{}", fmt::join(not_converged, "; ")).c_str());
+      result = kNumericalFailure;
       return;
     }
     if (!o->corrected_out.empty()) flight_data::write_campaign(o->corrected_out, corrected);

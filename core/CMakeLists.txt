@@ -11,6 +11,7 @@ add_library(tailsim_core STATIC
   hdf5_file.cpp
   table_hdf5.cpp
   atomic_file.cpp
+  regular_file.cpp
   sha256.cpp
   hdf5_seal.cpp
   hdf5_probe.cpp

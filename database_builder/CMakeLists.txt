@@ -14,6 +14,8 @@ add_library(tailsim_database_builder STATIC
   published_database.cpp
   registry_lock.cpp
   registry.cpp
+  registry_gc.cpp
+  registry_path.cpp
   table_diff.cpp
   truth_recovery.cpp
   jsbsim_export.cpp

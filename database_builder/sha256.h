@@ -6,8 +6,10 @@
 
 namespace tailsim::database_builder {
 
+using tailsim::BoundedDigest;
 using tailsim::is_sha256_hex;
 using tailsim::sha256_file;
 using tailsim::sha256_hex;
+using tailsim::sha256_regular_file;
 
 }  // namespace tailsim::database_builder

@@ -95,7 +95,14 @@ TEST_CASE("sim --out and data convert on a full disk: exit 1, nothing left", "[c
   CHECK(extra_files(dir.path(), known).empty());
 
   const fs::path corrected = dir.path() / "corrected.h5";
-  check_refused(run_limited(dir, 4, "check " + q(csv) + " --corrected " + q(corrected)), corrected);
+  const fs::path flown = kSource / "data/campaign/f00_ct000_clean_lon_e3211_105kt.csv";
+  check_refused(run_limited(dir, 4, "check " + q(flown) + " --corrected " + q(corrected)),
+                corrected);
+  // A record whose reconstruction fails writes nothing either, and says which file it was.
+  const auto unconverged = run_tailsim("check " + q(csv) + " --corrected " + q(corrected));
+  CHECK(unconverged.exit_code == 3);
+  CHECK(unconverged.err.find(csv.string()) != std::string::npos);
+  CHECK_FALSE(fs::exists(corrected));
   CHECK(extra_files(dir.path(), known).empty());
 
   // With room enough the same writes succeed (the limit, not the command, made them fail).

@@ -97,7 +97,16 @@ TEST_CASE("bad input exits 1 with one line naming the file and the line", "[cli]
   for (const char* json : {"", " --json"}) {
     const auto r = run_tailsim(std::string("data info") + json + " '" + f.string() + "'");
     CHECK(r.exit_code == 1);
-    CHECK(r.out.empty());
+    if (*json == '\0') {
+      CHECK(r.out.empty());
+    } else {  // the contract's error document, on stdout, with the same location
+      const auto doc = nlohmann::json::parse(r.out);
+      CHECK(doc["error"]["file"] == f.string());
+      CHECK(doc["error"]["line"] == 6);
+      CHECK(doc["error"]["kind"] == "bad_input");
+      CHECK(doc["error"]["exit_code"] == 1);
+      CHECK(doc["error"]["message"].get<std::string>().find("bad.csv") != std::string::npos);
+    }
     CHECK(single_line(r.err));
     CHECK(r.err.find(f.string()) != std::string::npos);
     CHECK(r.err.find(":6") != std::string::npos);  // 2 metadata lines + header + row 3
