@@ -1,4 +1,5 @@
-# tailsim_core: units, atmosphere, gridded tables and their HDF5 I/O. Uses no other module.
+# tailsim_core: units, atmosphere, gridded tables and their HDF5 I/O, and what every reader
+# shares for text (file content quoted in messages, byte-order marks). Uses no other module.
 add_library(tailsim_core STATIC
   input_error.cpp
   numerical_error.cpp
@@ -12,6 +13,7 @@ add_library(tailsim_core STATIC
   table_hdf5.cpp
   atomic_file.cpp
   aero_database.cpp
+  quoted_text.cpp
 )
 tailsim_module(tailsim_core core)
 target_link_libraries(tailsim_core
