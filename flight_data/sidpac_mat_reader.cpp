@@ -14,6 +14,7 @@
 #include "flight_data/channel_vocabulary.h"
 #include "flight_data/location.h"
 #include "flight_data/maneuver_metadata.h"
+#include "flight_data/mat_v5_structure.h"
 #include "flight_data/number_text.h"
 
 namespace tailsim::flight_data {
@@ -158,6 +159,25 @@ std::string field_text(const matvar_t* v) {
   return "";
 }
 
+// After matio's read: every value the file declares for `name` (rows x cols doubles, as
+// the structural check found them) is in memory. A shortfall here is a matio failure the
+// structural check did not foresee; it must never become a shortened channel.
+void check_complete(const matvar_t& v, const MatV5Structure& structure, const std::string& name,
+                    std::size_t rows, std::size_t cols, const std::string& file) {
+  const auto declared = std::find_if(structure.variables.begin(), structure.variables.end(),
+                                     [&](const MatV5Variable& d) { return d.name == name; });
+  const bool as_declared = declared != structure.variables.end() &&
+                           declared->dims == std::vector<std::uint64_t>{v.dims[0], v.dims[1]};
+  if (!as_declared || v.rank != 2 || v.dims[0] != rows || v.dims[1] != cols ||
+      v.data_size != sizeof(double) || v.nbytes != rows * cols * sizeof(double) ||
+      (rows * cols != 0 && v.data == nullptr)) {
+    throw InputError(in_file(file, name),
+                     "matio read " + name + " incompletely (expected " + std::to_string(rows) +
+                         " x " + std::to_string(cols) + " doubles)",
+                     "save the file again from MATLAB (save -v7 or -v6) and read that copy");
+  }
+}
+
 std::vector<MetadataEntry> fds_entries(mat_t* mat, const std::string& file) {
   std::vector<MetadataEntry> entries;
   const std::unique_ptr<matvar_t, VarFreer> fds(Mat_VarRead(mat, "fds"));
@@ -180,6 +200,8 @@ Maneuver read_sidpac_mat(const std::filesystem::path& path, const CheckOptions& 
   if (!std::filesystem::is_regular_file(path)) {
     throw InputError(in_file(file), "no such file", "check the path");
   }
+  // matio trusts the element sizes it finds; check the whole structure first.
+  const MatV5Structure structure = check_mat_v5_structure(path);
   const std::unique_ptr<mat_t, MatCloser> mat(Mat_Open(file.c_str(), MAT_ACC_RDONLY));
   if (!mat) {
     throw InputError(in_file(file), "not a MATLAB .mat file",
@@ -206,6 +228,8 @@ Maneuver read_sidpac_mat(const std::filesystem::path& path, const CheckOptions& 
            : "t is not a real vector of " + std::to_string(rows) + " doubles (one per fdata row)",
         "save the time from the start of the record (s) as t, N x 1");
   }
+  check_complete(*fdata, structure, "fdata", rows, cols, file);
+  check_complete(*t, structure, "t", t->dims[0], t->dims[1], file);
 
   std::vector<Channel> channels;
   const auto* time = static_cast<const double*>(t->data);

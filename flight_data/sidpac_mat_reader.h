@@ -10,6 +10,9 @@
 /// columns that are not identically zero; this reader drops the all-zero columns too, so
 /// both copies of a maneuver give the same channels in the same order. A non-zero column
 /// outside the layout (SIDPAC's unused 19-26, 35-37, 80-90) is kept as `fdata<N>`, unit 1.
+/// Before matio reads anything, mat_v5_structure.h checks the whole file (a truncated or
+/// damaged file is an InputError, never a shortened channel; v7.3 and level-4 files are
+/// refused with how to save them); after, that t and fdata arrived complete.
 /// The checks of maneuver_checks.h then run (errors name the channel and the sample).
 
 #include <filesystem>

@@ -5,10 +5,15 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <variant>
 #include <vector>
 
+#include "flight_data/mat_v5_structure.h"
+#include "flight_data/test/mat_v5_bytes.h"
 #include "flight_data/test/test_support.h"
 
 namespace tailsim::flight_data {
@@ -22,8 +27,9 @@ using FieldValue = std::variant<std::string, double>;
 // Writes MATLAB level-5 files the way SIDPAC saves them, through matio.
 class MatFile {
  public:
-  explicit MatFile(const std::filesystem::path& path)
-      : mat_(Mat_CreateVer(path.c_str(), nullptr, MAT_FT_MAT5)) {
+  explicit MatFile(const std::filesystem::path& path,
+                   matio_compression compression = MAT_COMPRESSION_NONE)
+      : mat_(Mat_CreateVer(path.c_str(), nullptr, MAT_FT_MAT5)), compression_(compression) {
     if (mat_ == nullptr) throw std::runtime_error("cannot create " + path.string());
   }
   ~MatFile() { Mat_Close(mat_); }
@@ -45,9 +51,15 @@ class MatFile {
     for (const auto& [name, value] : fields) {
       matvar_t* field = nullptr;
       if (const auto* text = std::get_if<std::string>(&value)) {
+        // Compressed, as MATLAB does (UTF-16): matio 1.5 missizes compressed miUTF8 text
+        // and then misreads the struct (see "... matio's compressed text").
         std::size_t char_dims[2] = {1, text->size()};
-        field = Mat_VarCreate(nullptr, MAT_C_CHAR, MAT_T_UINT8, 2, char_dims,
-                              const_cast<char*>(text->data()), 0);
+        std::vector<std::uint16_t> wide(text->begin(), text->end());
+        field =
+            compression_ == MAT_COMPRESSION_NONE
+                ? Mat_VarCreate(nullptr, MAT_C_CHAR, MAT_T_UINT8, 2, char_dims,
+                                const_cast<char*>(text->data()), 0)
+                : Mat_VarCreate(nullptr, MAT_C_CHAR, MAT_T_UINT16, 2, char_dims, wide.data(), 0);
       } else {
         std::vector<double> x{std::get<double>(value)};
         field = make_doubles(nullptr, 1, 1, x);
@@ -64,10 +76,11 @@ class MatFile {
     return Mat_VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, data.data(), 0);
   }
   void write(matvar_t* v) {
-    Mat_VarWrite(mat_, v, MAT_COMPRESSION_NONE);
+    Mat_VarWrite(mat_, v, compression_);
     Mat_VarFree(v);
   }
   mat_t* mat_;
+  matio_compression compression_;
 };
 
 // A 4-sample SIDPAC fdata with `cols` columns: time, the 15 required channels and mass
@@ -206,6 +219,207 @@ TEST_CASE("read_sidpac_mat checks name the channel and the sample", "[mat]") {
     mat.doubles("fdata", 4, 90, x);
   }
   CHECK(input_error_from([&] { read_sidpac_mat(zero_beta); }).where().channel == "beta");
+}
+
+// A SIDPAC file as SIDPAC saves one (t, fdata, fds), written by matio.
+void write_sidpac(const std::filesystem::path& path, matio_compression compression) {
+  MatFile mat(path, compression);
+  mat.doubles("t", 4, 1, kTime);
+  mat.doubles("fdata", 4, 90, fdata(90));
+  mat.fds({{"aircraft", std::string("Twin Otter")},
+           {"maneuver", 17.0},
+           {"description", std::string("0 alpha, rdr 2-1-1, ail dblet")}});
+}
+
+// Same names, units and values, channel by channel.
+bool same_channels(const Maneuver& a, const Maneuver& b) {
+  if (a.channels().size() != b.channels().size()) return false;
+  for (std::size_t i = 0; i < a.channels().size(); ++i) {
+    const Channel& x = a.channels()[i];
+    const Channel& y = b.channels()[i];
+    if (x.name != y.name || x.unit.text != y.unit.text || x.si != y.si) return false;
+  }
+  return true;
+}
+
+std::string bytes_of(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST_CASE("read_sidpac_mat reads a compressed file as the uncompressed one", "[mat]") {
+  const TempDir dir;
+  write_sidpac(dir.path() / "plain.mat", MAT_COMPRESSION_NONE);
+  write_sidpac(dir.path() / "zlib.mat", MAT_COMPRESSION_ZLIB);
+  const Maneuver plain = read_sidpac_mat(dir.path() / "plain.mat");
+  const Maneuver zlib = read_sidpac_mat(dir.path() / "zlib.mat");
+  CHECK(same_channels(plain, zlib));
+  CHECK(zlib.metadata().aircraft == "Twin Otter");
+  CHECK(zlib.metadata().maneuver_id == "17");
+}
+
+TEST_CASE("read_sidpac_mat refuses a file cut at any byte", "[mat]") {
+  const TempDir dir;
+  for (const matio_compression compression : {MAT_COMPRESSION_NONE, MAT_COMPRESSION_ZLIB}) {
+    INFO((compression == MAT_COMPRESSION_ZLIB ? "compressed" : "uncompressed"));
+    const auto whole = dir.path() / "whole.mat";
+    write_sidpac(whole, compression);
+    const Maneuver complete = read_sidpac_mat(whole);
+    const std::string bytes = bytes_of(whole);
+    // Cut where fds (the last variable) begins, the file is a complete one without the
+    // optional fds: the same channels, no metadata. Any other cut is an error.
+    const MatV5Structure structure = check_mat_v5_structure(whole);
+    REQUIRE(structure.variables.size() == 3);
+    REQUIRE(structure.variables[2].name == "fds");
+    const std::size_t without_fds = structure.variables[2].offset;
+    const auto cut = dir.path() / "cut.mat";
+    std::size_t refused = 0;
+    for (std::size_t size = 0; size < bytes.size(); ++size) {
+      dir.write("cut.mat", std::string_view(bytes).substr(0, size));
+      try {
+        const Maneuver m = read_sidpac_mat(cut);
+        if (size != without_fds) {
+          FAIL_CHECK("cut at " << size << " of " << bytes.size() << " bytes read without error");
+        }
+        CHECK(same_channels(m, complete));
+        CHECK(m.metadata().aircraft.empty());
+      } catch (const InputError& e) {
+        if (e.where().file != cut.string()) FAIL_CHECK("cut at " << size << ": " << e.what());
+        ++refused;
+      }
+    }
+    CHECK(refused == bytes.size() - 1);
+  }
+}
+
+TEST_CASE("read_sidpac_mat refuses a flipped bit in an element tag", "[mat]") {
+  const TempDir dir;
+  const auto whole = dir.path() / "whole.mat";
+  write_sidpac(whole, MAT_COMPRESSION_NONE);
+  const std::string bytes = bytes_of(whole);
+  // The tags of the three variables (t, fdata, fds, in the order written), and the byte
+  // count of fdata's real part: 4 x 90 doubles, 2880 bytes.
+  std::vector<std::size_t> tags;
+  for (std::size_t at = 128; at < bytes.size();) {
+    tags.push_back(at);
+    std::uint32_t n = 0;
+    std::memcpy(&n, bytes.data() + at + 4, 4);  // matio writes the host's order
+    at += 8 + n;
+  }
+  REQUIRE(tags.size() == 3);
+  const std::string real_tag = test::MatBytes().tag(9, 2880);
+  const std::size_t real = bytes.find(real_tag);
+  REQUIRE(real != std::string::npos);
+  std::vector<std::size_t> bits;
+  for (const std::size_t tag : tags) {
+    for (std::size_t bit = 0; bit < 64; ++bit) bits.push_back(8 * tag + bit);
+  }
+  for (std::size_t bit = 32; bit < 64; ++bit) bits.push_back(8 * real + bit);
+  const auto flipped = dir.path() / "flipped.mat";
+  for (const std::size_t bit : bits) {
+    std::string damaged = bytes;
+    damaged[bit / 8] = static_cast<char>(damaged[bit / 8] ^ (1 << (bit % 8)));
+    dir.write("flipped.mat", damaged);
+    try {
+      read_sidpac_mat(flipped);
+      FAIL_CHECK("bit " << bit % 64 << " of the tag at byte " << bit / 64 * 8 << " read");
+    } catch (const InputError& e) {
+      if (e.where().file != flipped.string()) FAIL_CHECK(e.what());
+    }
+  }
+}
+
+TEST_CASE("read_sidpac_mat refuses a corrupt zlib stream", "[mat]") {
+  const TempDir dir;
+  const auto whole = dir.path() / "zlib.mat";
+  write_sidpac(whole, MAT_COMPRESSION_ZLIB);
+  const Maneuver complete = read_sidpac_mat(whole);
+  const std::string bytes = bytes_of(whole);
+  // Every byte of fdata's compressed stream (the second variable) flipped in turn: a
+  // corrupt stream (Adler-32 catches what inflating does not) or a damaged array, or else
+  // the very same data (fdata is mostly zeros: a flipped copy distance may copy the same
+  // zeros; 2 of 143 flips measured).
+  std::uint32_t first = 0, second = 0;
+  std::memcpy(&first, bytes.data() + 128 + 4, 4);  // matio writes the host's order
+  const std::size_t stream = 128 + 8 + first + 8;
+  std::memcpy(&second, bytes.data() + stream - 4, 4);
+  const auto damaged_path = dir.path() / "damaged.mat";
+  std::size_t refused = 0;
+  for (std::size_t at = stream; at < stream + second; ++at) {
+    std::string damaged = bytes;
+    damaged[at] = static_cast<char>(damaged[at] ^ 0x10);
+    dir.write("damaged.mat", damaged);
+    try {
+      const Maneuver m = read_sidpac_mat(damaged_path);
+      CHECK(same_channels(m, complete));
+    } catch (const InputError& e) {
+      CHECK(e.where().file == damaged_path.string());
+      ++refused;
+    }
+  }
+  CHECK(refused * 10 >= second * 9);
+  std::string corrupt = bytes;
+  corrupt[stream + second / 2] = static_cast<char>(corrupt[stream + second / 2] ^ 0xFF);
+  dir.write("damaged.mat", corrupt);
+  CHECK_THAT(input_error_from([&] { read_sidpac_mat(damaged_path); }).what(),
+             Catch::Contains("the compressed variable at byte " + std::to_string(stream - 8)));
+}
+
+TEST_CASE("read_sidpac_mat refuses matio's compressed text", "[mat]") {
+  // matio 1.5 declares compressed miUTF8 text at 2 bytes per character, then reads the
+  // fields after it as missing: maneuver 17 would silently become the file name.
+  const TempDir dir;
+  const auto path = dir.path() / "utf8.mat";
+  {
+    mat_t* mat = Mat_CreateVer(path.c_str(), nullptr, MAT_FT_MAT5);
+    REQUIRE(mat != nullptr);
+    std::vector<double> t = kTime, x = fdata(90);
+    std::size_t t_dims[2] = {4, 1}, x_dims[2] = {4, 90}, one[2] = {1, 1};
+    matvar_t* v = Mat_VarCreate("t", MAT_C_DOUBLE, MAT_T_DOUBLE, 2, t_dims, t.data(), 0);
+    Mat_VarWrite(mat, v, MAT_COMPRESSION_ZLIB);
+    Mat_VarFree(v);
+    v = Mat_VarCreate("fdata", MAT_C_DOUBLE, MAT_T_DOUBLE, 2, x_dims, x.data(), 0);
+    Mat_VarWrite(mat, v, MAT_COMPRESSION_ZLIB);
+    Mat_VarFree(v);
+    const char* names[2] = {"aircraft", "maneuver"};
+    v = Mat_VarCreateStruct("fds", 2, one, names, 2);
+    char text[] = "Twin Otter";
+    std::size_t text_dims[2] = {1, 10};
+    double number = 17.0;
+    Mat_VarSetStructFieldByName(
+        v, "aircraft", 0, Mat_VarCreate(nullptr, MAT_C_CHAR, MAT_T_UINT8, 2, text_dims, text, 0));
+    Mat_VarSetStructFieldByName(
+        v, "maneuver", 0, Mat_VarCreate(nullptr, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, one, &number, 0));
+    Mat_VarWrite(mat, v, MAT_COMPRESSION_ZLIB);
+    Mat_VarFree(v);
+    Mat_Close(mat);
+  }
+  const InputError e = input_error_from([&] { read_sidpac_mat(path); });
+  CHECK(e.where().channel == "fds");
+  CHECK_THAT(e.problem(), Catch::Contains("variable 'fds', field 'aircraft': the char array at "
+                                          "byte 88 of the data inflated from byte "));
+  CHECK_THAT(e.problem(), Catch::Contains("declares 72 bytes but its parts fill 64: matio 1.5 "
+                                          "writes compressed miUTF8 text so"));
+  CHECK(e.fix() ==
+        "save the file without compression (matio: MAT_COMPRESSION_NONE), or from MATLAB");
+}
+
+TEST_CASE("read_sidpac_mat refuses v7.3 files in one line", "[mat]") {
+  const TempDir dir;
+  // MATLAB's v7.3 layout: the MAT header in a 512-byte HDF5 user block, then HDF5.
+  std::string v73 = test::MatBytes().header(
+      "MATLAB 7.3 MAT-file, Platform: GLNXA64, Created on: Mon Jan  6 10:00:00 2025 HDF5 "
+      "schema 1.00 .",
+      0x0200);
+  v73.resize(512, '\0');
+  v73 += "\x89HDF\r\n\x1a\n";
+  v73.resize(4096, '\0');
+  const auto path = dir.write("v73.mat", v73);
+  const InputError e = input_error_from([&] { read_sidpac_mat(path); });
+  CHECK(e.where().file == path.string());
+  CHECK(e.problem() == "a MATLAB v7.3 MAT-file (HDF5-based); tailsim reads level-5 MAT-files");
+  CHECK(e.fix() == "save it from MATLAB with -v7 or -v6");
+  CHECK(std::string(e.what()).find('\n') == std::string::npos);
 }
 
 }  // namespace
