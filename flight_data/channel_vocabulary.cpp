@@ -3,6 +3,8 @@
 #include <array>
 #include <string>
 
+#include "core/quoted_text.h"
+
 namespace tailsim::flight_data {
 namespace {
 
@@ -123,7 +125,10 @@ units::Unit channel_unit(std::string_view name, std::string_view unit_text,
   try {
     unit = units::parse(unit_text);
   } catch (const units::UnknownUnit& e) {
-    throw InputError(where, "unknown unit '" + std::string(unit_text) + "': " + e.reason(),
+    // The reason may quote a character of the unit: escaped, not cut.
+    throw InputError(where,
+                     "unknown unit " + quoted_text(unit_text) + ": " +
+                         printable_text(e.reason(), std::string::npos),
                      "write the unit with the symbols listed (docs/units.md), e.g. deg/s, "
                      "ft/s, lbf/ft2, slug-ft2, or 1 for a dimensionless value");
   }
@@ -131,7 +136,7 @@ units::Unit channel_unit(std::string_view name, std::string_view unit_text,
   if (k != nullptr && unit.dimension != k->dimension) {
     throw InputError(
         where,
-        "unit '" + std::string(unit_text) + "' (" + unit.dimension.to_string() +
+        "unit " + quoted_text(unit_text) + " (" + unit.dimension.to_string() +
             ") does not fit channel '" + std::string(name) + "' (" + std::string(k->description) +
             "; expected: " + std::string(k->kind) + ", SI " + units::si_text(k->dimension) + ")",
         "write " + std::string(name) + " in a unit of that kind, e.g. " + std::string(name) + "_" +

@@ -7,7 +7,9 @@
 #include <string_view>
 #include <vector>
 
+#include "core/byte_order_mark.h"
 #include "core/input_error.h"
+#include "core/quoted_text.h"
 #include "flight_data/channel_vocabulary.h"
 #include "flight_data/location.h"
 #include "flight_data/maneuver_metadata.h"
@@ -47,11 +49,19 @@ std::vector<Channel> parse_header(const Line& header, const std::string& file) {
   for (std::size_t i = 0; i < cells.size(); ++i) {
     InputLocation where = at_cell(file, header.number, i + 1);
     const std::string_view cell = cells[i];
+    // Channel names appear in every later message: plain text only.
+    if (!is_printable_text(cell)) {
+      throw InputError(where,
+                       "header cell " + quoted_text(cell) +
+                           " holds control characters or bytes that are not UTF-8 text",
+                       "name the columns in plain text, e.g. alpha_deg; if this is not a CSV "
+                       "file, give the right file");
+    }
     const std::size_t cut = cell.rfind('_');
     if (cut == std::string_view::npos || cut == 0 || cut + 1 == cell.size()) {
       throw InputError(
           where,
-          "header cell '" + std::string(cell) + "' has no unit; columns are named <channel>_<unit>",
+          "header cell " + quoted_text(cell) + " has no unit; columns are named <channel>_<unit>",
           "rename the column, e.g. alpha_deg or V_ft/s, or CX_1 for a "
           "dimensionless value");
     }
@@ -59,9 +69,10 @@ std::vector<Channel> parse_header(const Line& header, const std::string& file) {
     where.channel = name;
     for (std::size_t j = 0; j < i; ++j) {
       if (channels[j].name == name) {
-        throw InputError(where,
-                         "channel '" + name + "' already names column " + std::to_string(j + 1),
-                         "keep one column per channel, or rename one of them");
+        throw InputError(
+            where,
+            "channel " + quoted_text(name) + " already names column " + std::to_string(j + 1),
+            "keep one column per channel, or rename one of them");
       }
     }
     units::Unit unit = channel_unit(name, cell.substr(cut + 1), where);
@@ -77,7 +88,14 @@ Maneuver read_csv(const std::filesystem::path& path, const CheckOptions& options
   if (!std::filesystem::is_regular_file(path)) {
     throw InputError(in_file(file), "no such file", "check the path");
   }
-  const std::string text = read_text(path);
+  const std::string content = read_text(path);
+  if (const std::string_view encoding = wide_encoding_by_bom(content); !encoding.empty()) {
+    throw InputError(in_file(file),
+                     "the file is " + std::string(encoding) + " text (it starts with a " +
+                         std::string(encoding) + " byte-order mark)",
+                     "save it as UTF-8 or plain ASCII text");
+  }
+  const std::string_view text = without_utf8_bom(content);  // "UTF-8 with BOM" is UTF-8
 
   std::vector<MetadataEntry> entries;
   std::optional<Line> header;
@@ -139,7 +157,7 @@ Maneuver read_csv(const std::filesystem::path& path, const CheckOptions& options
       if (!value) {
         throw InputError(at_cell(file, row.number, i + 1, channels[i].name),
                          cells[i].empty() ? std::string("the cell is empty")
-                                          : "'" + std::string(cells[i]) + "' is not a number",
+                                          : quoted_text(cells[i]) + " is not a number",
                          "write a decimal number such as -0.25 or 1.5e-3, with '.' as the "
                          "decimal point");
       }

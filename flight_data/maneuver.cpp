@@ -4,6 +4,7 @@
 #include <array>
 
 #include "core/input_error.h"
+#include "core/quoted_text.h"
 #include "flight_data/location.h"
 
 namespace tailsim::flight_data {
@@ -41,7 +42,7 @@ Maneuver::Maneuver(Metadata metadata, std::vector<Channel> channels)
     : metadata_(std::move(metadata)), channels_(std::move(channels)) {
   const auto fail = [&](const std::string& channel, std::string problem, std::string fix) {
     return InputError(in_file(metadata_.source_file, channel),
-                      "maneuver '" + metadata_.maneuver_id + "': " + std::move(problem),
+                      "maneuver " + quoted_text(metadata_.maneuver_id) + ": " + std::move(problem),
                       std::move(fix));
   };
   const auto t = std::find_if(channels_.begin(), channels_.end(),
@@ -94,17 +95,18 @@ const Channel& Maneuver::channel(std::string_view name) const {
   for (const Channel& c : channels_)
     if (c.name == name) return c;
   throw InputError(in_file(metadata_.source_file, std::string(name)),
-                   "maneuver '" + metadata_.maneuver_id + "' has no channel '" + std::string(name) +
-                       "'; it has: " + channel_list(channels_),
+                   "maneuver " + quoted_text(metadata_.maneuver_id) + " has no channel '" +
+                       std::string(name) + "'; it has: " + channel_list(channels_),
                    "use one of the channels listed, or add the channel to the file");
 }
 
 Maneuver Maneuver::slice(std::size_t begin, std::size_t end) const {
   if (end > samples() || begin + 2 > end) {
     throw InputError(in_file(metadata_.source_file),
-                     "maneuver '" + metadata_.maneuver_id + "': slice [" + std::to_string(begin) +
-                         ", " + std::to_string(end) + ") is not a range of at least two of its " +
-                         std::to_string(samples()) + " samples",
+                     "maneuver " + quoted_text(metadata_.maneuver_id) + ": slice [" +
+                         std::to_string(begin) + ", " + std::to_string(end) +
+                         ") is not a range of at least two of its " + std::to_string(samples()) +
+                         " samples",
                      "choose 0 <= begin, begin + 2 <= end <= " + std::to_string(samples()));
   }
   std::vector<Channel> cut;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <optional>
 
+#include "core/quoted_text.h"
 #include "flight_data/channel_vocabulary.h"
 #include "flight_data/number_text.h"
 
@@ -36,8 +37,9 @@ std::optional<double> quantity(std::string_view name, std::span<const MetadataEn
     const std::optional<double> number = parse_number(value);
     if (!number || !std::isfinite(*number)) {
       throw InputError(
-          e.where, "metadata '" + std::string(key) + "': '" + value + "' is not a finite number",
-          "write a decimal number, e.g. '# " + std::string(key) + ": 1.5'");
+          e.where,
+          "metadata " + quoted_text(key) + ": " + quoted_text(value) + " is not a finite number",
+          "write a decimal number, e.g. '# " + printable_text(key) + ": 1.5'");
     }
     return unit.to_si(*number);
   }
@@ -55,8 +57,8 @@ Metadata make_metadata(const std::filesystem::path& file, std::span<const Metada
     const std::string key(trim(e.key));
     for (std::size_t j = 0; j < i; ++j) {
       if (trim(entries[j].key) == key) {
-        throw InputError(e.where, "metadata key '" + key + "' is given twice",
-                         "keep one '" + key + "' entry");
+        throw InputError(e.where, "metadata key " + quoted_text(key) + " is given twice",
+                         "keep one " + quoted_text(key) + " entry");
       }
     }
     std::string value = value_of(e);
@@ -70,7 +72,7 @@ Metadata make_metadata(const std::filesystem::path& file, std::span<const Metada
       m.description = std::move(value);
     } else if (key == "ice") {
       if (!read_ice_state(value.empty() ? "unknown" : value, m.configuration.ice)) {
-        throw InputError(e.where, "metadata 'ice': '" + value + "' is not an ice state",
+        throw InputError(e.where, "metadata 'ice': " + quoted_text(value) + " is not an ice state",
                          "write 'ice: clean', 'ice: iced' or 'ice: unknown'");
       }
     } else {

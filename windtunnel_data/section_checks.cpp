@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/quoted_text.h"
 #include "core/units.h"
 
 namespace tailsim::windtunnel_data {
@@ -23,7 +24,7 @@ std::string deg(double rad) { return fmt::format("{:g} deg", units::rad_to_deg(r
 void check_run(const SectionRun& r, std::size_t i, const Locate& locate) {
   const auto fail = [&](std::optional<std::size_t> point, const std::string& problem,
                         const std::string& fix) {
-    throw InputError(locate(i, point), fmt::format("run '{}': {}", r.id, problem), fix);
+    throw InputError(locate(i, point), fmt::format("run {}: {}", quoted_text(r.id), problem), fix);
   };
   if (r.id.empty()) fail(std::nullopt, "the run has no id", "give every run a unique id");
   const std::size_t n = r.alpha.size();
@@ -91,10 +92,11 @@ void check_deflections(const SectionDataSet& data, const Locate& locate) {
     if (witness != nullptr) {
       throw InputError(
           locate(i, std::nullopt),
-          fmt::format("missing deflections: ice '{}' of section '{}' at {:g} m/s has no run at "
-                      "elevator {}, which other shapes have (e.g. ice '{}', run '{}')",
-                      runs[i].ice, runs[i].section, runs[i].speed, deflection_list(missing),
-                      witness->ice, witness->id),
+          fmt::format("missing deflections: ice {} of section {} at {:g} m/s has no run at "
+                      "elevator {}, which other shapes have (e.g. ice {}, run {})",
+                      quoted_text(runs[i].ice), quoted_text(runs[i].section), runs[i].speed,
+                      deflection_list(missing), quoted_text(witness->ice),
+                      quoted_text(witness->id)),
           "add the missing runs, or remove those deflections from the other shapes");
     }
   }
@@ -110,16 +112,18 @@ void check_section_data(const SectionDataSet& data, const Locate& locate) {
       const SectionRun& a = runs[j];
       const SectionRun& b = runs[i];
       if (a.id == b.id) {
-        throw InputError(locate(i, std::nullopt), fmt::format("run id '{}' is used twice", b.id),
+        throw InputError(locate(i, std::nullopt),
+                         fmt::format("run id {} is used twice", quoted_text(b.id)),
                          "give every run a unique id");
       }
       if (a.facility == b.facility && a.section == b.section && a.ice == b.ice &&
           same_speed(a.speed, b.speed) && same_elevator(a.elevator, b.elevator)) {
         throw InputError(
             locate(i, std::nullopt),
-            fmt::format("duplicate run: '{}' repeats the condition of run '{}' (section '{}', "
-                        "ice '{}', {:g} m/s, elevator {})",
-                        b.id, a.id, b.section, b.ice, b.speed, deg(b.elevator)),
+            fmt::format("duplicate run: {} repeats the condition of run {} (section {}, "
+                        "ice {}, {:g} m/s, elevator {})",
+                        quoted_text(b.id), quoted_text(a.id), quoted_text(b.section),
+                        quoted_text(b.ice), b.speed, deg(b.elevator)),
             "keep one run per condition (merge repeats into one sweep)");
       }
     }

@@ -13,7 +13,9 @@
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "core/byte_order_mark.h"
 #include "core/input_error.h"
+#include "core/quoted_text.h"
 #include "core/units.h"
 #include "windtunnel_data/section_checks.h"
 
@@ -106,7 +108,17 @@ class Reader {
     bool have_header = false;
     while (std::getline(in, line)) {
       ++line_no_;
-      const std::string_view text = trim(line);
+      std::string_view raw = line;
+      if (line_no_ == 1) {
+        if (const std::string_view encoding = wide_encoding_by_bom(raw); !encoding.empty()) {
+          fail({},
+               fmt::format("the file is {} text (it starts with a {} byte-order mark)", encoding,
+                           encoding),
+               "save it as UTF-8 or plain ASCII text");
+        }
+        raw = without_utf8_bom(raw);  // "UTF-8 with BOM" is UTF-8
+      }
+      const std::string_view text = trim(raw);
       if (text.empty()) continue;
       if (text.front() == '#') {
         if (have_header) {
@@ -148,7 +160,7 @@ class Reader {
     const std::string key(trim(text.substr(0, colon)));
     const std::string value(trim(text.substr(colon + 1)));
     if (!seen_keys_.insert(key).second) {
-      fail({}, fmt::format("metadata key '{}' given twice", key), "keep one");
+      fail({}, fmt::format("metadata key {} given twice", quoted_text(key)), "keep one");
     }
     if (key == "schema") {
       schema(value);
@@ -162,7 +174,7 @@ class Reader {
       provenance_.generator = value;
     } else if (key == "synthetic") {
       if (value != "true" && value != "false") {
-        fail({}, fmt::format("synthetic: '{}' is not true or false", value),
+        fail({}, fmt::format("synthetic: {} is not true or false", quoted_text(value)),
              "write 'true' or 'false'");
       }
       provenance_.synthetic = value == "true";
@@ -170,12 +182,12 @@ class Reader {
       std::uint64_t seed = 0;
       const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), seed);
       if (value.empty() || ec != std::errc() || end != value.data() + value.size()) {
-        fail({}, fmt::format("seed '{}' is not a non-negative integer", value),
+        fail({}, fmt::format("seed {} is not a non-negative integer", quoted_text(value)),
              "write the generator's integer seed");
       }
       provenance_.seed = seed;
     } else {
-      fail({}, fmt::format("unknown metadata key '{}'", key),
+      fail({}, fmt::format("unknown metadata key {}", quoted_text(key)),
            "use schema, title, source, date, synthetic, generator or seed (or a '#' comment "
            "without ':')");
     }
@@ -186,11 +198,13 @@ class Reader {
     const std::string name = value.substr(0, space);
     const std::string version = space == std::string::npos ? "" : value.substr(space + 1);
     if (name != kSchemaName || version.empty()) {
-      fail({}, fmt::format("schema '{}' is not '{} <version>'", value, kSchemaName),
+      fail({}, fmt::format("schema {} is not '{} <version>'", quoted_text(value), kSchemaName),
            fmt::format("write '# schema: {} {}'", kSchemaName, kSchemaVersion));
     }
     if (version.substr(0, version.find('.')) != "1") {
-      fail({}, fmt::format("schema version {} is not supported (this tailsim reads 1.x)", version),
+      fail({},
+           fmt::format("schema version {} is not supported (this tailsim reads 1.x)",
+                       printable_text(version)),
            "convert the file with the tailsim that wrote it, or upgrade tailsim");
     }
     schema_seen_ = true;
@@ -210,28 +224,34 @@ class Reader {
       std::size_t k = 0;
       while (k < kColumns && !(kSpecs[k].name == (kSpecs[k].dimension ? name : cell))) ++k;
       if (k == kColumns) {
-        fail(c + 1, fmt::format("unknown column '{}'", cell),
-             fmt::format("use the columns {}", kHeader), cell);
+        fail(c + 1, fmt::format("unknown column {}", quoted_text(cell)),
+             fmt::format("use the columns {}", kHeader), printable_text(cell));
       }
-      if (index_[k] != kColumns) fail(c + 1, fmt::format("column '{}' twice", cell), "keep one");
+      // The column's name is a known one; the unit after it may still be any bytes.
+      if (index_[k] != kColumns) {
+        fail(c + 1, fmt::format("column {} twice", quoted_text(cell)), "keep one");
+      }
       index_[k] = c;
       if (const auto& dimension = kSpecs[k].dimension) {
         if (under == std::string::npos) {
-          fail(c + 1, fmt::format("column '{}' has no unit", cell),
+          fail(c + 1, fmt::format("column {} has no unit", quoted_text(cell)),
                fmt::format("name it {}_<unit>", name), name);
         }
         const std::string unit_text = cell.substr(under + 1);
         try {
           units_[k] = units::parse(unit_text);
         } catch (const units::UnknownUnit& e) {
+          // The reason may quote a character of the unit: escaped, not cut.
           fail(c + 1,
-               fmt::format("unknown unit '{}' of column '{}': {}", unit_text, cell, e.reason()),
+               fmt::format("unknown unit {} of column {}: {}", quoted_text(unit_text),
+                           quoted_text(cell), printable_text(e.reason(), std::string::npos)),
                "use a unit of docs/units.md", name);
         }
         if (!(units_[k].dimension == *dimension)) {
           fail(c + 1,
-               fmt::format("column '{}' is in {} ({}), expected a unit of {}", cell, unit_text,
-                           units_[k].dimension.to_string(), units::si_text(*dimension)),
+               fmt::format("column {} is in {} ({}), expected a unit of {}", quoted_text(cell),
+                           printable_text(unit_text), units_[k].dimension.to_string(),
+                           units::si_text(*dimension)),
                "write the column in a unit of the right kind", name);
         }
       }
@@ -255,7 +275,7 @@ class Reader {
     for (std::size_t k = kSpeed; k < kColumns; ++k) {
       const auto value = parse_number(cells[index_[k]]);
       if (!value) {
-        fail(index_[k] + 1, fmt::format("'{}' is not a number", cells[index_[k]]),
+        fail(index_[k] + 1, fmt::format("{} is not a number", quoted_text(cells[index_[k]])),
              "write a decimal number ('.' as decimal point)", std::string(kSpecs[k].name));
       }
       x[k] = units_[k].to_si(*value);
@@ -264,7 +284,7 @@ class Reader {
     if (data_.runs.empty() || data_.runs.back().id != id) {
       for (const SectionRun& r : data_.runs) {
         if (r.id == id) {
-          fail(index_[kRun] + 1, fmt::format("rows of run '{}' are not consecutive", id),
+          fail(index_[kRun] + 1, fmt::format("rows of run {} are not consecutive", quoted_text(id)),
                "keep each run's rows together (or give the runs different ids)", "run");
         }
       }
@@ -289,7 +309,8 @@ class Reader {
          {kElevator, x[kElevator] == r.elevator}}};
     for (const auto& [k, same] : constant) {
       if (!same) {
-        fail(index_[k] + 1, fmt::format("{} changes within run '{}'", kSpecs[k].name, id),
+        fail(index_[k] + 1,
+             fmt::format("{} changes within run {}", kSpecs[k].name, quoted_text(id)),
              "one run has one condition: start a new run id for the new value",
              std::string(kSpecs[k].name));
       }
@@ -317,8 +338,8 @@ class Reader {
 // Cells cannot hold the separator; no text can hold a line break.
 void check_text(std::string_view text, std::string_view forbidden) {
   if (text.find_first_of(forbidden) != std::string_view::npos) {
-    throw std::invalid_argument(
-        fmt::format("section CSV: '{}' holds a line break, or a ',' in a cell (write HDF5)", text));
+    throw std::invalid_argument(fmt::format(
+        "section CSV: {} holds a line break, or a ',' in a cell (write HDF5)", quoted_text(text)));
   }
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/hdf5_file.h"
+#include "core/quoted_text.h"
 #include "core/units.h"
 #include "windtunnel_data/section_checks.h"
 
@@ -32,7 +33,8 @@ constexpr std::array<Series, 5> kSeries{{{"alpha", &SectionRun::alpha, units::di
 
 void write_run(const hdf5::Group& runs, const SectionRun& r) {
   if (r.id.empty() || r.id == "." || r.id.find('/') != std::string::npos) {
-    throw std::invalid_argument(fmt::format("run id '{}' cannot name an HDF5 group", r.id));
+    throw std::invalid_argument(
+        fmt::format("run id {} cannot name an HDF5 group", quoted_text(r.id)));
   }
   const hdf5::Group g = runs.create_group(r.id);
   g.write_string_attribute("facility", r.facility);
@@ -76,11 +78,13 @@ SectionRun read_run(const hdf5::Group& runs, const std::string& id) {
     try {
       unit = units::parse(text);
     } catch (const units::UnknownUnit& e) {
-      throw d.error(fmt::format("unknown unit '{}': {}", text, e.reason()),
+      throw d.error(fmt::format("unknown unit {}: {}", quoted_text(text),
+                                printable_text(e.reason(), std::string::npos)),
                     "write the unit in the spelling of docs/units.md");
     }
     if (!(unit.dimension == s.dimension)) {
-      throw d.error(fmt::format("unit '{}' is not a unit of {}", text, units::si_text(s.dimension)),
+      throw d.error(fmt::format("unit {} is not a unit of {}", quoted_text(text),
+                                units::si_text(s.dimension)),
                     "write the dataset in a unit of the right kind");
     }
     std::vector<double> values = g.read_array(s.name);
@@ -116,7 +120,7 @@ SectionDataSet read_section_hdf5(const std::filesystem::path& path) {
   const std::string schema = root.read_string_attribute("schema");
   const std::string version = root.read_string_attribute("version");
   if (schema != kSchema) {
-    throw root.error(fmt::format("schema '{}' is not '{}'", schema, kSchema),
+    throw root.error(fmt::format("schema {} is not '{}'", quoted_text(schema), kSchema),
                      "read this file with the tool that wrote it");
   }
   if (version.substr(0, version.find('.')) != "1") {

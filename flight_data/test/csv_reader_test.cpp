@@ -12,6 +12,7 @@ namespace {
 
 using test::input_error_from;
 using test::kRequiredHeader;
+using test::plain_ascii;
 using test::required_rows;
 using test::TempDir;
 
@@ -186,6 +187,73 @@ TEST_CASE("read_csv refuses rows of the wrong width and says a short last row is
   CHECK(cut.where().line == 5u);
   CHECK(cut.problem() ==
         "the last row has 6 cells but the header has 15: the file looks truncated");
+}
+
+TEST_CASE("read_csv drops a UTF-8 byte-order mark and refuses UTF-16", "[csv]") {
+  const TempDir dir;
+  const std::string body =
+      "# aircraft: Twin Otter\n" + std::string(kRequiredHeader) + required_rows(3);
+  const Maneuver plain = read_csv(dir.write("plain.csv", body));
+  // "UTF-8 with BOM", as spreadsheet programs save CSV: the mark is not part of the first
+  // line, here a metadata line; with no metadata, of the header's first cell.
+  const Maneuver bom = read_csv(dir.write("bom.csv", "\xEF\xBB\xBF" + body));
+  CHECK(bom.metadata().aircraft == "Twin Otter");
+  CHECK(bom.channels()[0].name == "t");
+  CHECK(bom.channels().size() == plain.channels().size());
+  const Maneuver bom_header = read_csv(dir.write(
+      "bom_header.csv", "\xEF\xBB\xBF" + std::string(kRequiredHeader) + required_rows(3)));
+  CHECK(bom_header.channels()[0].name == "t");
+  CHECK(bom_header.channel("V").si == plain.channel("V").si);
+
+  for (const std::string mark : {"\xFF\xFE", "\xFE\xFF"}) {
+    const auto utf16 = dir.write("utf16.csv", mark + std::string("t\0_\0s\0", 6));
+    const InputError e = input_error_from([&] { read_csv(utf16); });
+    CHECK(e.where().file == utf16.string());
+    CHECK(e.problem() == "the file is UTF-16 text (it starts with a UTF-16 byte-order mark)");
+    CHECK(e.fix() == "save it as UTF-8 or plain ASCII text");
+  }
+}
+
+TEST_CASE("read_csv never echoes raw bytes of the file and cuts long cells", "[csv]") {
+  const TempDir dir;
+  using namespace std::string_literals;
+  // A header cell with a NUL and an escape sequence.
+  const auto nul = dir.write("nul.csv", "t_s,V\0\x1b[2J_ft/s\n0,1\n0.02,1\n"s);
+  const InputError header = input_error_from([&] { read_csv(nul); });
+  CHECK(header.where().column == 2u);
+  CHECK(header.where().channel.empty());
+  CHECK(header.problem() ==
+        "header cell 'V\\x00\\x1b[2J_ft/s' holds control characters or bytes that are not "
+        "UTF-8 text");
+  CHECK(plain_ascii(header.what()));
+  // A cell of binary bytes.
+  const auto cell = dir.write("cell.csv", "t_s,alpha_deg\n0,1\n0.02,\x01\xff\xfe\n");
+  const InputError number = input_error_from([&] { read_csv(cell); });
+  CHECK(number.problem() == "'\\x01\\xff\\xfe' is not a number");
+  CHECK(plain_ascii(number.what()));
+  // An unknown unit with a control byte (in a metadata key: a header cell with one is
+  // refused as above): the unit parser's reason quotes the byte escaped too.
+  const auto unit = dir.write(
+      "unit.csv", "# mass_slug\x01: 339\n" + std::string(kRequiredHeader) + required_rows(3));
+  const InputError bad_unit = input_error_from([&] { read_csv(unit); });
+  CHECK(bad_unit.problem() == "unknown unit 'slug\\x01': unexpected '\\x01'");
+  CHECK(plain_ascii(bad_unit.what()));
+  // Metadata values are quoted the same way.
+  const auto ice = dir.write(
+      "ice.csv", "# ice: \x1b[31mred\n" + std::string(kRequiredHeader) + required_rows(3));
+  const InputError bad_ice = input_error_from([&] { read_csv(ice); });
+  CHECK(bad_ice.problem() == "metadata 'ice': '\\x1b[31mred' is not an ice state");
+  // A long cell is cut at 60 characters.
+  const std::string long_cell(5000, '7');
+  const auto wide = dir.write("long.csv", "t_s,alpha_deg\n0,1\n0.02,1x" + long_cell + "\n");
+  const InputError cut = input_error_from([&] { read_csv(wide); });
+  CHECK(cut.problem() == "'1x" + long_cell.substr(0, 58) + "...' is not a number");
+  // A binary file given as CSV: every byte value, lines and all.
+  std::string binary;
+  for (int k = 0; k < 4096; ++k) binary += static_cast<char>((k * 37) % 256);
+  const InputError garbage = input_error_from([&] { read_csv(dir.write("binary.csv", binary)); });
+  CHECK(plain_ascii(garbage.what()));
+  CHECK(std::string(garbage.what()).size() < 400);
 }
 
 }  // namespace

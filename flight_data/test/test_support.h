@@ -1,7 +1,8 @@
 #pragma once
 // Test support: a fresh temporary directory per test (removed with everything in it at
-// scope exit, so tests write their own small input files and leave nothing behind), and
-// input_error_from() to inspect the InputError a call throws.
+// scope exit, so tests write their own small input files and leave nothing behind),
+// input_error_from() to inspect the InputError a call throws, and plain_ascii() to check
+// that a message echoes no raw bytes.
 
 #include <stdlib.h>
 
@@ -32,6 +33,15 @@ inline std::string required_rows(int n) {
             ",100,2,1,0.5,-0.5,0.25,10,3,0.01,0.02,-1,-1.5,0.75,0.1\n";
   }
   return rows;
+}
+
+/// True when `message` is printable ASCII only: what an error about ASCII or binary file
+/// content must look like once the file's bytes are escaped.
+inline bool plain_ascii(std::string_view message) {
+  for (const char c : message) {
+    if (c < 0x20 || c > 0x7E) return false;
+  }
+  return true;
 }
 
 /// The InputError `f` throws; a std::runtime_error (failing the test) if it throws none.

@@ -13,6 +13,8 @@ namespace {
 
 using Catch::Matchers::Contains;
 using flight_data::test::input_error_from;
+using flight_data::test::plain_ascii;
+using namespace std::string_literals;
 using flight_data::test::TempDir;
 using test::file;
 using test::row;
@@ -197,6 +199,54 @@ TEST_CASE("the writers check the data first", "[section_csv]") {
   CHECK(e.where().channel == "r");
   CHECK_THAT(e.problem(), Contains("does not increase"));
   CHECK_FALSE(std::filesystem::exists(dir.path() / "w.csv"));
+}
+
+TEST_CASE("a UTF-8 byte-order mark is dropped, a UTF-16 file refused", "[section_csv]") {
+  const TempDir dir;
+  const std::string content = file(test::complete_runs());
+  const SectionDataSet plain = read_section_csv(dir.write("plain.csv", content));
+  // The mark sits before '# schema:', which must still be recognised.
+  const SectionDataSet bom = read_section_csv(dir.write("bom.csv", "\xEF\xBB\xBF" + content));
+  REQUIRE(bom.runs.size() == plain.runs.size());
+  CHECK(bom.runs[0].id == plain.runs[0].id);
+  CHECK(bom.runs[3].cl == plain.runs[3].cl);
+
+  const InputError e = error_reading("\xFF\xFE#\0 \0s\0"s);
+  CHECK(e.where().line == 1);
+  CHECK(e.problem() == "the file is UTF-16 text (it starts with a UTF-16 byte-order mark)");
+}
+
+TEST_CASE("section CSV messages never echo raw bytes of the file", "[section_csv]") {
+  // A number cell, a run id in a later message, a header cell, a metadata value.
+  const InputError number = error_reading(
+      file(row("b0", "baseline", 0, -2) +
+           "b0,OSU 7x10 LSWT,section1,baseline,100,4.8e6,0,\x01\x02,0,0.01,0.02,0.03\n"));
+  CHECK(number.problem() == "'\\x01\\x02' is not a number");
+  CHECK(plain_ascii(number.what()));
+
+  const InputError id =
+      error_reading(file(row("b\x1b[0", "baseline", 0, -2) + row("b\x1b[0", "baseline", 5, 0)));
+  CHECK(id.problem() == "elevator changes within run 'b\\x1b[0'");
+  CHECK(plain_ascii(id.what()));
+
+  std::string header = file(test::complete_runs());
+  header.replace(header.find("Ch_1"), 4, "C\0h\xc3_1"s);
+  const InputError column = error_reading(header);
+  CHECK(column.problem() == "unknown column 'C\\x00h\\xc3_1'");
+  CHECK(column.where().channel == "C\\x00h\\xc3_1");
+  CHECK(plain_ascii(column.what()));
+
+  std::string unit = file(test::complete_runs());
+  unit.replace(unit.find("speed_kt"), 8, "speed_kt\x7f");
+  const InputError bad_unit = error_reading(unit);
+  CHECK(bad_unit.problem() ==
+        "unknown unit 'kt\\x7f' of column 'speed_kt\\x7f': unexpected '\\x7f'");
+  CHECK(plain_ascii(bad_unit.what()));
+
+  const InputError seed = error_reading("# schema: tailsim-section-data 1.0\n# seed: \x07" +
+                                        std::string(200, '9') + "\n" + std::string(test::kHeader));
+  CHECK(seed.problem() ==
+        "seed '\\x07" + std::string(56, '9') + "...' is not a non-negative integer");
 }
 
 }  // namespace
