@@ -211,8 +211,13 @@ struct Parent {
 // Where a part sits, for messages: the top-level variable and the path below it.
 struct Place {
   std::string variable;  // as stored; printable_text() before it goes into a message
-  std::string path;      // "variable 'fds', field 'varlab', cell 3", already printable
+  std::string path;      // below it: "field 'varlab', cell 3 of 90", already printable
 };
+
+// A place below `p`: its path and then `what`.
+Place below(const Place& p, const std::string& what) {
+  return {p.variable, p.path.empty() ? what : p.path + ", " + what};
+}
 
 // Walks the elements in `bytes`: the file, or (`inflated`) the data of one miCOMPRESSED
 // element, which may be shorter than its array element declares (then a part runs past
@@ -364,7 +369,7 @@ class Walker {
     offset = name.next();
     if (depth == 0) {
       place.variable = v.name;
-      place.path = "variable " + quoted_text(v.name);
+      place = {v.name, v.name.empty() ? place.path : ""};  // the error's channel names it
     }
 
     const std::optional<std::uint64_t> count = product(v.dims);
@@ -375,7 +380,7 @@ class Walker {
       for (std::uint64_t k = 0; k < *count; ++k) {
         const std::string what = "cell " + std::to_string(k + 1) + " of " + std::to_string(*count);
         const Element c = part(offset, parent, place, what, {kMatrix});
-        matrix(c, {place.variable, place.path + ", " + what}, depth + 1);
+        matrix(c, below(place, what), depth + 1);
         offset = c.next();
       }
     } else if (cls == kStructClass || cls == kObjectClass) {
@@ -472,7 +477,7 @@ class Walker {
         std::string what = "field " + quoted_text(name);
         if (count > 1) what += " of element " + std::to_string(k + 1);
         const Element e = part(offset, parent, place, what, {kMatrix});
-        matrix(e, {place.variable, place.path + ", " + what}, depth + 1);
+        matrix(e, below(place, what), depth + 1);
         offset = e.next();
       }
     }
@@ -528,7 +533,7 @@ class Walker {
         named = true;
         if (depth == 0) {
           place.variable = v.name;
-          place.path = "variable " + quoted_text(v.name);
+          place = {v.name, v.name.empty() ? place.path : ""};  // the error's channel names it
         }
       }
       offset = e.next();
@@ -563,9 +568,7 @@ std::string peek_name(Bytes& bytes, ByteOrder order, std::uint64_t data) {
   }
 }
 
-Place named(const std::string& name) {
-  return {name, name.empty() ? std::string() : "variable " + quoted_text(name)};
-}
+Place named(const std::string& name) { return {name, ""}; }
 
 // The zlib stream of an miCOMPRESSED element, inflated: exactly one miMATRIX element of
 // at most limits.max_inflated_bytes. The output grows with what the stream really gives,

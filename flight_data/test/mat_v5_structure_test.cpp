@@ -91,7 +91,7 @@ TEST_CASE("a numeric part must hold exactly its values", "[mat_v5]") {
   CHECK(e.where().file == short_part.string());
   CHECK(e.where().channel == "x");
   CHECK(e.problem() ==
-        "variable 'x': the real part at byte 184 holds 40 bytes, but 6 double values stored "
+        "the real part at byte 184 holds 40 bytes, but 6 double values stored "
         "as miDOUBLE (8 bytes each) need 48");
   // Stored as miUINT8 the same 6 values need 6 bytes.
   const auto as_uint8 = dir.write(
@@ -115,7 +115,7 @@ TEST_CASE("every element must fit its parent and the file", "[mat_v5]") {
   std::string overrun = b.header() + x;
   overrun.replace(184 + 4, 4, b.u32(24));  // the real part's tag is at byte 184
   CHECK_THAT(error_of(dir.write("overrun.mat", overrun)),
-             Catch::Contains("channel 'x': variable 'x': the real part at byte 184 declares 24 "
+             Catch::Contains("channel 'x': the real part at byte 184 declares 24 "
                              "bytes, but its array has 16 bytes after its tag"));
   // The array element claims 8 bytes more than its parts fill.
   std::string slack = b.header() + x + b.double_matrix("y", 1, 1, {3.0});
@@ -158,15 +158,14 @@ TEST_CASE("struct field names and cells are checked", "[mat_v5]") {
   // A 1 x 3 cell with two cells.
   const std::string short_cell = b.matrix(kCell, {1, 3}, "c", one + one);
   CHECK_THAT(error_of(dir.write("cell.mat", b.header() + short_cell)),
-             Catch::Contains("variable 'c': cell 3 of 3 at byte 312 needs an 8-byte tag"));
+             Catch::Contains("channel 'c': cell 3 of 3 at byte 312 needs an 8-byte tag"));
   // The path names the field and the cell.
   std::string deep_data = b.matrix(kDouble, {1, 2}, "", b.element(kMiDouble, b.doubles({1})));
   const std::string deep = b.element(
       kMiMatrix, b.array_head(kStruct, {1, 1}, "fds") + b.small(kMiInt32, b.u32(8)) +
                      b.element(kMiInt8, "varlab\0\0"s) + b.matrix(kCell, {1, 1}, "", deep_data));
-  CHECK_THAT(
-      error_of(dir.write("deep.mat", b.header() + deep)),
-      Catch::Contains("variable 'fds', field 'varlab', cell 1 of 1: the real part at byte "));
+  CHECK_THAT(error_of(dir.write("deep.mat", b.header() + deep)),
+             Catch::Contains("channel 'fds': field 'varlab', cell 1 of 1: the real part at byte "));
   // Nesting beyond the stated depth.
   MatV5Limits shallow;
   shallow.max_depth = 1;
@@ -186,7 +185,7 @@ TEST_CASE("names in messages are printable", "[mat_v5]") {
                                                                        b.element(kMiDouble, "")));
   const InputError e = input_error_from([&] { check_mat_v5_structure(path); });
   CHECK(e.where().channel == "x\\x01\\xffy");
-  CHECK_THAT(e.what(), Catch::Contains("variable 'x\\x01\\xffy': the real part"));
+  CHECK_THAT(e.what(), Catch::Contains("channel 'x\\x01\\xffy': the real part"));
 }
 
 TEST_CASE("the header: v7.3 and level 4 are refused with how to save", "[mat_v5]") {

@@ -396,7 +396,7 @@ TEST_CASE("read_sidpac_mat refuses matio's compressed text", "[mat]") {
   }
   const InputError e = input_error_from([&] { read_sidpac_mat(path); });
   CHECK(e.where().channel == "fds");
-  CHECK_THAT(e.problem(), Catch::Contains("variable 'fds', field 'aircraft': the char array at "
+  CHECK_THAT(e.problem(), Catch::Contains("field 'aircraft': the char array at "
                                           "byte 88 of the data inflated from byte "));
   CHECK_THAT(e.problem(), Catch::Contains("declares 72 bytes but its parts fill 64: matio 1.5 "
                                           "writes compressed miUTF8 text so"));
