@@ -4,6 +4,10 @@
 #include <stdexcept>
 #include <string>
 
+#include <fmt/format.h>
+
+#include "core/numerical_error.h"
+
 namespace tailsim::simulator {
 
 std::string_view output_name(OutputChannel c) {
@@ -57,6 +61,18 @@ void check_time_base(std::span<const double> times) {
           std::string("simulate: the time base is not strictly increasing at sample ")
               .append(std::to_string(i)));
   }
+}
+
+void check_flight_envelope(double time, double airspeed_m_s, double speed_of_sound_m_s) {
+  const double mach = airspeed_m_s / speed_of_sound_m_s;
+  if (mach <= kMaxMach) return;
+  throw NumericalError(
+      NumericalFailure::left_table_range, "flight envelope",
+      fmt::format("at t = {:.3f} s the airspeed is Mach {:.3f}, above the incompressible "
+                  "aerodynamic model's limit M {}",
+                  time, mach, kMaxMach),
+      "the aircraft diverged or the inputs drive it out of its envelope: shorten the run or "
+      "give inputs that keep it in controlled flight");
 }
 
 template SimulationOutputs<double> simulation_outputs(const AircraftEvaluation<double>&,

@@ -18,7 +18,8 @@
 /// Templated on the scalar T: a ceres::Jet state flows through the same equations (the
 /// output-error estimator needs d outputs / d parameters); simulate() is compiled once for
 /// double, in simulation.cpp, not in every file that runs one. Throws what the model throws
-/// (InputError from a table, std::out_of_range when the altitude leaves the atmosphere).
+/// (NumericalError when a table's or the atmosphere's range is left, or faster than
+/// kMaxMach).
 
 #include <bit>
 #include <cmath>
@@ -180,6 +181,15 @@ std::vector<double> regular_time_base(double t0, double dt, long n);
 /// Throws std::invalid_argument unless times is non-empty, finite and strictly increasing.
 void check_time_base(std::span<const double> times);
 
+/// The fastest a run may fly: tailsim's aerodynamic model and tables are incompressible
+/// (no Mach axis, subsonic pitot). A run that gets faster has left every database tailsim
+/// builds, typically after a divergence (an unstable spiral left alone for minutes reached
+/// M 1.3, 135 g and a lagged downwash of 1e9 degrees before this limit existed).
+inline constexpr double kMaxMach = 0.6;
+/// Throws NumericalError (left_table_range) naming the time and Mach number when the
+/// sample at `time` is faster than kMaxMach.
+void check_flight_envelope(double time, double airspeed_m_s, double speed_of_sound_m_s);
+
 /// RK4 steps between two output times a < b with steps no longer than max_step: the
 /// smallest n with (b - a)/n <= max_step, allowing 1e-9 relative for the rounding of b - a.
 long substeps(double a, double b, double max_step);
@@ -239,6 +249,8 @@ SimulationHistory<T> simulate(const AircraftModel& model, const AircraftState<T>
     h.steps += n;
     e = model.evaluate(inputs_at(times[i]), x, adjust);
     h.outputs.push_back(simulation_outputs(e, x));
+    check_flight_envelope(times[i], scalar_part(h.outputs.back().airspeed),
+                          h.outputs.back().ambient.speed_of_sound_m_s());
   }
   h.final_state = x;
   return h;

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/airspeed.h"
+#include "core/numerical_error.h"
 #include "simulator/test/run_fixture.h"
 
 using namespace tailsim;
@@ -260,4 +261,16 @@ TEST_CASE("a Jet state flows through the run", "[simulation]") {
                     (2 * step);
   CHECK(hj.outputs.back().alpha.v[0] == Approx(fd).epsilon(1e-3));
   CHECK(std::abs(fd) > 1e-4);
+}
+
+TEST_CASE("a run faster than the incompressible model's Mach limit stops with NumericalError",
+          "[simulation]") {
+  using tailsim::NumericalError;
+  using tailsim::simulator::check_flight_envelope;
+  using tailsim::simulator::kMaxMach;
+  const double a = 340.294;  // sea-level speed of sound, m/s
+  CHECK_NOTHROW(check_flight_envelope(1.0, kMaxMach * a, a));
+  CHECK_THROWS_AS(check_flight_envelope(1.0, 1.01 * kMaxMach * a, a), NumericalError);
+  CHECK_THROWS_WITH(check_flight_envelope(12.5, 0.9 * a, a),
+                    Catch::Contains("t = 12.500 s") && Catch::Contains("Mach 0.900"));
 }
