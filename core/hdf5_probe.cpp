@@ -52,6 +52,7 @@ void read_group(const Group& group, int depth) {
 }
 
 [[noreturn]] void child(const std::filesystem::path& path) {
+  std::signal(SIGALRM, SIG_DFL);  // the host's handler (a fuzzer's, say) must not catch it
   ::alarm(kProbeSeconds);
   const rlimit no_core{0, 0};
   ::setrlimit(RLIMIT_CORE, &no_core);

@@ -287,12 +287,20 @@ CompatibilityResult reconstruct_flight_path(const Maneuver& m,
   double cost = 0.0;
   ceres::CRSMatrix crs;
   full.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, &crs);
-  Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+  // JᵀJ over the kept columns, row by row from the sparse Jacobian: memory stays that of
+  // the Jacobian Ceres returns, never a dense copy of it (N x 6 rows).
+  std::vector<int> kept_index(static_cast<std::size_t>(crs.num_cols), -1);
+  for (std::size_t k = 0; k < keep.size(); ++k) kept_index[keep[k]] = static_cast<int>(k);
+  const auto n_kept = static_cast<Eigen::Index>(keep.size());
+  Eigen::MatrixXd info = Eigen::MatrixXd::Zero(n_kept, n_kept);
+  Eigen::VectorXd row_values(n_kept);
   for (int row = 0; row < crs.num_rows; ++row) {
-    for (int i = crs.rows[row]; i < crs.rows[row + 1]; ++i) jac(row, crs.cols[i]) = crs.values[i];
+    row_values.setZero();
+    for (int i = crs.rows[row]; i < crs.rows[row + 1]; ++i)
+      if (const int k = kept_index[crs.cols[i]]; k >= 0) row_values[k] += crs.values[i];
+    info.selfadjointView<Eigen::Lower>().rankUpdate(row_values);
   }
-  const Eigen::MatrixXd jk = jac(Eigen::all, keep);
-  const Eigen::MatrixXd info = jk.transpose() * jk;
+  info = info.selfadjointView<Eigen::Lower>();
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(info);
   const double s2 = 2.0 * cost / std::max(1, n_residuals - static_cast<int>(keep.size()));
   // Relative eigenvalue floor: below 1e-12 the inverse would carry no digits.

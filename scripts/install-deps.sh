@@ -7,7 +7,8 @@ packages=(
   cmake ninja-build g++ pkg-config git
   libeigen3-dev libceres-dev libsuitesparse-dev libhdf5-dev hdf5-tools
   catch2 nlohmann-json3-dev libcli11-dev libfmt-dev libtomlplusplus-dev libmatio-dev
-  libtbb-dev libbenchmark-dev libssl-dev libxml2-dev gnuplot-nox
+  libtbb-dev libbenchmark-dev libssl-dev libxml2-dev gnuplot-nox zlib1g-dev
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -513,8 +513,9 @@ PipelineResult run_pipeline(const PipelineCampaign& campaign, const PipelineOpti
     o.progress(fmt::format("truth     {} tables against the truth database ({:.1f} s)",
                            out.recovery.size(), seconds_since(start)));
   }
-  for (const auto& [path, bound] : campaign.recovery_max_abs)
-    if (std::none_of(out.recovery.begin(), out.recovery.end(),
+  for (const auto& bound_of : campaign.recovery_max_abs)
+    if (const std::string& path = bound_of.first;
+        std::none_of(out.recovery.begin(), out.recovery.end(),
                      [&](const RecoveredTable& t) { return t.difference.path == path; }))
       throw InputError({.file = campaign.path.string(), .channel = path},
                        campaign.truth.empty()

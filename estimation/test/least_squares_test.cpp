@@ -230,6 +230,24 @@ TEST_CASE("least squares reports problems as a status, never as NaN estimates") 
                Catch::Contains("alpha") && Catch::Contains("qhat") && Catch::Contains("elevator"));
     CHECK(fit.terms.empty());
   }
+  SECTION("finite values so large their squares overflow (a response of 1e157)") {
+    // Without the screen: sse = inf, R2 = 1 - inf/inf = NaN, sigma = inf, all printed.
+    const Eigen::VectorXd huge = z * 1e157;
+    const auto fit = least_squares(m, huge);
+    CHECK(fit.status == FitStatus::out_of_scale);
+    CHECK_THAT(fit.message, Catch::Contains("response") && Catch::Contains("1e+100"));
+    CHECK(fit.terms.empty());
+    auto wide = m;
+    wide.columns(7, 1) = 3e120;
+    const auto regressor = least_squares(wide, z);
+    CHECK(regressor.status == FitStatus::out_of_scale);
+    CHECK_THAT(regressor.message,
+               Catch::Contains("'" + m.names[1] + "'") && Catch::Contains("sample 7"));
+    // Just inside the limit the fit is still computed, and finite.
+    const auto inside = least_squares(m, Eigen::VectorXd(z * 1e90));
+    REQUIRE(inside.ok());
+    CHECK(std::isfinite(inside.r2));
+  }
   SECTION("nearly dependent columns") {
     m.columns.col(2) = m.columns.col(1) + 1e-13 * white(50, 1.0, rng);
     const auto fit = least_squares(m, z);
