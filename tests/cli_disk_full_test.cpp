@@ -25,13 +25,23 @@ using tailsim::test::TempDir;
 
 const fs::path kSource = TAILSIM_SOURCE_DIR;
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+// Built with append: GCC 12 warns (-Wrestrict, a false positive) on "'" + s + "'" at -O3.
+std::string q(const fs::path& p) { return std::string("'").append(p.string()).append("'"); }
 
 // Runs tailsim under a file-size limit of `blocks` 512-byte blocks (dash's ulimit unit).
 CommandResult run_limited(const TempDir& dir, int blocks, const std::string& args) {
   const fs::path out = dir.path() / "limited.out", err = dir.path() / "limited.err";
-  const std::string cmd = "ulimit -f " + std::to_string(blocks) + "; exec '" + TAILSIM_EXE + "' " +
-                          args + " >" + q(out) + " 2>" + q(err) + " </dev/null";
+  const std::string cmd = std::string("ulimit -f ")
+                              .append(std::to_string(blocks))
+                              .append("; exec '")
+                              .append(TAILSIM_EXE)
+                              .append("' ")
+                              .append(args)
+                              .append(" >")
+                              .append(q(out))
+                              .append(" 2>")
+                              .append(q(err))
+                              .append(" </dev/null");
   const int status = std::system(cmd.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
