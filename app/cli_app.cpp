@@ -25,6 +25,7 @@
 #include "app/trim_command.h"
 #include "app/tune_command.h"
 #include "app/vn_command.h"
+#include "core/hdf5_file.h"
 #include "tailsim_version.h"
 
 namespace tailsim::cli {
@@ -54,6 +55,7 @@ int run(int argc, char** argv) {
   // A write past a file-size limit (ulimit -f) fails with EFBIG and is reported like a
   // full disk, instead of the default SIGXFSZ killing the process mid-write.
   std::signal(SIGXFSZ, SIG_IGN);
+  hdf5::disable_library_close_at_exit();
   const bool json = std::any_of(argv + 1, argv + argc,
                                 [](const char* a) { return std::string_view(a) == "--json"; });
   try {

@@ -536,6 +536,8 @@ Group File::root() const {
   return Group(Handle(id, H5Gclose), name_, "/");
 }
 
+void disable_library_close_at_exit() { H5dont_atexit(); }
+
 void write_file(const fs::path& target, Publish mode,
                 const std::function<void(const Group& root)>& write) {
   const std::string name = target.string();

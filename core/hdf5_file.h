@@ -168,6 +168,13 @@ class File {
   std::string name_;
 };
 
+/// Tells the HDF5 library not to shut itself down from an atexit handler (H5dont_atexit).
+/// tailsim closes every handle itself and never leaves data for HDF5 to flush, so the
+/// shutdown only ever met objects that HDF5's own error paths leaked while refusing a
+/// damaged file, and then printed "infinite loop closing library" or crashed at exit.
+/// Call once, before any other use of this layer (the command line's entry point does).
+void disable_library_close_at_exit();
+
 /// Creates a new HDF5 file at `target` atomically: `write` fills the root group of an
 /// in-memory file, whose sealed image is written, synced and published as `mode` says.
 /// If `write` throws or the disk is full nothing appears at `target`. `write` must not keep

@@ -19,6 +19,7 @@ cmake --build --preset fuzz --target "${targets[@]}"
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:allocator_may_return_null=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0"
 failed=0
 for target in "${targets[@]}"; do
   work="build/fuzz/corpus/$target"

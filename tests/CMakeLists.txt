@@ -2,7 +2,8 @@
 tailsim_add_test(NAME cli_test
   SOURCES cli_test.cpp
   LIBS tailsim_flight_data nlohmann_json::nlohmann_json)
-target_compile_definitions(cli_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
+target_compile_definitions(cli_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>"
+  TAILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_test tailsim)
 
 tailsim_add_nasa_test(NAME cli_nasa_test

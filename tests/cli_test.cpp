@@ -148,3 +148,22 @@ TEST_CASE("data convert round-trips through the campaign file", "[cli]") {
   CHECK(mb["rate_hz"] == ma["rate_hz"]);
   CHECK(mb["channels"] == ma["channels"]);  // same names, units and ranges, bit for bit
 }
+
+TEST_CASE("damaged HDF5 files the fuzzer found: one error line and exit 1, never a crash",
+          "[cli][fuzz]") {
+  // fuzz/regressions/fuzz_campaign_h5/: files on which the HDF5 library itself segfaults
+  // (caught by the trial read in a child, core/hdf5_probe.h) or leaks while refusing them
+  // (its shutdown at exit then printed "infinite loop closing library").
+  const std::filesystem::path folder =
+      std::filesystem::path(TAILSIM_SOURCE_DIR) / "fuzz/regressions/fuzz_campaign_h5";
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(folder)) {
+    const auto r = run_tailsim("data info '" + e.path().string() + "'");
+    INFO(e.path() << ": " << r.err);
+    CHECK(r.exit_code == 1);
+    CHECK(single_line(r.err));
+    CHECK(r.err.find(e.path().string()) != std::string::npos);
+    ++files;
+  }
+  CHECK(files >= 4);
+}
