@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <csignal>
 #include <cstring>
+#include <optional>
 #include <string>
 
 #include "core/hdf5_file.h"
@@ -15,6 +16,8 @@
 namespace tailsim::hdf5 {
 namespace {
 
+// Reads every attribute with each reader until one matches its type; a listing that fails
+// propagates (the parent could reach attributes this walk never tried).
 void read_attributes(const Object& object) {
   for (const std::string& name : object.attribute_names()) {
     // Whichever reader matches the type succeeds; the others throw InputError.
@@ -41,28 +44,46 @@ void read_group(const Group& group, int depth) {
     if (group.is_group(name)) {
       read_group(group.open_group(name), depth + 1);
     } else if (group.exists(name)) {
+      std::optional<Dataset> dataset;
       try {
-        const Dataset dataset = group.open_dataset(name);
-        read_attributes(dataset);
-        dataset.dims();
-        dataset.read();
-      } catch (const InputError&) {}
+        dataset.emplace(group.open_dataset(name));
+      } catch (const InputError&) {
+        continue;  // the parent's open fails the same way, and reaches nothing below it
+      }
+      read_attributes(*dataset);
+      try {
+        dataset->dims();
+        dataset->read();
+      } catch (const InputError&) {}  // not floating point, too large, unreadable values
     }
   }
 }
+
+// Child exit statuses.
+constexpr int kWalked = 0;        // every object was listed and read (failures reported cleanly)
+constexpr int kNotOpened = 5;     // HDF5 refused to open the file: the parent says why
+constexpr int kUnlisted = 4;      // a group or attribute list could not be read: objects the
+                                  // parent might reach were never tried, so the file is refused
+constexpr int kOtherFailure = 3;  // std::bad_alloc or a failure outside InputError
 
 [[noreturn]] void child(const std::filesystem::path& path) {
   std::signal(SIGALRM, SIG_DFL);  // the host's handler (a fuzzer's, say) must not catch it
   ::alarm(kProbeSeconds);
   const rlimit no_core{0, 0};
   ::setrlimit(RLIMIT_CORE, &no_core);
-  int status = 0;
+  int status = kWalked;
   try {
-    read_group(File::open_unprobed(path).root(), 0);
+    std::optional<File> file;
+    try {
+      file.emplace(File::open_unprobed(path));
+    } catch (const InputError&) {
+      std::_Exit(kNotOpened);
+    }
+    read_group(file->root(), 0);
   } catch (const InputError&) {
-    status = 0;  // a reported problem is the parent's to report, in the same words
+    status = kUnlisted;
   } catch (...) {
-    status = 3;  // std::bad_alloc or a library failure outside InputError
+    status = kOtherFailure;
   }
   std::_Exit(status);  // no atexit handlers, no flushing of the parent's stdio buffers
 }
@@ -87,7 +108,11 @@ void probe_in_child(const std::filesystem::path& path) {
   while (::waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) throw refused(path, "lost its trial process while");
   }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
+  // Not opened: the parent's own open (which the child survived) reports the reason.
+  if (WIFEXITED(status) && (WEXITSTATUS(status) == kWalked || WEXITSTATUS(status) == kNotOpened))
+    return;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == kUnlisted)
+    throw refused(path, "could not list every group and attribute (a damaged structure) when");
   if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM)
     throw refused(path, "did not finish within " + std::to_string(kProbeSeconds) + " s");
   if (WIFSIGNALED(status))

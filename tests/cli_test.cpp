@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
+#include <utility>
 
 #include "tests/run_command.h"
 
@@ -151,19 +152,25 @@ TEST_CASE("data convert round-trips through the campaign file", "[cli]") {
 
 TEST_CASE("damaged HDF5 files the fuzzer found: one error line and exit 1, never a crash",
           "[cli][fuzz]") {
-  // fuzz/regressions/fuzz_campaign_h5/: files on which the HDF5 library itself segfaults
-  // (caught by the trial read in a child, core/hdf5_probe.h) or leaks while refusing them
-  // (its shutdown at exit then printed "infinite loop closing library").
+  // fuzz/regressions/: campaign and database files on which the HDF5 library itself
+  // segfaults (caught by the trial read in a child, core/hdf5_probe.h), leaks while refusing
+  // them (its shutdown at exit then printed "infinite loop closing library"), or crashed
+  // tailsim reading a group the trial read could not list.
   const std::filesystem::path folder =
-      std::filesystem::path(TAILSIM_SOURCE_DIR) / "fuzz/regressions/fuzz_campaign_h5";
+      std::filesystem::path(TAILSIM_SOURCE_DIR) / "fuzz/regressions";
   int files = 0;
-  for (const auto& e : std::filesystem::directory_iterator(folder)) {
-    const auto r = run_tailsim("data info '" + e.path().string() + "'");
-    INFO(e.path() << ": " << r.err);
-    CHECK(r.exit_code == 1);
-    CHECK(single_line(r.err));
-    CHECK(r.err.find(e.path().string()) != std::string::npos);
-    ++files;
+  for (const auto& [target, command] :
+       {std::pair<const char*, const char*>{"fuzz_campaign_h5", "data info '"},
+        std::pair<const char*, const char*>{
+            "fuzz_database_h5", "trim --kcas 100 --alt-ft 7000 --flap-deg 0 --ct 0.07 --db '"}}) {
+    for (const auto& e : std::filesystem::directory_iterator(folder / target)) {
+      const auto r = run_tailsim(command + e.path().string() + "'");
+      INFO(e.path() << ": " << r.err);
+      CHECK(r.exit_code == 1);
+      CHECK(single_line(r.err));
+      CHECK(r.err.find(e.path().string()) != std::string::npos);
+      ++files;
+    }
   }
-  CHECK(files >= 4);
+  CHECK(files >= 7);
 }
