@@ -5,7 +5,9 @@
 /// nothing inside the process can recover from that. So before such a file is opened for
 /// real, a forked child reads every group, dataset and attribute in it; the file is only
 /// opened here if the child finished cleanly within kProbeSeconds. The same reads in this
-/// process then meet a structure the library has already walked without failing.
+/// process then meet a structure the library has already walked without failing. A group
+/// or attribute list the child cannot read refuses the file: objects below it would reach
+/// this process untried (a fuzzer found exactly that crash in H5HG_read).
 
 #include <filesystem>
 
