@@ -11,9 +11,9 @@
 #include "core/aero_database.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
+#include "core/regular_file.h"
 #include "database_builder/registry_gc.h"
 #include "database_builder/registry_lock.h"
-#include "core/regular_file.h"
 #include "database_builder/sha256.h"
 
 namespace tailsim::database_builder {

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "core/input_error.h"
-#include "database_builder/registry.h"
 #include "core/regular_file.h"
+#include "database_builder/registry.h"
 
 namespace tailsim::database_builder {
 namespace {
