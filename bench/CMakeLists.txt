@@ -34,3 +34,9 @@ target_link_libraries(tailsim_vn_diagram_bench PRIVATE tailsim_simulator tailsim
 add_executable(tailsim_tuning_bench tuning_bench.cpp)
 target_link_libraries(tailsim_tuning_bench PRIVATE tailsim_workflows tailsim_test_helpers
                                                    benchmark::benchmark tailsim_options)
+# tailsim_data_compatibility_bench: flight-path reconstruction of 1k .. 1M samples, time and
+# peak memory (goal: 100k samples in < 10 s and < 500 MB).
+add_executable(tailsim_data_compatibility_bench data_compatibility_bench.cpp)
+target_link_libraries(tailsim_data_compatibility_bench PRIVATE tailsim_estimation
+                                                              tailsim_test_helpers
+                                                              benchmark::benchmark tailsim_options)

@@ -4,9 +4,11 @@
 // synthetic data (aileron doublet and rudder 2-1-1 at maneuver-dependent times, random
 // biases and x0, white noise at SIDPAC's f1_017 residual levels). Started 30 % off the
 // truth; the time includes the R relaxation and the CRB / corrected-error computation.
-// Argument: maneuver count. Ceres uses 2 threads, SPARSE_SCHUR (SuiteSparse) above one
+// Argument: maneuver count (BM_output_error) or samples of one maneuver (BM_output_error_samples,
+// below). Ceres uses 2 threads, SPARSE_SCHUR (SuiteSparse) above one
 // maneuver.
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <cmath>
 #include <random>
@@ -32,7 +34,8 @@ struct Data {
   Eigen::VectorXd truth;
 };
 
-Data make_data(int maneuvers) {
+// `samples` per maneuver at 50 Hz; the inputs' timing and the x0 and biases as described above.
+Data make_data(int maneuvers, std::size_t n = 1001) {
   Data d;
   d.model = make_lateral_model({.hold_initial_state = false});
   d.truth.resize(13);
@@ -42,7 +45,6 @@ Data make_data(int maneuvers) {
   std::normal_distribution<double> n01;
   std::uniform_real_distribution<double> u01;
   const double noise[5] = {0.002, 0.004, 0.0022, 0.005, 0.007};
-  constexpr std::size_t n = 1001;  // 20 s at 50 Hz
   for (int i = 0; i < maneuvers; ++i) {
     const double ta = 1.0 + 3.0 * u01(rng), tr = 8.0 + 5.0 * u01(rng);
     const double amp_a = 0.05 + 0.05 * u01(rng), amp_r = 0.03 + 0.04 * u01(rng);
@@ -56,7 +58,7 @@ Data make_data(int maneuvers) {
              : (y >= 1.8 && y < 2.4) ? amp_r
                                      : 0.0;
     }
-    const auto c = [](double v) { return std::vector<double>(n, v); };
+    const auto c = [n](double v) { return std::vector<double>(n, v); };
     flight_data::Metadata md;
     md.source_file = "synthetic";
     md.maneuver_id = std::string("m").append(std::to_string(i));
@@ -112,6 +114,33 @@ BENCHMARK(BM_output_error)
     ->Arg(20)
     ->Arg(50)
     ->Arg(100)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+
+// One maneuver of `samples` samples (issue 20 goal: 1M samples in under 1.5 GB). The
+// counter peak_rss_MB is the process's peak resident set (getrusage), so it is this case's
+// only when the case runs alone: --benchmark_filter=BM_output_error_samples/1000000.
+void BM_output_error_samples(benchmark::State& state) {
+  const Data d = make_data(1, static_cast<std::size_t>(state.range(0)));
+  OeOptions options;
+  options.threads = 2;
+  const Eigen::VectorXd start = 1.3 * d.truth;
+  OeResult r;
+  for (auto _ : state) {
+    r = output_error(*d.model, d.records, start, options);
+    benchmark::DoNotOptimize(r);
+  }
+  if (!r.ok()) state.SkipWithError(r.message.c_str());
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  state.counters["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  state.counters["iterations"] = r.iterations;
+}
+
+BENCHMARK(BM_output_error_samples)
+    ->Arg(100000)
+    ->Arg(1000000)
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();

@@ -1,5 +1,6 @@
 #include "core/hdf5_probe.h"
 
+#include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -68,6 +69,10 @@ constexpr int kOtherFailure = 3;  // std::bad_alloc or a failure outside InputEr
 
 [[noreturn]] void child(const std::filesystem::path& path) {
   std::signal(SIGALRM, SIG_DFL);  // the host's handler (a fuzzer's, say) must not catch it
+  // Silent: what a crashing library prints (glibc's abort text, a sanitizer's report) is not
+  // for the user; the parent's one-line error says what happened.
+  const int null = ::open("/dev/null", O_WRONLY);
+  if (null >= 0) ::dup2(null, STDERR_FILENO);
   ::alarm(kProbeSeconds);
   const rlimit no_core{0, 0};
   ::setrlimit(RLIMIT_CORE, &no_core);

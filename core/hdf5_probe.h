@@ -7,7 +7,9 @@
 /// opened here if the child finished cleanly within kProbeSeconds. The same reads in this
 /// process then meet a structure the library has already walked without failing. A group
 /// or attribute list the child cannot read refuses the file: objects below it would reach
-/// this process untried (a fuzzer found exactly that crash in H5HG_read).
+/// this process untried (a fuzzer found exactly that crash in H5HG_read). The child's
+/// standard error goes to /dev/null: a crash inside the library is reported by this
+/// process's one-line InputError, not by the library's (or a sanitizer's) dying words.
 
 #include <filesystem>
 

@@ -59,6 +59,8 @@ Vec6<T> kinematics(const Vec6<T>& s, const Vec6<T>& in) {
 // Residuals (measured - modelled) / sigma for every sample and output channel.
 struct Reconstruction {
   const Record* record;
+  std::size_t first;    ///< the segment's first sample
+  std::size_t samples;  ///< its length
 
   template <class T>
   bool operator()(const T* x0, const T* bias, const T* scale, const T* offset, T* residual) const {
@@ -84,8 +86,8 @@ struct Reconstruction {
     for (int c = 0; c < 6; ++c) s[c] = x0[c];
     T* out = residual;
     const double h = rec.dt;
-    for (std::size_t k = 0; k < rec.samples; ++k) {
-      if (k > 0) {
+    for (std::size_t k = first; k < first + samples; ++k) {
+      if (k > first) {
         const Vec6<T> start = input_at(k - 1, 0.0), mid = input_at(k - 1, 0.5),
                       end = input_at(k, 0.0);
         const Vec6<T> k1 = kinematics(s, start);
@@ -191,31 +193,47 @@ CompatibilityResult reconstruct_flight_path(const Maneuver& m,
                                             const CompatibilityOptions& options) {
   Record rec = make_record(m, options.use_psi);
   const int channels = rec.has_psi ? 6 : 5;
-  const auto n_residuals = static_cast<int>(rec.samples) * channels;
 
-  std::array<double, kStates> x0{};
-  {
-    const double v = rec.output[0][0], a = rec.output[1][0], b = rec.output[2][0];
-    x0 = {v * std::cos(a) * std::cos(b),
-          v * std::sin(b),
-          v * std::sin(a) * std::cos(b),
-          rec.output[3][0],
-          rec.output[4][0],
-          rec.has_psi ? rec.output[5][0] : 0.0};
+  // Segments of at most kSegmentSeconds, near-equal in length, each with its own initial
+  // state; the biases, scale factors and offsets are the whole record's.
+  const auto segment_samples =
+      std::max<std::size_t>(10, static_cast<std::size_t>(kSegmentSeconds / rec.dt));
+  const std::size_t n_segments = (rec.samples + segment_samples - 1) / segment_samples;
+  std::vector<std::size_t> segment_first(n_segments + 1);
+  for (std::size_t i = 0; i <= n_segments; ++i) segment_first[i] = rec.samples * i / n_segments;
+
+  // Each segment starts from its measured state (no sensor errors).
+  std::vector<std::array<double, kStates>> x0(n_segments);
+  for (std::size_t i = 0; i < n_segments; ++i) {
+    const std::size_t k = segment_first[i];
+    const double v = rec.output[0][k], a = rec.output[1][k], b = rec.output[2][k];
+    x0[i] = {v * std::cos(a) * std::cos(b),
+             v * std::sin(b),
+             v * std::sin(a) * std::cos(b),
+             rec.output[3][k],
+             rec.output[4][k],
+             rec.has_psi ? rec.output[5][k] : 0.0};
   }
   std::array<double, kBiases> bias{};
   std::array<double, kScales> scale{};
   std::array<double, kOffsets> offset{};
 
+  // Residual blocks in time order, so the problem's residual vector is the record's.
   const auto add_reconstruction = [&](ceres::Problem& problem) {
-    problem.AddResidualBlock(
-        new ceres::AutoDiffCostFunction<Reconstruction, ceres::DYNAMIC, kStates, kBiases, kScales,
-                                        kOffsets>(new Reconstruction{&rec}, n_residuals),
-        nullptr, x0.data(), bias.data(), scale.data(), offset.data());
+    for (std::size_t i = 0; i < n_segments; ++i) {
+      const std::size_t samples = segment_first[i + 1] - segment_first[i];
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Reconstruction, ceres::DYNAMIC,
+                                                               kStates, kBiases, kScales, kOffsets>(
+                                   new Reconstruction{&rec, segment_first[i], samples},
+                                   static_cast<int>(samples) * channels),
+                               nullptr, x0[i].data(), bias.data(), scale.data(), offset.data());
+    }
   };
   ceres::Problem problem;
   add_reconstruction(problem);
-  if (!rec.has_psi) problem.SetManifold(x0.data(), new ceres::SubsetManifold(kStates, {5}));
+  if (!rec.has_psi) {
+    for (auto& x : x0) problem.SetManifold(x.data(), new ceres::SubsetManifold(kStates, {5}));
+  }
   const std::array<bool, kScales> scaled = {options.alpha_scale, options.beta_scale,
                                             options.phi_scale, options.theta_scale};
   std::vector<int> held_scales;
@@ -230,7 +248,9 @@ CompatibilityResult reconstruct_flight_path(const Maneuver& m,
   if (!options.vane_offsets) problem.SetParameterBlockConstant(offset.data());
 
   ceres::Solver::Options solver;
-  solver.linear_solver_type = ceres::DENSE_QR;
+  // One segment: a dense problem. Several: the initial states are eliminated (each lies in
+  // one residual block) and the shared parameters solved on the Schur complement.
+  solver.linear_solver_type = n_segments == 1 ? ceres::DENSE_QR : ceres::DENSE_SCHUR;
   solver.max_num_iterations = 100;
   solver.function_tolerance = 1e-12;
   solver.parameter_tolerance = 1e-12;
@@ -264,29 +284,41 @@ CompatibilityResult reconstruct_flight_path(const Maneuver& m,
   for (int c = 0; c < channels; ++c) result.residuals.push_back({kOutputs[c], rms[c]});
 
   // Information matrix of the free parameters at the final weights: a problem without
-  // manifolds or constant blocks gives the Jacobian in all 18 parameters, then the held
+  // manifolds or constant blocks gives the Jacobian in all parameters (the first segment's
+  // initial state, the shared 12, then the other segments' initial states), then the held
   // columns are dropped.
   const std::vector<std::string> names = {
       "u0",          "v0",         "w0",        "phi0",        "theta0",       "psi0",
       "ax_bias",     "ay_bias",    "az_bias",   "p_bias",      "q_bias",       "r_bias",
       "alpha_scale", "beta_scale", "phi_scale", "theta_scale", "alpha_offset", "beta_offset"};
-  std::vector<double> values(x0.begin(), x0.end());
+  constexpr int kReported = kStates + kBiases + kScales + kOffsets;
+  std::vector<double> values(x0.front().begin(), x0.front().end());
   values.insert(values.end(), bias.begin(), bias.end());
   values.insert(values.end(), scale.begin(), scale.end());
   values.insert(values.end(), offset.begin(), offset.end());
-  std::vector<int> keep;
-  for (int j = 0; j < static_cast<int>(values.size()); ++j) {
+  std::vector<int> keep;  // kept columns; the first `reported` are results
+  for (int j = 0; j < kReported; ++j) {
     const bool held = (j == 5 && !rec.has_psi) ||
                       (j >= kStates + kBiases && j < kStates + kBiases + kScales &&
                        !scaled[j - kStates - kBiases]) ||
                       (j >= kStates + kBiases + kScales && !options.vane_offsets);
     if (!held) keep.push_back(j);
   }
+  const std::size_t reported = keep.size();
+  for (std::size_t i = 1; i < n_segments; ++i) {
+    for (int j = 0; j < kStates; ++j) {
+      if (j == 5 && !rec.has_psi) continue;
+      keep.push_back(kReported + static_cast<int>(i - 1) * kStates + j);
+    }
+  }
   ceres::Problem full;
   add_reconstruction(full);
+  ceres::Problem::EvaluateOptions order;
+  order.parameter_blocks = {x0.front().data(), bias.data(), scale.data(), offset.data()};
+  for (std::size_t i = 1; i < n_segments; ++i) order.parameter_blocks.push_back(x0[i].data());
   double cost = 0.0;
   ceres::CRSMatrix crs;
-  full.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, &crs);
+  full.Evaluate(order, &cost, nullptr, nullptr, &crs);
   // JᵀJ over the kept columns, row by row from the sparse Jacobian: memory stays that of
   // the Jacobian Ceres returns, never a dense copy of it (N x 6 rows).
   std::vector<int> kept_index(static_cast<std::size_t>(crs.num_cols), -1);
@@ -302,7 +334,8 @@ CompatibilityResult reconstruct_flight_path(const Maneuver& m,
   }
   info = info.selfadjointView<Eigen::Lower>();
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(info);
-  const double s2 = 2.0 * cost / std::max(1, n_residuals - static_cast<int>(keep.size()));
+  const double s2 =
+      2.0 * cost / std::max(1, static_cast<int>(rec.samples) * channels - static_cast<int>(n_kept));
   // Relative eigenvalue floor: below 1e-12 the inverse would carry no digits.
   if (!(eig.eigenvalues().minCoeff() > 1e-12 * eig.eigenvalues().maxCoeff())) {
     result.status = CompatibilityStatus::unidentifiable;
@@ -311,7 +344,7 @@ CompatibilityResult reconstruct_flight_path(const Maneuver& m,
         "initial states cannot be told apart on this maneuver";
   } else {
     const Eigen::MatrixXd cov = info.inverse() * s2;
-    for (std::size_t a = 0; a < keep.size(); ++a) {
+    for (std::size_t a = 0; a < reported; ++a) {
       result.estimates.push_back({names[keep[a]], values[keep[a]], std::sqrt(cov(a, a))});
     }
     const bool ceres_converged = summary.termination_type == ceres::CONVERGENCE;

@@ -23,6 +23,12 @@
 /// weighted residual variance; coloured residuals make them optimistic. psi is used
 /// when the maneuver has it and options.use_psi (unwrapped first); without it psi0 is not
 /// estimated.
+/// A record longer than kSegmentSeconds is split into near-equal segments, each
+/// integrated from its own initial state (multiple shooting without continuity
+/// constraints), the sensor errors shared: a bias's effect on the integrated states grows
+/// as t^2, so one integration over a long record starts far from its minimum and the solver
+/// crawls (hundreds of iterations at 2,000 s); segments keep each integration short and the
+/// cost linear in the record's length. The initial states reported are the first segment's.
 
 #include <optional>
 #include <string>
@@ -31,6 +37,9 @@
 #include "flight_data/maneuver.h"
 
 namespace tailsim::estimation {
+
+/// Longest stretch of record integrated from one initial state, s.
+inline constexpr double kSegmentSeconds = 60.0;
 
 /// Which sensor-model parameters are estimated (the others stay zero). A scale factor is
 /// only separable from the initial state and the rate biases when its channel is

@@ -104,7 +104,7 @@ add_dependencies(cli_nasa_pipeline_test tailsim)
 
 tailsim_add_test(NAME cli_disk_full_test
   SOURCES cli_disk_full_test.cpp
-  LIBS tailsim_simulator)
+  LIBS tailsim_simulator tailsim_synthetic)
 target_compile_definitions(cli_disk_full_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>"
   TAILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_disk_full_test tailsim)

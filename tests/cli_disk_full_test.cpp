@@ -8,11 +8,14 @@
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
+#include <random>
 #include <string>
 #include <vector>
 
+#include "synthetic/reference_twin_otter.h"
 #include "tests/candidate_database.h"
 #include "tests/run_command.h"
+#include "tests/synthetic_doublets.h"
 #include "tests/temp_dir.h"
 
 namespace {
@@ -141,4 +144,29 @@ TEST_CASE("build and db publish on a full disk: exit 1, registry unchanged", "[c
   CHECK(run_tailsim("db list --registry " + q(registry)).out.find("1.0.0") == std::string::npos);
   for (const auto& e : fs::recursive_directory_iterator(dir.path()))
     CHECK(e.path().extension() != ".tmp");
+}
+
+TEST_CASE("tune --out on a full disk: exit 1, nothing left", "[cli][disk][tune]") {
+  const TempDir dir;
+  const tailsim::AeroDatabase ref = tailsim::synthetic::reference_twin_otter();
+  std::mt19937_64 rng(3);
+  const auto spec = tailsim::test::doublet_campaign(1, 5.0).front();
+  const fs::path record = dir.path() / "doublet.csv";
+  tailsim::test::write_maneuver_csv(record.string(),
+                                    tailsim::test::synthetic_doublet(ref, spec, {}, rng));
+  const fs::path out = dir.path() / "tuned.h5";
+  const std::string args =
+      "tune --db reference --params Cmq_wb --maneuvers " + q(record) + " --out " + q(out);
+  // tune reports its iterations on stderr first; the error is its one last line.
+  const CommandResult r = run_limited(dir, 8, args);
+  INFO(r.err);
+  CHECK(r.exit_code == 1);
+  const std::string last = r.err.substr(r.err.rfind('\n', r.err.size() - 2) + 1);
+  CHECK(last.starts_with("tailsim: error: " + out.string() + ": cannot write"));
+  CHECK(r.err.find("error") == r.err.rfind("error"));
+  CHECK_FALSE(fs::exists(out));
+  CHECK(extra_files(dir.path(), {"doublet.csv"}).empty());
+  // With room enough the same run writes its candidate.
+  CHECK(run_limited(dir, 1 << 20, args).exit_code == 0);
+  CHECK(fs::exists(out));
 }
