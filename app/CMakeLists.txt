@@ -18,6 +18,8 @@ add_library(tailsim_cli STATIC
   pushover_command.cpp
   tune_command.cpp
   pipeline_command.cpp
+  accept_command.cpp
+  lineage_show.cpp
 )
 tailsim_module(tailsim_cli app NO_INSTALL)
 target_link_libraries(tailsim_cli

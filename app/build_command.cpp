@@ -10,7 +10,9 @@
 #include <string>
 
 #include "app/exit_code.h"
+#include "core/hdf5_file.h"
 #include "core/units.h"
+#include "database_builder/lineage.h"
 #include "database_builder/registry_path.h"
 #include "database_builder/sha256.h"
 #include "tailsim_version.h"
@@ -53,7 +55,14 @@ int run_build(const BuildArgs& a) {
   provenance.emplace_back("input_section_data_sha256",
                           database_builder::sha256_file(campaign.section_data_path));
   provenance.emplace_back("build_options_json", campaign.options_json);
-  write_aero_database(a.out, built.database, Publish::replace, provenance);
+  database_builder::LineageStep step;
+  step.operation = database_builder::kOperationBuild;
+  step.tailsim_version = fmt::format("{} ({})", TAILSIM_VERSION_STRING, TAILSIM_GIT_HASH);
+  step.parameters = {{"campaign", campaign_path.string()},
+                     {"campaign_sha256", database_builder::sha256_file(campaign_path)}};
+  write_aero_database(
+      a.out, built.database, Publish::replace, provenance,
+      [&step](const hdf5::Group& root) { database_builder::write_lineage(root, step, {}); });
   if (a.json) {
     nlohmann::ordered_json j;
     j["out"] = a.out;

@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 
+#include "app/accept_command.h"
 #include "app/build_command.h"
 #include "app/check_command.h"
 #include "app/data_commands.h"
@@ -43,6 +44,7 @@ int run(int argc, char** argv) {
   add_estimate_command(app, result);
   add_build_command(app, result);
   add_pipeline_command(app, result);
+  add_accept_command(app, result);
   add_trim_command(app, result);
   add_linear_command(app, result);
   add_vn_command(app, result);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/exit_code.h"
+#include "app/lineage_show.h"
 #include "core/aero_database.h"
 #include "core/hdf5_file.h"
 #include "core/input_error.h"
@@ -43,6 +44,7 @@ struct DbOptions {
   std::string a, b;
   std::string out;
   bool json = false;
+  bool unaccepted = false;
 };
 
 /// A registry version X.Y.Z or a .h5 path (checked against its index if it lies in a
@@ -65,6 +67,7 @@ int run_publish(const DbOptions& o) {
   request.notes = o.notes;
   request.tailsim_version = TAILSIM_VERSION_STRING;
   request.tailsim_git_hash = TAILSIM_GIT_HASH;
+  request.unaccepted = o.unaccepted;
   const db::Registry registry(o.registry);
   const db::IndexEntry e = registry.publish(o.candidate, request);
   fmt::print("{} {} {}\n", e.version, e.sha256, (registry.folder() / e.file).string());
@@ -77,7 +80,10 @@ int run_list(const DbOptions& o) {
   if (o.json) {
     json versions = json::array();
     for (const db::IndexEntry& e : entries)
-      versions.push_back({{"version", e.version}, {"sha256", e.sha256}, {"created", e.created}});
+      versions.push_back({{"version", e.version},
+                          {"sha256", e.sha256},
+                          {"created", e.created},
+                          {"accepted", release_accepted_of(fs::path(o.registry) / e.file)}});
     std::puts(json{{"versions", versions}}.dump(2).c_str());
   } else {
     for (const db::IndexEntry& e : entries)
@@ -178,9 +184,9 @@ int run_show(const DbOptions& o) {
   json tables = json::array();
   for (const std::string& path : db::table_paths(file)) tables.push_back(table_json(root, path));
   if (o.json) {
-    std::puts(json{{"file", file.string()}, {"attributes", attributes}, {"tables", tables}}
-                  .dump(2)
-                  .c_str());
+    json j{{"file", file.string()}, {"attributes", attributes}, {"tables", tables}};
+    j.update(history_json(file));
+    std::puts(j.dump(2).c_str());
     return kSuccess;
   }
   fmt::print("{}\n", file.string());
@@ -199,6 +205,12 @@ int run_show(const DbOptions& o) {
                      : std::string(),
                  a["out_of_range"].get<std::string>());
   }
+  print_history(file);
+  return kSuccess;
+}
+
+int run_log(const DbOptions& o) {
+  print_log(resolve(db::Registry(o.registry), o.version), o.json);
   return kSuccess;
 }
 
@@ -291,6 +303,9 @@ void add_db_commands(CLI::App& app, int& result) {
       ->required();
   publish->add_option("--version", o->version, "Semantic version X.Y.Z")->required();
   publish->add_option("--notes", o->notes, "Release notes stored in the file");
+  publish->add_flag("--unaccepted", o->unaccepted,
+                    "Publish a candidate without a passing acceptance record of its tables "
+                    "(stored in the file: release_accepted = no)");
   registry_option(publish);
   publish->callback([o, &result] { result = run_publish(*o); });
 
@@ -309,6 +324,12 @@ void add_db_commands(CLI::App& app, int& result) {
   registry_option(show);
   show->add_flag("--json", o->json, "Write one JSON document to stdout");
   show->callback([o, &result] { result = run_show(*o); });
+
+  auto* log = group->add_subcommand("log", "Print a version's lineage, newest step first");
+  log->add_option("VERSION", o->version, "X.Y.Z in the registry, or a database .h5")->required();
+  registry_option(log);
+  log->add_flag("--json", o->json, "Write one JSON document to stdout");
+  log->callback([o, &result] { result = run_log(*o); });
 
   auto* diff = group->add_subcommand("diff", "Per-table max and RMS change from A to B");
   diff->add_option("A", o->a, "X.Y.Z in the registry, or a database .h5")->required();

@@ -12,12 +12,15 @@
 #include "app/db_commands.h"
 #include "app/exit_code.h"
 #include "core/input_error.h"
+#include "database_builder/lineage.h"
 #include "database_builder/registry_path.h"
 #include "database_builder/sha256.h"
 #include "estimation/output_error.h"
 #include "flight_data/read_maneuver.h"
+#include "tailsim_version.h"
 #include "workflows/database_source.h"
 #include "workflows/database_tuning.h"
+#include "workflows/derived_database.h"
 
 namespace tailsim::cli {
 namespace {
@@ -37,7 +40,8 @@ struct TuneOptions {
 
 int run_tune(const TuneOptions& o) {
   database_builder::refuse_output_in_registry(o.out);  // never over a published version
-  const AeroDatabase db = workflows::load_database(o.db, o.registry);
+  const workflows::ParentDatabase parent = workflows::load_parent_database(o.db, o.registry);
+  const AeroDatabase& db = parent.database;
   std::vector<flight_data::Maneuver> maneuvers;
   Json sources = Json::array();
   for (const std::string& file : o.files) {
@@ -91,14 +95,11 @@ int run_tune(const TuneOptions& o) {
   for (const auto& f : r.outputs)
     outputs[f.name] = {{"residual_std", f.residual_std}, {"r2", f.r2}};
 
-  const AeroDatabase& tuned = t.tuned;
-  const std::string source_hash = std::filesystem::is_regular_file(o.db)
-                                      ? database_builder::sha256_file(o.db)
-                                      : std::string("built-in");
   const ProvenanceAttributes provenance{
       {"tune_method", "output error, full nonlinear simulator (docs/output-error.md)"},
       {"tune_source_database", o.db},
-      {"tune_source_sha256", source_hash},
+      {"tune_source_sha256",
+       parent.derived_from.sha256.empty() ? std::string("built-in") : parent.derived_from.sha256},
       {"tune_ice_state", ice == IceState::clean ? "clean" : "iced"},
       {"tune_parameters", prov_params.dump()},
       {"tune_maneuvers", sources.dump()},
@@ -107,7 +108,33 @@ int run_tune(const TuneOptions& o) {
       {"tune_cost_final", fmt::format("{:.17g}", r.cost_final)},
       {"tune_iterations", std::to_string(r.iterations)},
       {"tune_status", std::string(estimation::to_string(r.status))}};
-  write_aero_database(o.out, tuned, Publish::replace, provenance);
+  // The tuned database says what it is: the parent's tables tuned, not the parent.
+  DatabaseIdentity id = t.tuned.identity();
+  const std::string source =
+      parent.derived_from.version.empty()
+          ? parent.derived_from.file
+          : fmt::format("version {} ({})", parent.derived_from.version, parent.derived_from.file);
+  id.description = fmt::format(
+      "{}: the tables of {} tuned by output error through the nonlinear simulator ({} on {} "
+      "maneuver(s))",
+      id.name, source, o.params, maneuvers.size());
+  id.source_notes = fmt::format(
+      "{}; then tuned by tailsim tune ({} on {} maneuver(s), status {}): /lineage and "
+      "/provenance record how",
+      db.identity().source_notes, o.params, maneuvers.size(), estimation::to_string(r.status));
+  const AeroDatabase tuned = workflows::with_identity(t.tuned, id);
+  database_builder::LineageStep step;
+  step.operation = database_builder::kOperationTune;
+  step.tailsim_version = fmt::format("{} ({})", TAILSIM_VERSION_STRING, TAILSIM_GIT_HASH);
+  step.parameters = {{"db", o.db},
+                     {"params", o.params},
+                     {"maneuvers", sources},
+                     {"start_window_s", o.start_window},
+                     {"ice", ice == IceState::clean ? "clean" : "iced"},
+                     {"status", estimation::to_string(r.status)},
+                     {"cost_initial", r.cost_initial},
+                     {"cost_final", r.cost_final}};
+  workflows::write_derived_database(o.out, tuned, parent, step, provenance);
 
   if (o.json) {
     const Json j = {{"params", pj},
@@ -140,7 +167,10 @@ void add_tune_command(CLI::App& app, int& result) {
       "tune",
       "Tune database tables (scale factors, per-breakpoint increments) by output error "
       "with the nonlinear simulator; write the tuned candidate");
-  cmd->add_option("--db", o->db, "Starting database: reference or a database .h5 file")->required();
+  cmd->add_option(
+         "--db", o->db,
+         "Starting database: reference, a version X.Y.Z of --registry, or a database .h5 file")
+      ->required();
   add_registry_option(*cmd, o->registry);
   cmd->add_option("--maneuvers", o->files, "CSV, SIDPAC .mat or campaign .h5 maneuver files")
       ->required();

@@ -235,7 +235,13 @@ void write_aero_database(const std::filesystem::path& path, const AeroDatabase& 
 
 void write_aero_database(const std::filesystem::path& path, const AeroDatabase& db, Publish mode,
                          const ProvenanceAttributes& provenance) {
-  hdf5::write_file(path, mode, [&db, &provenance](const hdf5::Group& root) {
+  write_aero_database(path, db, mode, provenance, [](const hdf5::Group&) {});
+}
+
+void write_aero_database(const std::filesystem::path& path, const AeroDatabase& db, Publish mode,
+                         const ProvenanceAttributes& provenance,
+                         const std::function<void(const hdf5::Group& root)>& extra) {
+  hdf5::write_file(path, mode, [&db, &provenance, &extra](const hdf5::Group& root) {
     if (!provenance.empty()) {
       const hdf5::Group g = root.create_group("provenance");
       for (const auto& [key, value] : provenance) g.write_string_attribute(key, value);
@@ -271,6 +277,7 @@ void write_aero_database(const std::filesystem::path& path, const AeroDatabase& 
     write_table(g_dw, db.downwash().depsilon_dalpha);
     const hdf5::Group g_lat = root.create_group("lateral");
     for (const auto& [table, name] : lateral_entries(db.lateral())) write_table(g_lat, *table);
+    extra(root);
   });
 }
 

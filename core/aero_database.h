@@ -12,6 +12,7 @@
 /// docs/aero-database.md. Writing is atomic; reading refuses another major version.
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -23,6 +24,10 @@
 #include "core/ice_state.h"
 
 namespace tailsim {
+
+namespace hdf5 {
+class Group;
+}
 
 inline constexpr std::string_view kAeroDatabaseSchema = "tailsim-aero-database";
 inline constexpr std::string_view kAeroDatabaseVersion = "1.0";
@@ -170,6 +175,13 @@ using ProvenanceAttributes = std::vector<std::pair<std::string, std::string>>;
 /// As above, with a /provenance group holding `provenance` (in the given order).
 void write_aero_database(const std::filesystem::path& path, const AeroDatabase& database,
                          Publish mode, const ProvenanceAttributes& provenance);
+
+/// As above; `extra` then adds its own groups and attributes to the root group of the file
+/// being written (lineage, acceptance record: database_builder/lineage.h), in the same
+/// atomic write. Readers of schema 1.0 ignore groups they do not know.
+void write_aero_database(const std::filesystem::path& path, const AeroDatabase& database,
+                         Publish mode, const ProvenanceAttributes& provenance,
+                         const std::function<void(const hdf5::Group& root)>& extra);
 
 /// Reads and validates a database file. InputError naming the file and object for a
 /// missing or malformed part, another schema, or a major version other than 1.

@@ -17,6 +17,9 @@ add_library(tailsim_database_builder STATIC
   registry_gc.cpp
   registry_path.cpp
   table_diff.cpp
+  table_digest.cpp
+  acceptance_record.cpp
+  lineage.cpp
   truth_recovery.cpp
   jsbsim_export.cpp
 )

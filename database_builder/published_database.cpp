@@ -12,6 +12,7 @@
 #include "core/hdf5_file.h"
 #include "core/input_error.h"
 #include "core/regular_file.h"
+#include "database_builder/acceptance_record.h"
 #include "database_builder/sha256.h"
 
 namespace tailsim::database_builder {
@@ -94,7 +95,7 @@ void complete_valid_ranges(const hdf5::Dataset& ds) {
 // The candidate's image with the release metadata added (in memory, sealed anew).
 std::string completed(const fs::path& temp, const std::string& candidate,
                       const ReleaseRequest& request, const PublishedFile& meta,
-                      const std::string& candidate_name) {
+                      const std::string& candidate_name, const std::string& accepted) {
   return hdf5::updated_image(temp.string(), candidate, [&](const hdf5::Group& root) {
     if (root.has_attribute("release_version"))
       throw root.error("the candidate already carries release metadata",
@@ -108,10 +109,27 @@ std::string completed(const fs::path& temp, const std::string& candidate,
     root.write_string_attribute("release_notes", request.notes);
     root.write_string_attribute("release_candidate_file", candidate_name);
     root.write_string_attribute("release_candidate_sha256", meta.candidate_sha256);
+    root.write_string_attribute("release_accepted", accepted);
     std::vector<std::string> tables;
     collect_tables(root, tables);
     for (const std::string& path : tables) complete_valid_ranges(root.open_dataset(path.substr(1)));
   });
+}
+
+// release_accepted for the candidate whose bytes are at `temp`; InputError when it holds no
+// passing record of its own tables and the request does not say --unaccepted.
+std::string acceptance_of(const fs::path& temp, const fs::path& candidate,
+                          const ReleaseRequest& request) {
+  const hdf5::File file = hdf5::File::open(temp);
+  const std::string problem = acceptance_problem(file.root());
+  if (problem.empty()) {
+    const AcceptanceRecord r = *read_acceptance_record(file.root());
+    return "yes (campaign " + r.campaign_path + ", sha256 " + r.campaign_sha256 + ")";
+  }
+  if (request.unaccepted) return "no (published with --unaccepted: " + problem + ")";
+  throw InputError({}, "not accepted: " + problem,
+                   "run 'tailsim accept CAMPAIGN.toml " + candidate.string() +
+                       "' first, or publish with --unaccepted (recorded in the file for good)");
 }
 
 }  // namespace
@@ -141,8 +159,9 @@ PublishedFile write_published_database(const fs::path& candidate, const fs::path
       if (db.identity().kind == DatabaseKind::published)
         throw InputError({}, "the file is already a published database",
                          "publish the candidate written by 'tailsim build'");
+      const std::string accepted = acceptance_of(temp, candidate, request);
       const std::string published =
-          completed(temp, bytes, request, meta, candidate.filename().string());
+          completed(temp, bytes, request, meta, candidate.filename().string(), accepted);
       write_bytes(temp, published);
       (void)read_aero_database(temp);  // the finished file reads back
       meta.sha256 = sha256_hex(published);
@@ -171,6 +190,8 @@ ReleaseInfo read_release_info(const fs::path& published) {
   r.notes = root.read_string_attribute("release_notes");
   r.candidate_file = root.read_string_attribute("release_candidate_file");
   r.candidate_sha256 = root.read_string_attribute("release_candidate_sha256");
+  if (root.has_attribute("release_accepted"))
+    r.accepted = root.read_string_attribute("release_accepted");
   return r;
 }
 

@@ -8,7 +8,10 @@
 /// Root attributes added (strings unless said):
 ///   kind = "published"; release_version "X.Y.Z"; release_created_utc ISO 8601 UTC
 ///   "YYYY-MM-DDThh:mm:ssZ"; release_tailsim_version; release_tailsim_git_hash;
-///   release_notes; release_candidate_file (file name only); release_candidate_sha256.
+///   release_notes; release_candidate_file (file name only); release_candidate_sha256;
+///   release_accepted: "yes (campaign PATH, sha256 S)" when the candidate holds a passing
+///   acceptance record of its own tables (acceptance_record.h), else "no (published with
+///   --unaccepted: WHY)".
 /// Per table dataset: valid_range_<i> float64[2] (axis i's fitted range, in the axis unit)
 /// where the candidate has none, and valid_range_source string[rank], "candidate" or
 /// "breakpoints" per axis (the latter: the candidate gave no fitted range, the whole table
@@ -31,6 +34,10 @@ struct ReleaseRequest {
   std::string tailsim_version;
   std::string tailsim_git_hash;
   std::string created_utc;  ///< ISO 8601 UTC; empty = now
+  /// Publish a candidate without a passing acceptance record of its tables (db publish
+  /// --unaccepted); release_accepted says so for good. When false such a candidate is
+  /// refused.
+  bool unaccepted = false;
 };
 
 /// What was written: the published file's SHA-256 and the metadata copied to the index.
@@ -48,8 +55,9 @@ std::string utc_now_iso8601();
 /// Writes the published form of `candidate` at `target`, atomically and refusing an
 /// existing target (Publish::no_clobber). InputError if the candidate is not a regular
 /// file (a FIFO or a device is refused before it is read), is not a readable tailsim
-/// database of this schema's major version, is already published, or carries an invalid
-/// valid_range_<i>; nothing appears at `target` on any failure.
+/// database of this schema's major version, is already published, carries an invalid
+/// valid_range_<i>, or (unless request.unaccepted) holds no passing acceptance record of its
+/// tables; nothing appears at `target` on any failure.
 PublishedFile write_published_database(const std::filesystem::path& candidate,
                                        const std::filesystem::path& target,
                                        const ReleaseRequest& request);
@@ -58,6 +66,7 @@ PublishedFile write_published_database(const std::filesystem::path& candidate,
 struct ReleaseInfo {
   std::string version, created_utc, tailsim_version, tailsim_git_hash, notes, candidate_file,
       candidate_sha256;
+  std::string accepted;  ///< release_accepted; empty in files published before it was recorded
 };
 ReleaseInfo read_release_info(const std::filesystem::path& published);
 

@@ -38,11 +38,12 @@ TEST_CASE("db publish twice with one version: exit 1, file and index unchanged")
   const fs::path c = write_candidate(dir.path() / "c.h5");
   const fs::path c2 = write_candidate(dir.path() / "c2.h5", 1.2);
   const fs::path reg = dir.path() / "tables";
-  const auto first = run_tailsim("db publish " + q(c) + " --version 1.0.0 --notes 'first one'" +
-                                 " --registry " + q(reg));
+  const auto first = run_tailsim("db publish --unaccepted " + q(c) +
+                                 " --version 1.0.0 --notes 'first one'" + " --registry " + q(reg));
   REQUIRE(first.exit_code == 0);
   const std::string file = slurp(reg / "v1.0.0.h5"), index = slurp(reg / "index.json");
-  const auto again = run_tailsim("db publish " + q(c2) + " --version 1.0.0 --registry " + q(reg));
+  const auto again =
+      run_tailsim("db publish --unaccepted " + q(c2) + " --version 1.0.0 --registry " + q(reg));
   CHECK(again.exit_code == 1);
   CHECK(single_line(again.err));
   CHECK(again.err.find("already published") != std::string::npos);
@@ -56,32 +57,34 @@ TEST_CASE("db publish with a bad version or candidate leaves no file") {
   const fs::path reg = dir.path() / "tables";
   for (const char* bad : {"1.0", "1.0.0-rc1", "01.0.0", "x"}) {
     INFO(bad);
-    const auto r =
-        run_tailsim("db publish " + q(c) + " --version '" + bad + "' --registry " + q(reg));
+    const auto r = run_tailsim("db publish --unaccepted " + q(c) + " --version '" + bad +
+                               "' --registry " + q(reg));
     CHECK(r.exit_code == 1);
     CHECK(single_line(r.err));
   }
   CHECK_FALSE(fs::exists(reg));
   const fs::path junk = dir.write("junk.h5", "garbage");
-  CHECK(run_tailsim("db publish " + q(junk) + " --version 1.0.0 --registry " + q(reg)).exit_code ==
-        1);
+  CHECK(run_tailsim("db publish --unaccepted " + q(junk) + " --version 1.0.0 --registry " + q(reg))
+            .exit_code == 1);
   for (const auto& e : fs::directory_iterator(reg))  // only the empty lock file
     CHECK(e.path().filename() == ".index.lock");
-  CHECK(run_tailsim("db publish " + q(c) + " --registry " + q(reg)).exit_code == 2);  // usage
+  CHECK(run_tailsim("db publish --unaccepted " + q(c) + " --registry " + q(reg)).exit_code ==
+        2);  // usage
 }
 
 TEST_CASE("db list --json has the contract shape, and the default registry is ./tables") {
   const TempDir dir;
   const fs::path c = write_candidate(dir.path() / "c.h5");
   // Run from inside the temporary folder so the default ./tables is used.
-  const auto r = std::system(("cd " + q(dir.path()) + " && '" + TAILSIM_EXE + "' db publish " +
-                              q(c) + " --version 0.1.0 >/dev/null 2>&1")
-                                 .c_str());
+  const auto r =
+      std::system(("cd " + q(dir.path()) + " && '" + TAILSIM_EXE + "' db publish --unaccepted " +
+                   q(c) + " --version 0.1.0 >/dev/null 2>&1")
+                      .c_str());
   REQUIRE(r == 0);
   REQUIRE(fs::exists(dir.path() / "tables" / "v0.1.0.h5"));
   const fs::path reg = dir.path() / "tables";
-  REQUIRE(run_tailsim("db publish " + q(c) + " --version 0.10.0 --registry " + q(reg)).exit_code ==
-          0);
+  REQUIRE(run_tailsim("db publish --unaccepted " + q(c) + " --version 0.10.0 --registry " + q(reg))
+              .exit_code == 0);
   const auto list = run_tailsim("db list --json --registry " + q(reg));
   REQUIRE(list.exit_code == 0);
   const auto doc = nlohmann::json::parse(list.out);
@@ -90,7 +93,8 @@ TEST_CASE("db list --json has the contract shape, and the default registry is ./
   CHECK(doc["versions"][0]["version"] == "0.1.0");
   CHECK(doc["versions"][1]["version"] == "0.10.0");
   for (const auto& v : doc["versions"]) {
-    CHECK(v.size() == 3);
+    CHECK(v.size() == 4);  // the contract's three and "accepted" (published --unaccepted here)
+    CHECK(v["accepted"].get<std::string>().rfind("no (published with --unaccepted", 0) == 0);
     CHECK(std::regex_match(v["sha256"].get<std::string>(), std::regex("[0-9a-f]{64}")));
     CHECK(std::regex_match(v["created"].get<std::string>(),
                            std::regex(R"(\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ)")));
@@ -101,10 +105,10 @@ TEST_CASE("db verify passes a clean registry and fails on one corrupted byte") {
   const TempDir dir;
   const fs::path c = write_candidate(dir.path() / "c.h5");
   const fs::path reg = dir.path() / "tables";
-  REQUIRE(run_tailsim("db publish " + q(c) + " --version 1.0.0 --registry " + q(reg)).exit_code ==
-          0);
-  REQUIRE(run_tailsim("db publish " + q(c) + " --version 1.1.0 --registry " + q(reg)).exit_code ==
-          0);
+  REQUIRE(run_tailsim("db publish --unaccepted " + q(c) + " --version 1.0.0 --registry " + q(reg))
+              .exit_code == 0);
+  REQUIRE(run_tailsim("db publish --unaccepted " + q(c) + " --version 1.1.0 --registry " + q(reg))
+              .exit_code == 0);
   const auto ok = run_tailsim("db verify --json --registry " + q(reg));
   CHECK(ok.exit_code == 0);
   CHECK(nlohmann::json::parse(ok.out)["ok"] == true);
@@ -134,10 +138,10 @@ TEST_CASE("db diff reports per-table max and RMS change and where") {
   const fs::path reg = dir.path() / "tables";
   const fs::path c1 = write_candidate(dir.path() / "c1.h5");
   const fs::path c2 = write_candidate(dir.path() / "c2.h5", 1.25);  // Cm_alpha x 1.25
-  REQUIRE(run_tailsim("db publish " + q(c1) + " --version 1.0.0 --registry " + q(reg)).exit_code ==
-          0);
-  REQUIRE(run_tailsim("db publish " + q(c2) + " --version 1.1.0 --registry " + q(reg)).exit_code ==
-          0);
+  REQUIRE(run_tailsim("db publish --unaccepted " + q(c1) + " --version 1.0.0 --registry " + q(reg))
+              .exit_code == 0);
+  REQUIRE(run_tailsim("db publish --unaccepted " + q(c2) + " --version 1.1.0 --registry " + q(reg))
+              .exit_code == 0);
   const auto r = run_tailsim("db diff 1.0.0 1.1.0 --json --registry " + q(reg));
   REQUIRE(r.exit_code == 0);
   const auto doc = nlohmann::json::parse(r.out);
@@ -170,9 +174,9 @@ TEST_CASE("db show prints release metadata and per-table ranges") {
   const TempDir dir;
   const fs::path reg = dir.path() / "tables";
   const fs::path c = write_candidate(dir.path() / "c.h5");
-  REQUIRE(
-      run_tailsim("db publish " + q(c) + " --version 2.0.0 --notes 'hello' --registry " + q(reg))
-          .exit_code == 0);
+  REQUIRE(run_tailsim("db publish --unaccepted " + q(c) +
+                      " --version 2.0.0 --notes 'hello' --registry " + q(reg))
+              .exit_code == 0);
   const auto r = run_tailsim("db show 2.0.0 --json --registry " + q(reg));
   REQUIRE(r.exit_code == 0);
   const auto doc = nlohmann::json::parse(r.out);
@@ -188,8 +192,8 @@ TEST_CASE("db export --jsbsim writes well-formed JSBSim aerodynamics XML") {
   const TempDir dir;
   const fs::path reg = dir.path() / "tables";
   const fs::path c = write_candidate(dir.path() / "c.h5");
-  REQUIRE(run_tailsim("db publish " + q(c) + " --version 1.0.0 --registry " + q(reg)).exit_code ==
-          0);
+  REQUIRE(run_tailsim("db publish --unaccepted " + q(c) + " --version 1.0.0 --registry " + q(reg))
+              .exit_code == 0);
   const fs::path out = dir.path() / "aero.xml";
   const auto r = run_tailsim("db export --jsbsim 1.0.0 --out " + q(out) + " --registry " + q(reg));
   REQUIRE(r.exit_code == 0);
@@ -247,8 +251,8 @@ fs::path published_registry(const TempDir& dir) {
   const fs::path reg = dir.path() / "tables";
   for (const char* v : {"1.0.0", "1.1.0"})
     REQUIRE(
-        run_tailsim("db publish " + q(c) + " --version " + v + " --registry " + q(reg)).exit_code ==
-        0);
+        run_tailsim("db publish --unaccepted " + q(c) + " --version " + v + " --registry " + q(reg))
+            .exit_code == 0);
   return reg;
 }
 
@@ -496,7 +500,8 @@ TEST_CASE("a lock file that is a directory stops a publish before any file is wr
   const fs::path c = write_candidate(dir.path() / "c.h5");
   const fs::path reg = dir.path() / "tables";
   fs::create_directories(reg / ".index.lock");
-  const auto r = run_tailsim("db publish " + q(c) + " --version 1.0.0 --registry " + q(reg));
+  const auto r =
+      run_tailsim("db publish --unaccepted " + q(c) + " --version 1.0.0 --registry " + q(reg));
   CHECK(r.exit_code == 1);
   CHECK(single_line(r.err));
   CHECK(contains(r.err, (reg / ".index.lock").string()));
@@ -511,7 +516,8 @@ TEST_CASE("db publish refuses a FIFO as candidate without blocking, leaving noth
   const fs::path reg = dir.path() / "tables";
   const fs::path fifo = dir.path() / "c.h5";
   REQUIRE(::mkfifo(fifo.c_str(), 0644) == 0);
-  const auto r = run_within("db publish " + q(fifo) + " --version 1.0.0 --registry " + q(reg), 20);
+  const auto r = run_within(
+      "db publish --unaccepted " + q(fifo) + " --version 1.0.0 --registry " + q(reg), 20);
   CHECK(r.exit_code == 1);
   CHECK(single_line(r.err));
   CHECK(contains(r.err, "FIFO"));

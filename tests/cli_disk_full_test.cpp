@@ -131,8 +131,8 @@ TEST_CASE("build and db publish on a full disk: exit 1, registry unchanged", "[c
 
   const fs::path db = tailsim::test::write_candidate(dir.path() / "db.h5");
   const fs::path registry = dir.path() / "registry";
-  const auto r =
-      run_limited(dir, 8, "db publish " + q(db) + " --version 1.0.0 --registry " + q(registry));
+  const auto r = run_limited(
+      dir, 8, "db publish --unaccepted " + q(db) + " --version 1.0.0 --registry " + q(registry));
   INFO(r.err);
   CHECK(r.exit_code == 1);
   CHECK(r.err.find("cannot write") != std::string::npos);

@@ -20,6 +20,9 @@ add_library(tailsim_workflows STATIC
   tuning_model.cpp
   database_tuning.cpp
   pipeline_campaign.cpp
+  validation_replay.cpp
+  derived_database.cpp
+  candidate_acceptance.cpp
   pipeline_run.cpp
   pipeline_report.cpp
 )

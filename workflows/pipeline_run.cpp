@@ -10,11 +10,14 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "core/hdf5_file.h"
 #include "core/input_error.h"
 #include "core/numerical_error.h"
 #include "core/units.h"
 #include "database_builder/estimated_totals_csv.h"
+#include "database_builder/lineage.h"
 #include "database_builder/sha256.h"
+#include "database_builder/table_digest.h"
 #include "database_builder/truth_recovery.h"
 #include "flight_data/read_maneuver.h"
 #include "simulator/batch.h"
@@ -22,8 +25,10 @@
 #include "synthetic/reference_twin_otter.h"
 #include "tailsim_version.h"
 #include "workflows/build_campaign.h"
+#include "workflows/candidate_acceptance.h"
 #include "workflows/database_source.h"
 #include "workflows/database_tuning.h"
+#include "workflows/derived_database.h"
 #include "workflows/maneuver_replay.h"
 
 namespace tailsim::workflows {
@@ -143,92 +148,6 @@ void require_held_out(const std::vector<CheckedManeuver>& checks,
   }
 }
 
-bool has_axis(const PipelineManeuver& m, const char* axis) {
-  return m.axis == axis || m.axis == "combined";
-}
-
-// A replay of `measured` with `db` as the campaign says it starts; a run that leaves the
-// model's range is a failed replay (its reason kept), bad input an InputError.
-ReplayOutcome replay_with(const AeroDatabase& db, const Maneuver& measured,
-                          const PipelineManeuver& plan, const ReplayStart& start) {
-  ReplayOutcome o;
-  try {
-    const ManeuverReplay r = replay_record(measured, db, start);
-    o.start = r.start;
-    o.cg_transferred = r.cg_transferred;
-    o.simulated = run_replay(db, r);
-  } catch (const NumericalError& e) {
-    o.failure = fmt::format("the replay left the model's range: {}", e.what());
-    return o;
-  } catch (const InputError& e) {
-    throw e.in_file(plan.file.string());
-  }
-  o.fits = replay_fit(measured, o.simulated);
-  return o;
-}
-
-ValidationReplay validate(const CheckedManeuver& checked, const AeroDatabase& db,
-                          const AeroDatabase& reference, const PipelineCampaign& campaign) {
-  const PipelineManeuver& plan = checked.plan;
-  const Maneuver& measured = *checked.check.corrected;
-  ValidationReplay v{plan, checked.synthetic || campaign.synthetic, measured, {}, {}, {}, {}, {},
-                     {}};
-  v.reference = replay_with(reference, measured, plan, campaign.replay_start);
-  v.candidate = replay_with(db, measured, plan, campaign.replay_start);
-  for (const char* axis : {"longitudinal", "lateral"}) {
-    if (!has_axis(plan, axis)) continue;
-    AxisMean mean{axis, campaign.mean_theil_u.at(axis), NAN, NAN, NAN};
-    mean.candidate = v.candidate.mean_theil_u(mean.limit.channels);
-    mean.reference = v.reference.mean_theil_u(mean.limit.channels);
-    v.means.push_back(std::move(mean));
-  }
-  if (!v.candidate.ok()) {
-    v.failures.push_back(v.candidate.failure);
-    return v;
-  }
-  for (const AxisMean& mean : v.means) {
-    const std::string channels = fmt::format("{}", fmt::join(mean.limit.channels, " "));
-    // NaN (an undefined U) never passes a limit.
-    if (mean.limit.max && !(mean.candidate <= *mean.limit.max))
-      v.failures.push_back(fmt::format("mean Theil U over {} {:.3f} > {:.2f}", channels,
-                                       mean.candidate, *mean.limit.max));
-    if (mean.limit.below_reference && !(mean.candidate < mean.reference))
-      v.failures.push_back(
-          fmt::format("mean Theil U over {} {:.3f}, not below the reference "
-                      "database's {:.3f}",
-                      channels, mean.candidate, mean.reference));
-  }
-  for (const ChannelFit& f : v.candidate.fits) {
-    ChannelValidation c{f.channel, f.fit, v.reference.theil_u(f.channel), NAN, std::nullopt};
-    for (const char* axis : {"longitudinal", "lateral"}) {
-      if (!has_axis(plan, axis)) continue;
-      const auto limits = campaign.theil_u_max.find(axis);
-      if (limits == campaign.theil_u_max.end()) continue;
-      const auto limit = limits->second.find(f.channel);
-      if (limit != limits->second.end())
-        c.theil_u_max = std::min(c.theil_u_max.value_or(INFINITY), limit->second);
-    }
-    // NaN (a channel that is zero in both) never passes a limit.
-    if (c.theil_u_max && !(f.fit.theil_u <= *c.theil_u_max))
-      v.failures.push_back(
-          fmt::format("{}: Theil U {:.3f} > {:.2f}", f.channel, f.fit.theil_u, *c.theil_u_max));
-    if (f.channel == "alpha" && campaign.peaks && has_axis(plan, "longitudinal")) {
-      const PeakLimits& p = *campaign.peaks;
-      if (!(std::abs(f.fit.trim_error) <= p.trim_alpha))
-        v.failures.push_back(fmt::format("trim alpha error {:.3f} deg > {:.2f} deg",
-                                         f.fit.trim_error / kDegree, p.trim_alpha / kDegree));
-      if (!(std::abs(f.fit.peak_value_error) <= p.peak_alpha))
-        v.failures.push_back(fmt::format("peak alpha error {:.3f} deg > {:.2f} deg",
-                                         f.fit.peak_value_error / kDegree, p.peak_alpha / kDegree));
-      if (!(std::abs(f.fit.peak_time_shift) <= p.peak_time + 1e-9))
-        v.failures.push_back(fmt::format("peak alpha time shift {:.2f} s > {:.2f} s",
-                                         f.fit.peak_time_shift, p.peak_time));
-    }
-    v.channels.push_back(std::move(c));
-  }
-  return v;
-}
-
 NasaFit nasa_fit(const std::filesystem::path& folder, const NasaManeuver& n) {
   const Maneuver m = read_one(folder / n.file);
   OutputErrorFit fit = fit_output_error({m}, n.model);
@@ -337,6 +256,37 @@ std::pair<TuneOutcome, AeroDatabase> tune(const PipelineCampaign& campaign,
   return {std::move(outcome), std::move(db)};
 }
 
+// The estimation split's corrected records and their axes; InputError when it is empty.
+std::pair<std::vector<Maneuver>, std::vector<ManeuverAxes>> estimation_split(
+    const PipelineCampaign& campaign, const std::vector<CheckedManeuver>& checks) {
+  std::vector<Maneuver> estimation;
+  std::vector<ManeuverAxes> axes;
+  for (const auto& c : checks)
+    if (!c.plan.validation) {
+      estimation.push_back(*c.check.corrected);
+      axes.push_back(c.plan.axis == "longitudinal" ? ManeuverAxes::longitudinal
+                     : c.plan.axis == "lateral"    ? ManeuverAxes::lateral
+                                                   : ManeuverAxes::both);
+    }
+  if (estimation.empty())
+    throw InputError({.file = campaign.path.string(), .channel = "split"},
+                     "the campaign has no estimation maneuvers",
+                     "mark maneuvers split = \"estimation\"");
+  return {std::move(estimation), std::move(axes)};
+}
+
+// The candidate's own lineage step: made by the pipeline from the campaign's raw data.
+database_builder::LineageStep pipeline_step(const PipelineCampaign& campaign) {
+  database_builder::LineageStep s;
+  s.operation = database_builder::kOperationPipeline;
+  s.tailsim_version = fmt::format("{} ({})", TAILSIM_VERSION_STRING, TAILSIM_GIT_HASH);
+  s.parameters = {{"campaign", campaign.path.string()},
+                  {"campaign_name", campaign.name},
+                  {"campaign_sha256", database_builder::sha256_file(campaign.path)},
+                  {"build_campaign", campaign.build.string()}};
+  return s;
+}
+
 ProvenanceAttributes provenance(const PipelineCampaign& campaign, const Campaign& build) {
   namespace db = database_builder;
   ProvenanceAttributes p{
@@ -361,16 +311,26 @@ ProvenanceAttributes provenance(const PipelineCampaign& campaign, const Campaign
 
 }  // namespace
 
-double ReplayOutcome::theil_u(const std::string& channel) const {
-  for (const ChannelFit& f : fits)
-    if (f.channel == channel) return f.fit.theil_u;
-  return NAN;
+std::vector<CheckedManeuver> check_campaign(const PipelineCampaign& campaign, unsigned threads) {
+  std::vector<CheckedManeuver> checks = simulator::parallel_map(
+      campaign.maneuvers.size(), [&](std::size_t i) { return check(campaign.maneuvers[i]); },
+      threads);
+  require_held_out(checks, campaign);
+  return checks;
 }
 
-double ReplayOutcome::mean_theil_u(const std::vector<std::string>& channels) const {
-  double sum = 0.0;
-  for (const std::string& c : channels) sum += theil_u(c);
-  return channels.empty() ? NAN : sum / static_cast<double>(channels.size());
+CampaignEstimation estimate_campaign(const PipelineCampaign& campaign,
+                                     const std::vector<CheckedManeuver>& checks) {
+  const auto [estimation, axes] = estimation_split(campaign, checks);
+  CampaignEstimationOptions eo;
+  eo.source = fmt::format("estimated by tailsim pipeline from {} maneuvers of {} ({}){}",
+                          estimation.size(), campaign.path.filename().string(), campaign.name,
+                          campaign.synthetic ? ", SYNTHETIC flight test" : "");
+  try {
+    return estimate_campaign_totals(estimation, eo, axes);
+  } catch (const InputError& e) {
+    throw e.in_file(campaign.path.string());
+  }
 }
 
 PipelineResult run_pipeline(const PipelineCampaign& campaign, const PipelineOptions& o) {
@@ -378,9 +338,7 @@ PipelineResult run_pipeline(const PipelineCampaign& campaign, const PipelineOpti
   auto start = std::chrono::steady_clock::now();
 
   // check
-  out.checks = simulator::parallel_map(
-      campaign.maneuvers.size(), [&](std::size_t i) { return check(campaign.maneuvers[i]); },
-      o.threads);
+  out.checks = check_campaign(campaign, o.threads);
   std::size_t unsettled = 0;
   for (const auto& c : out.checks)
     if (c.check.status != estimation::CompatibilityStatus::converged) ++unsettled;
@@ -388,32 +346,10 @@ PipelineResult run_pipeline(const PipelineCampaign& campaign, const PipelineOpti
       "check     {} maneuvers, flight-path reconstruction{} ({:.1f} s)", out.checks.size(),
       unsettled ? fmt::format(", {} not converged", unsettled) : "", seconds_since(start)));
 
-  require_held_out(out.checks, campaign);
-
   // estimate
   start = std::chrono::steady_clock::now();
-  std::vector<Maneuver> estimation;
-  std::vector<ManeuverAxes> axes;
-  for (const auto& c : out.checks)
-    if (!c.plan.validation) {
-      estimation.push_back(*c.check.corrected);
-      axes.push_back(c.plan.axis == "longitudinal" ? ManeuverAxes::longitudinal
-                     : c.plan.axis == "lateral"    ? ManeuverAxes::lateral
-                                                   : ManeuverAxes::both);
-    }
-  if (estimation.empty())
-    throw InputError({.file = campaign.path.string(), .channel = "split"},
-                     "the campaign has no estimation maneuvers",
-                     "mark maneuvers split = \"estimation\"");
-  CampaignEstimationOptions eo;
-  eo.source = fmt::format("estimated by tailsim pipeline from {} maneuvers of {} ({}){}",
-                          estimation.size(), campaign.path.filename().string(), campaign.name,
-                          campaign.synthetic ? ", SYNTHETIC flight test" : "");
-  try {
-    out.estimation = estimate_campaign_totals(estimation, eo, axes);
-  } catch (const InputError& e) {
-    throw e.in_file(campaign.path.string());
-  }
+  const auto [estimation, axes] = estimation_split(campaign, out.checks);
+  out.estimation = estimate_campaign(campaign, out.checks);
   o.progress(
       fmt::format("estimate  {} configurations from {} maneuvers ({} skipped: other ice "
                   "state), stepwise regression per alpha bin, curve fits ({:.1f} s)",
@@ -436,93 +372,109 @@ PipelineResult run_pipeline(const PipelineCampaign& campaign, const PipelineOpti
       local ? "stepwise regression, a local model over the covered alpha range"
             : "per-alpha-bin stepwise regression",
       campaign.build.filename().string());
+  build.inputs.identity.description = fmt::format(
+      "{} candidate: totals estimated by tailsim pipeline from the {}flight-test maneuvers of {}; "
+      "tail, downwash and options from {}",
+      build.inputs.identity.name, campaign.synthetic ? "SYNTHETIC " : "REAL ",
+      campaign.path.filename().string(), campaign.build.filename().string());
   out.inputs = build.inputs;
   out.built = database_builder::build_database(build.inputs);
   out.candidate = o.candidate;
   if (o.candidate.has_parent_path()) std::filesystem::create_directories(o.candidate.parent_path());
   write_aero_database(o.candidate, out.built->database, Publish::replace,
-                      provenance(campaign, build));
+                      provenance(campaign, build), [&](const hdf5::Group& root) {
+                        database_builder::write_lineage(root, pipeline_step(campaign), {});
+                      });
   database_builder::write_estimated_totals_csv(o.candidate.parent_path() / "totals.csv",
                                                out.estimation.totals);
   o.progress(fmt::format("build     {} ({} configurations) ({:.1f} s)", o.candidate.string(),
                          out.built->report.configurations.size(), seconds_since(start)));
 
-  // validate
+  // validate, truth recovery: the acceptance, recorded in the candidate
   start = std::chrono::steady_clock::now();
-  std::vector<std::size_t> held_out;
-  for (std::size_t i = 0; i < out.checks.size(); ++i)
-    if (out.checks[i].plan.validation) held_out.push_back(i);
   const AeroDatabase& candidate = out.built->database;
-  const AeroDatabase reference = synthetic::reference_twin_otter();
-  out.validation = simulator::parallel_map(
-      held_out.size(),
-      [&](std::size_t k) {
-        return validate(out.checks[held_out[k]], candidate, reference, campaign);
-      },
-      o.threads);
+  out.truth = campaign_truth(campaign);
+  CandidateAcceptance acceptance = judge_candidate(campaign, out.checks, candidate, out.truth,
+                                                   &out.estimation.totals, o.threads);
+  out.validation = std::move(acceptance.validation);
+  out.recovery = std::move(acceptance.recovery);
+  out.failures = acceptance.failures;
   std::size_t passed = 0;
-  for (const auto& v : out.validation) {
-    if (v.passed()) ++passed;
-    for (const auto& f : v.failures) out.failures.push_back(fmt::format("{}: {}", v.plan.id, f));
-  }
-  o.progress(
-      fmt::format("validate  {} held-out maneuvers replayed with the candidate and the "
-                  "reference database, {} within the limits ({:.1f} s)",
-                  out.validation.size(), passed, seconds_since(start)));
+  for (const auto& v : out.validation) passed += v.passed() ? 1 : 0;
+  o.progress(fmt::format(
+      "validate  {} held-out maneuvers replayed with the candidate and the "
+      "reference database, {} within the limits{} ({:.1f} s)",
+      out.validation.size(), passed,
+      out.truth ? fmt::format(", {} tables against the truth database", out.recovery.size()) : "",
+      seconds_since(start)));
+  acceptance.validation = out.validation;
+  acceptance.recovery = out.recovery;
+  write_acceptance(o.candidate, acceptance_record(campaign, acceptance,
+                                                  database_builder::table_digest(o.candidate)));
 
   // tune
   if (campaign.tune) {
     start = std::chrono::steady_clock::now();
-    const auto [outcome, tuned] = tune(campaign, out.checks, candidate, o);
-    ProvenanceAttributes tp = provenance(campaign, build);
-    tp.emplace_back("tune_parameters", campaign.tune->params);
-    tp.emplace_back("tune_source_database", o.candidate.string());
-    write_aero_database(o.tuned, tuned, Publish::replace, tp);
-    for (std::size_t k = 0; k < held_out.size(); ++k) {
-      ValidationReplay& v = out.validation[k];
+    const auto [outcome, tuned_tables] = tune(campaign, out.checks, candidate, o);
+    const ParentDatabase parent = load_parent_database(o.candidate.string());
+    DatabaseIdentity id = tuned_tables.identity();
+    id.description = fmt::format(
+        "{} candidate: the pipeline candidate {} tuned by output error through the nonlinear "
+        "simulator on its estimation maneuvers ({})",
+        id.name, o.candidate.filename().string(), campaign.tune->params);
+    id.source_notes = fmt::format(
+        "{}; then tuned by tailsim pipeline (output error, {}): /lineage and /provenance record "
+        "how",
+        candidate.identity().source_notes, campaign.tune->params);
+    const AeroDatabase tuned = with_identity(tuned_tables, id);
+    database_builder::LineageStep step;
+    step.operation = database_builder::kOperationTune;
+    step.tailsim_version = fmt::format("{} ({})", TAILSIM_VERSION_STRING, TAILSIM_GIT_HASH);
+    step.parameters = {{"by", "tailsim pipeline"},
+                       {"params", campaign.tune->params},
+                       {"campaign", campaign.path.string()}};
+    nlohmann::json stages = nlohmann::json::array();
+    for (const TuneStage& stage : outcome.stages)
+      stages.push_back({{"axis", stage.axis},
+                        {"maneuvers", stage.maneuvers},
+                        {"status", estimation::to_string(stage.result.status)},
+                        {"cost_initial", stage.result.cost_initial},
+                        {"cost_final", stage.result.cost_final}});
+    step.parameters["stages"] = stages;
+    write_derived_database(o.tuned, tuned, parent, step,
+                           {{"tune_parameters", campaign.tune->params},
+                            {"tune_source_database", o.candidate.string()},
+                            {"tune_source_sha256", parent.derived_from.sha256},
+                            {"tune_stages", stages.dump()}});
+    // The tuned database judged as the candidate is, on the same replays.
+    CandidateAcceptance judged;
+    for (ValidationReplay& v : out.validation) {
       v.tuned = replay_with(tuned, v.measured, v.plan, campaign.replay_start);
       for (ChannelValidation& c : v.channels) c.theil_u_tuned = v.tuned->theil_u(c.channel);
       for (AxisMean& m : v.means) m.tuned = v.tuned->mean_theil_u(m.limit.channels);
+      judged.validation.push_back(
+          judge_replay(v.plan, v.synthetic, v.measured, *v.tuned, v.reference, campaign));
+      for (const auto& f : judged.validation.back().failures)
+        judged.failures.push_back(fmt::format("{}: {}", v.plan.id, f));
     }
+    judged.recovery = recover_truth(campaign, tuned, out.truth, &out.estimation.totals);
+    for (const RecoveredTable& t : judged.recovery)
+      if (!t.passed())
+        judged.failures.push_back(fmt::format("truth recovery {}: max |error| {:.4g} > {:.4g} {}",
+                                              t.difference.path, t.difference.max_abs, *t.bound,
+                                              t.difference.unit));
+    write_acceptance(o.tuned,
+                     acceptance_record(campaign, judged, database_builder::table_digest(o.tuned)));
     for (const TuneStage& stage : outcome.stages)
       o.progress(
           fmt::format("tune      {}: {} parameters on {} estimation maneuvers, cost {:.6g} "
                       "-> {:.6g}",
                       stage.axis, stage.parameters.size(), stage.maneuvers.size(),
                       stage.result.cost_initial, stage.result.cost_final));
-    o.progress(fmt::format("tune      {} ({:.1f} s)", o.tuned.string(), seconds_since(start)));
+    o.progress(fmt::format("tune      {} ({:.1f} s; acceptance {})", o.tuned.string(),
+                           seconds_since(start), judged.passed() ? "passed" : "failed"));
     out.tune = outcome;
   }
-
-  // truth recovery
-  if (!campaign.truth.empty()) {
-    start = std::chrono::steady_clock::now();
-    out.truth = campaign.truth == "reference" ? synthetic::reference_twin_otter()
-                                              : read_aero_database(campaign.truth);
-    for (auto& d : database_builder::truth_recovery(candidate, *out.truth, out.estimation.totals)) {
-      RecoveredTable t{std::move(d), std::nullopt};
-      if (const auto b = campaign.recovery_max_abs.find(t.difference.path);
-          b != campaign.recovery_max_abs.end())
-        t.bound = b->second;
-      if (!t.passed())
-        out.failures.push_back(fmt::format("truth recovery {}: max |error| {:.4g} > {:.4g} {}",
-                                           t.difference.path, t.difference.max_abs, *t.bound,
-                                           t.difference.unit));
-      out.recovery.push_back(std::move(t));
-    }
-    o.progress(fmt::format("truth     {} tables against the truth database ({:.1f} s)",
-                           out.recovery.size(), seconds_since(start)));
-  }
-  for (const auto& bound_of : campaign.recovery_max_abs)
-    if (const std::string& path = bound_of.first;
-        std::none_of(out.recovery.begin(), out.recovery.end(),
-                     [&](const RecoveredTable& t) { return t.difference.path == path; }))
-      throw InputError({.file = campaign.path.string(), .channel = path},
-                       campaign.truth.empty()
-                           ? "a truth-recovery bound without a truth database"
-                           : "a truth-recovery bound for a table that is not recovered",
-                       "give [truth] kind, or bound only tables of tailsim's recovered list "
-                       "(docs/pipeline.md)");
 
   // NASA maneuvers
   if (campaign.nasa.empty()) {

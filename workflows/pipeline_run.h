@@ -51,6 +51,7 @@
 #include "workflows/output_error_fit.h"
 #include "workflows/pipeline_campaign.h"
 #include "workflows/tuning_parameters.h"
+#include "workflows/validation_replay.h"
 
 namespace tailsim::workflows {
 
@@ -59,48 +60,6 @@ struct CheckedManeuver {
   estimation::CompatibilityResult check;  ///< `corrected` holds the record used downstream
   flight_data::Maneuver record;           ///< as read, with the campaign's configuration
   bool synthetic = false;                 ///< the record says it is synthetic
-};
-
-/// One replay of a validation maneuver with one database.
-struct ReplayOutcome {
-  simulator::SimulationHistory<double> simulated;  ///< empty when the replay failed
-  std::vector<ChannelFit> fits;                    ///< every compared channel
-  std::optional<StartWindow> start;                ///< the start window's estimates
-  bool cg_transferred = false;
-  std::string failure;  ///< why the replay failed ("left the model's range: ..."), else empty
-  bool ok() const { return failure.empty(); }
-  /// The channel's Theil U; NaN when the replay failed or does not compare it.
-  double theil_u(const std::string& channel) const;
-  /// The mean Theil U over `channels`; NaN when one is missing or undefined.
-  double mean_theil_u(const std::vector<std::string>& channels) const;
-};
-
-struct ChannelValidation {
-  std::string channel;
-  simulator::FitMetrics fit;          ///< the candidate's
-  double theil_u_reference = NAN;     ///< the reference database's on the same replay
-  double theil_u_tuned = NAN;         ///< the tuned database's, when tuned
-  std::optional<double> theil_u_max;  ///< the campaign's limit for this axis and channel
-};
-
-/// The mean Theil U over an axis's primary channels.
-struct AxisMean {
-  std::string axis;
-  MeanTheilLimit limit;
-  double candidate = NAN, reference = NAN, tuned = NAN;
-};
-
-struct ValidationReplay {
-  PipelineManeuver plan;
-  bool synthetic = false;          ///< "data": synthetic, else real
-  flight_data::Maneuver measured;  ///< the corrected record replayed
-  ReplayOutcome candidate;
-  ReplayOutcome reference;                  ///< the built-in reference database's replay
-  std::optional<ReplayOutcome> tuned;       ///< the tuned database's, when tuned
-  std::vector<ChannelValidation> channels;  ///< every channel the candidate's replay compares
-  std::vector<AxisMean> means;              ///< per axis of the maneuver
-  std::vector<std::string> failures;        ///< "alpha: Theil U 0.13 > 0.10", ...
-  bool passed() const { return failures.empty(); }
 };
 
 /// One stage of the pipeline's tune step: one axis's tables against its maneuvers.
@@ -120,12 +79,6 @@ struct TuneStage {
 struct TuneOutcome {
   std::filesystem::path database;  ///< the tuned candidate's file
   std::vector<TuneStage> stages;
-};
-
-struct RecoveredTable {
-  database_builder::TableDifference difference;
-  std::optional<double> bound;  ///< the campaign's max_abs for the table
-  bool passed() const { return !bound || difference.max_abs <= *bound; }
 };
 
 /// A NASA maneuver's output-error fit: the fitted model's outputs against the measured.
@@ -161,6 +114,16 @@ struct PipelineOptions {
   unsigned threads = 0;                               ///< simulator::parallel_map's default when 0
   std::function<void(const std::string&)> progress = [](const std::string&) {};
 };
+
+/// The check step: every maneuver read with the campaign's configuration and its flight
+/// path reconstructed (the corrected record kept), in campaign order; InputError when a
+/// reconstruction fails or a record is in both splits.
+std::vector<CheckedManeuver> check_campaign(const PipelineCampaign& campaign, unsigned threads);
+
+/// The estimate step: the estimation split's totals (campaign_estimation.h), as the build
+/// takes them; InputError naming the campaign when there is no estimation maneuver.
+CampaignEstimation estimate_campaign(const PipelineCampaign& campaign,
+                                     const std::vector<CheckedManeuver>& checks);
 
 /// Runs every step; InputError (naming file, maneuver and step) when a step cannot run.
 /// Failed acceptance is not an error: it is in the result's failures.

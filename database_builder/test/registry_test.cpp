@@ -39,7 +39,8 @@ using tailsim::test::TempDir;
 using tailsim::test::write_candidate;
 
 ReleaseRequest request(const char* version, const char* notes = "test release") {
-  return ReleaseRequest{require_semantic_version(version), notes, "9.9.9", "abc1234", ""};
+  // These candidates carry no acceptance record: published as --unaccepted would.
+  return ReleaseRequest{require_semantic_version(version), notes, "9.9.9", "abc1234", "", true};
 }
 
 std::string slurp(const fs::path& p) {
