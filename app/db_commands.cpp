@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "app/envelope_json.h"
 #include "app/exit_code.h"
 #include "core/aero_database.h"
 #include "core/hdf5_file.h"
@@ -176,9 +177,15 @@ int run_show(const DbOptions& o) {
     }
   }
   json tables = json::array();
-  for (const std::string& path : db::table_paths(file)) tables.push_back(table_json(root, path));
+  for (const std::string& path : db::table_paths(file)) {
+    tables.push_back(table_json(root, path));
+    tables.back()["envelope"] = table_envelope_json(database, path);
+  }
   if (o.json) {
-    std::puts(json{{"file", file.string()}, {"attributes", attributes}, {"tables", tables}}
+    std::puts(json{{"file", file.string()},
+                   {"attributes", attributes},
+                   {"tables", tables},
+                   {"envelope", database_envelope_json(database)}}
                   .dump(2)
                   .c_str());
     return kSuccess;
@@ -198,6 +205,7 @@ int run_show(const DbOptions& o) {
                                    a["valid_range"][1].get<double>())
                      : std::string(),
                  a["out_of_range"].get<std::string>());
+    fmt::print("{}", table_envelope_text(database, t["path"].get<std::string>()));
   }
   return kSuccess;
 }
@@ -206,6 +214,12 @@ int run_diff(const DbOptions& o) {
   const db::Registry registry(o.registry);
   const fs::path a = resolve(registry, o.a), b = resolve(registry, o.b);
   const std::vector<db::TableDifference> diffs = db::diff_database_files(a, b);
+  const auto envelopes = envelope_differences(read_aero_database(a), read_aero_database(b));
+  const auto envelope_of = [&envelopes](const std::string& path) {
+    for (const auto& [p, what] : envelopes)
+      if (p == path) return what;
+    return std::string();
+  };
   if (o.json) {
     json tables = json::array();
     for (const db::TableDifference& d : diffs) {
@@ -224,6 +238,7 @@ int run_diff(const DbOptions& o) {
       } else if (!d.detail.empty()) {
         t["detail"] = d.detail;
       }
+      t["envelope_difference"] = envelope_of(d.path);
       tables.push_back(std::move(t));
     }
     std::puts(json{{"a", a.string()}, {"b", b.string()}, {"tables", tables}}.dump(2).c_str());
@@ -242,6 +257,8 @@ int run_diff(const DbOptions& o) {
     fmt::print("{:<28} {:>12.4g} {:>12.4g}  {}{}\n", d.path, d.max_abs, d.rms,
                d.max_abs > 0.0 ? where : std::string("-"), d.resampled ? " (B resampled)" : "");
   }
+  for (const auto& [path, what] : envelopes)
+    fmt::print("{:<28} envelope differs: {}\n", path, what);
   return kSuccess;
 }
 

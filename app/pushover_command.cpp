@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/db_commands.h"
+#include "app/envelope_warnings.h"
 #include "app/exit_code.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
@@ -19,6 +20,7 @@
 #include "database_builder/registry_path.h"
 #include "simulator/pushover_battery.h"
 #include "workflows/database_source.h"
+#include "workflows/envelope_check.h"
 
 namespace tailsim::cli {
 namespace {
@@ -179,6 +181,12 @@ int run_single(const PushoverOptions& o) {
     std::puts(j.dump(2).c_str());
   else
     print_text(j);
+  if (a.trimmed) {
+    workflows::QueriedRanges queried;
+    queried.add_run(run.history, r.flap, r.ice, db.wing());
+    queried.add("thrust_coefficient", run.trim.thrust_coefficient, r.ice);
+    warn_outside_envelope(db, queried);
+  }
   if (!a.trimmed) {
     std::fprintf(stderr, "tailsim: pushover: no trim: %s\n", run.trim.message.c_str());
     return kBadInput;
@@ -208,13 +216,19 @@ int run_battery(const PushoverOptions& o) {
         if (done == total) std::fputc('\n', stderr);
       });
   Json runs = Json::array();
-  for (std::size_t i = 0; i < requests.size(); ++i)
+  workflows::QueriedRanges queried;  // what the assessments keep: flap and lowest alpha_t
+  for (std::size_t i = 0; i < requests.size(); ++i) {
     runs.push_back(result_json(requests[i], results[i], nullptr, o.alternate));
+    if (!results[i].trimmed) continue;
+    queried.add("flap", requests[i].flap, requests[i].ice);
+    queried.add("alpha_tail", results[i].min_alpha_tail, requests[i].ice);
+  }
   if (o.json) {
     std::puts(Json{{"command", o.command}, {"runs", runs}}.dump(2).c_str());
   } else {
     for (const Json& j : runs) print_text(j);
   }
+  warn_outside_envelope(db, queried);
   return kSuccess;
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/db_commands.h"
+#include "app/envelope_warnings.h"
 #include "app/exit_code.h"
 #include "app/replay_json.h"
 #include "core/input_error.h"
@@ -19,6 +20,7 @@
 #include "flight_data/read_maneuver.h"
 #include "simulator/replay.h"
 #include "workflows/database_source.h"
+#include "workflows/envelope_check.h"
 #include "workflows/maneuver_replay.h"
 
 namespace tailsim::cli {
@@ -61,6 +63,7 @@ void add_replay_command(CLI::App& app, int& result) {
     if (o->start_window > 0.0)
       start.window = workflows::StartWindowOptions{.max_duration = o->start_window};
     Json maneuvers = Json::array();
+    workflows::QueriedRanges queried;  // over every replay, checked at the end
     for (const std::string& file : o->files) {
       for (const flight_data::Maneuver& m : flight_data::read_maneuvers(file)) {
         simulator::SimulationHistory<double> h;
@@ -70,6 +73,9 @@ void add_replay_command(CLI::App& app, int& result) {
           r.record.start_from_trim = o->trim_start;
           window = r.start;
           h = workflows::run_replay(db, r);
+          queried.add_run(h, r.setup.flap, r.setup.ice, db.wing());
+          for (const double ct : r.record.thrust_coefficient)
+            queried.add("thrust_coefficient", ct, r.setup.ice);
         } catch (const InputError& e) {
           throw e.in_file(file);
         } catch (const NumericalError& e) {
@@ -106,6 +112,7 @@ void add_replay_command(CLI::App& app, int& result) {
       }
     }
     if (o->json) std::puts(Json{{"maneuvers", maneuvers}}.dump(2).c_str());
+    warn_outside_envelope(db, queried);
     result = kSuccess;
   });
 }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "app/db_commands.h"
+#include "app/envelope_warnings.h"
 #include "app/exit_code.h"
 #include "core/airspeed.h"
 #include "core/atmosphere.h"
@@ -28,6 +29,7 @@
 #include "simulator/simulation.h"
 #include "simulator/trim.h"
 #include "workflows/database_source.h"
+#include "workflows/envelope_check.h"
 #include "workflows/sim_case.h"
 
 namespace tailsim::cli {
@@ -282,6 +284,11 @@ void add_sim_command(CLI::App& app, int& result) {
                  units::rad_to_deg(min_at),
                  o->out.empty() ? "" : fmt::format("; wrote {}", o->out));
     }
+    workflows::QueriedRanges queried;  // the envelope check, after the run
+    queried.add_run(h, c.flap, c.ice, db.wing());
+    for (const double t : h.time)
+      queried.add("thrust_coefficient", inputs.thrust_coefficient(t), c.ice);
+    warn_outside_envelope(db, queried);
     result = kSuccess;
   });
 }

@@ -17,6 +17,7 @@ add_library(tailsim_core STATIC
   hdf5_seal.cpp
   hdf5_probe.cpp
   aero_database.cpp
+  table_envelope.cpp
   quoted_text.cpp
 )
 tailsim_module(tailsim_core core)

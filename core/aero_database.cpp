@@ -180,7 +180,8 @@ std::optional<DatabaseKind> parse_database_kind(std::string_view text) {
 
 AeroDatabase::AeroDatabase(DatabaseIdentity identity, WingGeometry wing, TailGeometry tail,
                            WingBodyTables wing_body, TailTables tail_clean, TailTables tail_iced,
-                           DownwashTables downwash, LateralTables lateral)
+                           DownwashTables downwash, LateralTables lateral,
+                           DatabaseEnvelope envelope)
     : identity_(std::move(identity)),
       wing_(wing),
       tail_(tail),
@@ -188,7 +189,8 @@ AeroDatabase::AeroDatabase(DatabaseIdentity identity, WingGeometry wing, TailGeo
       tail_clean_(std::move(tail_clean)),
       tail_iced_(std::move(tail_iced)),
       downwash_(std::move(downwash)),
-      lateral_(std::move(lateral)) {
+      lateral_(std::move(lateral)),
+      envelope_(std::move(envelope)) {
   check_geometry(wing_, tail_);
   check(wing_body_.cx, "/wing_body", "CX_wb", "1", kConfig);
   check(wing_body_.cz, "/wing_body", "CZ_wb", "1", kConfig);
@@ -227,6 +229,35 @@ AeroDatabase::AeroDatabase(DatabaseIdentity identity, WingGeometry wing, TailGeo
   };
   shared_.eta_held_clean = eta_held(tail_clean_);
   shared_.eta_held_iced = eta_held(tail_iced_);
+
+  const auto tables = database_tables(*this);
+  for (const auto& [path, envelope_of] : envelope_) {
+    const auto t = std::find_if(tables.begin(), tables.end(),
+                                [&](const auto& entry) { return entry.first == path; });
+    if (t == tables.end())
+      throw table_error(path, "an envelope is recorded for a table the schema has not",
+                        "record envelopes under the tables' paths, e.g. /wing_body/CX_wb");
+    check_envelope(envelope_of, *t->second, path);
+  }
+}
+
+std::vector<std::pair<std::string, const GriddedTable*>> database_tables(const AeroDatabase& db) {
+  std::vector<std::pair<std::string, const GriddedTable*>> out;
+  const WingBodyTables& wb = db.wing_body();
+  for (const GriddedTable* t : {&wb.cx, &wb.cz, &wb.cm, &wb.cz_q, &wb.cm_q, &wb.cm0_trim_bias})
+    out.emplace_back(join({"/wing_body/", t->name()}), t);
+  for (IceState ice : {IceState::clean, IceState::iced}) {
+    const TailTables& t = db.tail(ice);
+    const std::string group = ice == IceState::clean ? "/tail/clean/" : "/tail/iced/";
+    for (const GriddedTable* table : {&t.lift, &t.drag, &t.pitching_moment, &t.hinge_moment})
+      out.emplace_back(join({group, table->name()}), table);
+    out.emplace_back(join({"/eta_t/", t.eta.name()}), &t.eta);
+  }
+  out.emplace_back("/downwash/epsilon", &db.downwash().epsilon);
+  out.emplace_back("/downwash/depsilon_dalpha", &db.downwash().depsilon_dalpha);
+  for (const auto& [table, name] : lateral_entries(db.lateral()))
+    out.emplace_back(join({"/lateral/", name}), table);
+  return out;
 }
 
 void write_aero_database(const std::filesystem::path& path, const AeroDatabase& db, Publish mode) {
@@ -271,6 +302,9 @@ void write_aero_database(const std::filesystem::path& path, const AeroDatabase& 
     write_table(g_dw, db.downwash().depsilon_dalpha);
     const hdf5::Group g_lat = root.create_group("lateral");
     for (const auto& [table, name] : lateral_entries(db.lateral())) write_table(g_lat, *table);
+    for (const auto& [path, table] : database_tables(db))
+      if (const TableEnvelope* e = find_envelope(db.envelope(), path))
+        write_table_envelope(root.open_dataset(path.substr(1)), *e, table->grid());
   });
 }
 
@@ -330,8 +364,17 @@ AeroDatabase read_aero_database(const std::filesystem::path& path) {
                         lat("Cl_beta"), lat("Cl_p"), lat("Cl_r"), lat("Cl_da"), lat("Cl_dr"),
                         lat("Cn_beta"), lat("Cn_p"), lat("Cn_r"), lat("Cn_da"), lat("Cn_dr")};
   try {
-    return AeroDatabase(std::move(id), wing, tail, std::move(wing_body), std::move(clean),
-                        std::move(iced), std::move(downwash), std::move(lateral));
+    AeroDatabase db(std::move(id), wing, tail, std::move(wing_body), std::move(clean),
+                    std::move(iced), std::move(downwash), std::move(lateral));
+    // The envelopes where recorded (files written before them have none).
+    DatabaseEnvelope envelope;
+    for (const auto& [path, table] : database_tables(db))
+      if (std::optional<TableEnvelope> e = read_table_envelope(root.open_dataset(path.substr(1))))
+        envelope.emplace_back(path, std::move(*e));
+    if (envelope.empty()) return db;
+    return AeroDatabase(db.identity(), db.wing(), db.tail_geometry(), db.wing_body(),
+                        db.tail(IceState::clean), db.tail(IceState::iced), db.downwash(),
+                        db.lateral(), std::move(envelope));
   } catch (const InputError& e) {
     throw e.in_file(file.name());
   }

@@ -21,6 +21,7 @@
 #include "core/atomic_file.h"
 #include "core/gridded_table.h"
 #include "core/ice_state.h"
+#include "core/table_envelope.h"
 
 namespace tailsim {
 
@@ -130,10 +131,11 @@ class AeroDatabase {
  public:
   /// Throws InputError (channel = the table's path, e.g. "/tail/iced/CL_t") when a table
   /// has another name, value unit or axis list than the schema's, or when a geometry
-  /// value is not finite, a length not positive, or an area negative.
+  /// value is not finite, a length not positive, or an area negative; or when `envelope`
+  /// names a table the schema has not or does not fit its table (check_envelope).
   AeroDatabase(DatabaseIdentity identity, WingGeometry wing, TailGeometry tail,
                WingBodyTables wing_body, TailTables tail_clean, TailTables tail_iced,
-               DownwashTables downwash, LateralTables lateral);
+               DownwashTables downwash, LateralTables lateral, DatabaseEnvelope envelope = {});
 
   const DatabaseIdentity& identity() const noexcept { return identity_; }
   const WingGeometry& wing() const noexcept { return wing_; }
@@ -145,6 +147,8 @@ class AeroDatabase {
   const DownwashTables& downwash() const noexcept { return downwash_; }
   const LateralTables& lateral() const noexcept { return lateral_; }
   const SharedGrids& shared_grids() const noexcept { return shared_; }
+  /// The tables' validity envelopes (table_envelope.h); empty: none recorded.
+  const DatabaseEnvelope& envelope() const noexcept { return envelope_; }
 
  private:
   DatabaseIdentity identity_;
@@ -156,7 +160,11 @@ class AeroDatabase {
   DownwashTables downwash_;
   LateralTables lateral_;
   SharedGrids shared_;
+  DatabaseEnvelope envelope_;
 };
+
+/// Every table of the database with its path ("/wing_body/CX_wb", ...), in file order.
+std::vector<std::pair<std::string, const GriddedTable*>> database_tables(const AeroDatabase& db);
 
 /// Writes the database as one HDF5 file, published atomically as `mode` says.
 void write_aero_database(const std::filesystem::path& path, const AeroDatabase& database,

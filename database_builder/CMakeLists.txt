@@ -9,6 +9,7 @@ add_library(tailsim_database_builder STATIC
   lift_extension.cpp
   drag_polar.cpp
   database_build.cpp
+  build_envelope.cpp
   estimated_totals_csv.cpp
   semantic_version.cpp
   published_database.cpp

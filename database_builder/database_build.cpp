@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/input_error.h"
+#include "database_builder/build_envelope.h"
 #include "database_builder/lift_extension.h"
 #include "database_builder/tail_share.h"
 #include "database_builder/tail_tables_from_sections.h"
@@ -501,7 +502,12 @@ BuildResult build_database(const BuildInputs& in) {
                   schema_tail_tables(clean3d, std::move(eta_clean_table)),
                   schema_tail_tables(iced3d, std::move(eta_iced_table)), std::move(downwash),
                   std::move(lat));
-  return {std::move(db), std::move(report)};
+  // The same tables with what the data behind each covered (build_envelope.h).
+  DatabaseEnvelope envelope = build_envelope(in, db);
+  AeroDatabase with_envelope(db.identity(), db.wing(), db.tail_geometry(), db.wing_body(),
+                             db.tail(IceState::clean), db.tail(IceState::iced), db.downwash(),
+                             db.lateral(), std::move(envelope));
+  return {std::move(with_envelope), std::move(report)};
 }
 
 }  // namespace tailsim::database_builder

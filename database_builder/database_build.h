@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "core/aero_database.h"
+#include "database_builder/data_coverage.h"
 #include "database_builder/downwash.h"
 #include "database_builder/drag_polar.h"
 #include "database_builder/estimated_totals.h"
@@ -66,6 +67,7 @@ struct BuildInputs {
   DownwashGeometry downwash{};
   PowerEffect power{};
   BuildOptions options;
+  DataCoverage coverage{};  ///< for the tables' envelopes (build_envelope.h)
 };
 
 struct ConfigurationReport {
@@ -82,7 +84,7 @@ struct BuildReport {
 };
 
 struct BuildResult {
-  AeroDatabase database;
+  AeroDatabase database;  ///< with every table's envelope (build_envelope.h)
   BuildReport report;
 };
 

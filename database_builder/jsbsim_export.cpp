@@ -109,7 +109,8 @@ std::string table_xml(const Slice& s) {
   return t.append("    </table>");
 }
 
-std::string table_function(std::string_view group, const GriddedTable& table) {
+std::string table_function(const AeroDatabase& db, std::string_view group,
+                           const GriddedTable& table) {
   Slice s;
   const std::vector<Axis>& axes = table.grid().axes();
   const std::vector<std::size_t> shape = table.grid().shape();
@@ -131,7 +132,13 @@ std::string table_function(std::string_view group, const GriddedTable& table) {
                                         table.unit(), table.description(), group, table.name());
   for (char& c : description)
     if (c == '<' || c == '>' || c == '&') c = ' ';
-  return function(fmt::format("{}/{}", group, table.name()), description, table_xml(s));
+  // The table's validity envelope as a comment ("--" may not appear in one).
+  const TableEnvelope* e = find_envelope(db.envelope(), fmt::format("/{}/{}", group, table.name()));
+  std::string envelope = e ? envelope_summary(*e, table.grid()) : std::string("not recorded");
+  for (std::size_t at = envelope.find("--"); at != std::string::npos; at = envelope.find("--"))
+    envelope.replace(at, 2, "- ");
+  return fmt::format("  <!-- envelope of /{}/{}: {} -->\n", group, table.name(), envelope) +
+         function(fmt::format("{}/{}", group, table.name()), description, table_xml(s));
 }
 
 // (1 - ice) clean + ice iced, ice = aero/tailsim/ice (0 clean, 1 iced).
@@ -206,14 +213,14 @@ std::string jsbsim_aerodynamics_xml(const AeroDatabase& db, const JsbsimExportLa
   // The database tables that do not depend on the tail's angle of attack.
   const WingBodyTables& wb = db.wing_body();
   for (const GriddedTable* t : {&wb.cx, &wb.cz, &wb.cm, &wb.cz_q, &wb.cm_q, &wb.cm0_trim_bias})
-    x += table_function("wing_body", *t);
-  x += table_function("downwash", db.downwash().epsilon);
-  x += table_function("downwash", db.downwash().depsilon_dalpha);
+    x += table_function(db, "wing_body", *t);
+  x += table_function(db, "downwash", db.downwash().epsilon);
+  x += table_function(db, "downwash", db.downwash().depsilon_dalpha);
   const LateralTables& l = db.lateral();
   for (const GriddedTable* t :
        {&l.cy_beta, &l.cy_p, &l.cy_r, &l.cy_aileron, &l.cy_rudder, &l.cl_beta, &l.cl_p, &l.cl_r,
         &l.cl_aileron, &l.cl_rudder, &l.cn_beta, &l.cn_p, &l.cn_r, &l.cn_aileron, &l.cn_rudder})
-    x += table_function("lateral", *t);
+    x += table_function(db, "lateral", *t);
   x += "\n";
 
   // The tail at its local flow angle (quasi-steady downwash).
@@ -228,10 +235,10 @@ std::string jsbsim_aerodynamics_xml(const AeroDatabase& db, const JsbsimExportLa
   // Tail tables after alpha_t: every function is defined before it is referenced.
   for (IceState ice : {IceState::clean, IceState::iced}) {
     const TailTables& t = db.tail(ice);
-    x += table_function("eta_t", t.eta);
+    x += table_function(db, "eta_t", t.eta);
     const char* group = ice == IceState::clean ? "tail/clean" : "tail/iced";
     for (const GriddedTable* table : {&t.lift, &t.drag, &t.pitching_moment, &t.hinge_moment})
-      x += table_function(group, *table);
+      x += table_function(db, group, *table);
   }
   x += function("tail/eta_t", "eta_t of the selected ice state",
                 ice_blend("eta_t/eta_t_clean", "eta_t/eta_t_iced"));

@@ -72,6 +72,26 @@ SectionTables section_tables(const windtunnel_data::SectionDataSet& data, std::s
   return {table("Cl", &R::cl), table("Cd", &R::cd), table("Cm", &R::cm), table("Ch", &R::ch)};
 }
 
+SectionCoverage section_coverage(const windtunnel_data::SectionDataSet& data, std::string_view ice,
+                                 double speed) {
+  const SectionTables tables = section_tables(data, ice, speed);  // the same checks
+  SectionCoverage c;
+  c.source = fmt::format("wind-tunnel section data: '{}' runs at {:g} kt, 3-D corrected", ice,
+                         speed / units::kKnot);
+  c.elevator = tables.cl.grid().axis(1).breakpoints;
+  c.alpha_min.assign(c.elevator.size(), 0.0);
+  c.alpha_max.assign(c.elevator.size(), 0.0);
+  for (const auto& r : data.runs) {
+    if (r.ice != ice || !(std::abs(r.speed - speed) < 0.5) || r.alpha.empty()) continue;
+    const auto k = static_cast<std::size_t>(
+        std::find(c.elevator.begin(), c.elevator.end(), r.elevator) - c.elevator.begin());
+    const auto [lo, hi] = std::minmax_element(r.alpha.begin(), r.alpha.end());
+    c.alpha_min[k] = *lo;
+    c.alpha_max[k] = *hi;
+  }
+  return c;
+}
+
 ::tailsim::TailTables schema_tail_tables(const TailTables& t, GriddedTable eta) {
   return {renamed(t.cl, "CL_t"), renamed(t.cd, "CD_t"), renamed(t.cm, "Cm_t"),
           renamed(t.ch, "Ch_t"), std::move(eta)};

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "core/aero_database.h"
+#include "database_builder/data_coverage.h"
 #include "database_builder/tail_3d_correction.h"
 #include "windtunnel_data/section_run.h"
 
@@ -18,6 +19,11 @@ namespace tailsim::database_builder {
 /// or when two runs share a deflection.
 SectionTables section_tables(const windtunnel_data::SectionDataSet& data, std::string_view ice,
                              double speed);
+
+/// The runs section_tables(data, ice, speed) takes, each with its tested alpha range (the
+/// tables hold a run's end values past it). Same errors as section_tables.
+SectionCoverage section_coverage(const windtunnel_data::SectionDataSet& data, std::string_view ice,
+                                 double speed);
 
 /// The 3-D tables under the schema's names, with `eta` as the tail's eta table.
 ::tailsim::TailTables schema_tail_tables(const TailTables& tail_3d, GriddedTable eta);

@@ -107,6 +107,19 @@ EstimatedTotals reference_twin_otter_totals() {
   return t;
 }
 
+namespace {
+
+// The runs the reference tail is made from, named as what they are.
+SectionCoverage synthetic_runs(const windtunnel_data::SectionDataSet& sections, const char* ice,
+                               double speed) {
+  SectionCoverage c = section_coverage(sections, ice, speed);
+  c.source = "reference model: SYNTHETIC OSU-like section data (synthetic/section_data.h), " +
+             c.source.substr(c.source.find('\''));
+  return c;
+}
+
+}  // namespace
+
 BuildInputs reference_twin_otter_inputs() {
   DatabaseIdentity identity{
       "reference-twin-otter",
@@ -157,7 +170,10 @@ BuildInputs reference_twin_otter_inputs() {
       std::move(iced),
       DownwashGeometry{},
       PowerEffect{},
-      std::move(options)};
+      std::move(options),
+      DataCoverage{{},
+                   synthetic_runs(sections, "baseline", speed),
+                   synthetic_runs(sections, "LEWICE", speed)}};
 }
 
 AeroDatabase reference_twin_otter() {

@@ -10,6 +10,8 @@ add_library(tailsim_workflows STATIC
   toml_reader.cpp
   build_campaign.cpp
   campaign_estimation.cpp
+  flight_coverage.cpp
+  envelope_check.cpp
   database_source.cpp
   equation_error_model.cpp
   output_error_fit.cpp

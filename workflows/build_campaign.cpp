@@ -22,6 +22,7 @@
 #include "flight_data/read_maneuver.h"
 #include "windtunnel_data/section_csv.h"
 #include "workflows/campaign_estimation.h"
+#include "workflows/flight_coverage.h"
 #include "workflows/toml_reader.h"
 
 namespace tailsim::workflows {
@@ -77,15 +78,19 @@ std::vector<DeflectionConstants> constants(const Reader& r, const toml::table& t
          "use appendix_d_baseline or appendix_d_lewice");
 }
 
+// The totals estimated from the files, and the flight data's ranges (flight_coverage.h).
 EstimatedTotals estimate_totals(const std::vector<std::filesystem::path>& files,
-                                const std::filesystem::path& campaign) {
+                                const std::filesystem::path& campaign, const WingGeometry& wing,
+                                DataCoverage& coverage) {
   std::vector<flight_data::Maneuver> maneuvers;
   for (const auto& f : files)
     for (auto& m : flight_data::read_maneuvers(f)) maneuvers.push_back(std::move(m));
   CampaignEstimationOptions options;
   options.source = fmt::format("estimated by tailsim build from the {} maneuvers of {}",
                                maneuvers.size(), campaign.filename().string());
-  return estimate_campaign_totals(maneuvers, options).totals;
+  EstimatedTotals totals = estimate_campaign_totals(maneuvers, options).totals;
+  coverage.flight = flight_coverage(maneuvers, wing, options.ice);
+  return totals;
 }
 
 }  // namespace
@@ -281,16 +286,27 @@ Campaign read_campaign(const std::filesystem::path& path, const EstimatedTotals*
       throw e.in_file(section_path.string());
     }
   };
+  const auto runs = [&](const char* key, const char* fallback) {
+    try {
+      return section_coverage(sections, r.text(t, key).value_or(fallback), speed);
+    } catch (const InputError& e) {
+      throw e.in_file(section_path.string());
+    }
+  };
+  DataCoverage coverage;
+  coverage.tail_clean = runs("clean_ice", "baseline");
+  coverage.tail_iced = runs("iced_ice", "LEWICE");
   std::ostringstream json;
   json << toml::json_formatter{root};
-  return Campaign{
-      BuildInputs{std::move(identity), wing, tail,
-                  totals                   ? *totals
-                  : maneuver_paths.empty() ? read_estimated_totals_csv(totals_path)
-                                           : estimate_totals(maneuver_paths, path),
-                  section("clean_ice", "baseline"), section("iced_ice", "LEWICE"), std::move(clean),
-                  std::move(iced), DownwashGeometry{}, PowerEffect{}, std::move(options)},
-      totals_path, section_path, json.str(), maneuver_paths};
+  EstimatedTotals estimated = totals ? *totals
+                              : maneuver_paths.empty()
+                                  ? read_estimated_totals_csv(totals_path)
+                                  : estimate_totals(maneuver_paths, path, wing, coverage);
+  return Campaign{BuildInputs{std::move(identity), wing, tail, std::move(estimated),
+                              section("clean_ice", "baseline"), section("iced_ice", "LEWICE"),
+                              std::move(clean), std::move(iced), DownwashGeometry{}, PowerEffect{},
+                              std::move(options), std::move(coverage)},
+                  totals_path, section_path, json.str(), maneuver_paths};
 }
 
 }  // namespace tailsim::workflows

@@ -24,6 +24,7 @@
 #include "workflows/build_campaign.h"
 #include "workflows/database_source.h"
 #include "workflows/database_tuning.h"
+#include "workflows/flight_coverage.h"
 #include "workflows/maneuver_replay.h"
 
 namespace tailsim::workflows {
@@ -436,6 +437,7 @@ PipelineResult run_pipeline(const PipelineCampaign& campaign, const PipelineOpti
       local ? "stepwise regression, a local model over the covered alpha range"
             : "per-alpha-bin stepwise regression",
       campaign.build.filename().string());
+  build.inputs.coverage.flight = flight_coverage(estimation, build.inputs.wing, eo.ice);
   out.inputs = build.inputs;
   out.built = database_builder::build_database(build.inputs);
   out.candidate = o.candidate;

@@ -136,7 +136,9 @@ AeroDatabase tuned_database(const AeroDatabase& db, const std::vector<TuningPara
   id.kind = DatabaseKind::candidate;
   id.description = fmt::format("{} (output-error tuned; /provenance lists the changes)",
                                db.identity().description);
-  return AeroDatabase(id, db.wing(), db.tail_geometry(), wb, clean, iced, db.downwash(), lat);
+  // Tuned on the data the tables were estimated from: the envelope stays theirs.
+  return AeroDatabase(id, db.wing(), db.tail_geometry(), wb, clean, iced, db.downwash(), lat,
+                      db.envelope());
 }
 
 }  // namespace tailsim::workflows

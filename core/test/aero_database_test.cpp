@@ -273,3 +273,48 @@ TEST_CASE("aero database: reader refuses another schema or major version", "[aer
   // lacks the groups, so the reader gets past the version check to the missing group.
   CHECK_THAT(read_error("version", "1.7"), Contains("wing_body"));
 }
+
+TEST_CASE("table envelopes round-trip through the file; a file without them reads") {
+  const TempDir dir;
+  Parts p;
+  const TableEnvelope cx{"flight test: hand-made",
+                         {{"alpha", "rad", -0.1, 0.2},
+                          {"flap", "rad", 0.0, 0.0},
+                          {"thrust_coefficient", "1", 0.0, 0.14},
+                          {"airspeed", "m/s", 45.0, 80.0}},
+                         {{"extrapolated: lift_extension", "estimated", "estimated",
+                           "extrapolated: lift_extension"},
+                          {"estimated", "extrapolated: highest_tested_flap"},
+                          {"estimated", "estimated", "estimated"}}};
+  const AeroDatabase with(p.id, p.wing, p.tail, p.wb, p.clean, p.iced, p.dw, p.lat,
+                          {{"/wing_body/CX_wb", cx}});
+  const fs::path file = dir.path() / "with.h5";
+  write_aero_database(file, with, Publish::replace);
+  const AeroDatabase back = read_aero_database(file);
+  REQUIRE(back.envelope().size() == 1);
+  CHECK(back.envelope()[0].first == "/wing_body/CX_wb");
+  CHECK(back.envelope()[0].second == cx);
+  // The publisher's valid range is the covered one, clamped to the breakpoints (alpha's
+  // -0.1..0.2 lies inside -0.2..0.35; flap's one value is the first breakpoint).
+  const hdf5::File h = hdf5::File::open(file);
+  const hdf5::Dataset ds = h.root().open_dataset("wing_body/CX_wb");
+  CHECK(ds.read_doubles_attribute("valid_range_0") == std::vector<double>{-0.1, 0.2});
+  CHECK(ds.read_doubles_attribute("valid_range_1") == std::vector<double>{0.0, 0.0});
+  CHECK_FALSE(h.root().open_dataset("wing_body/CZ_wb").has_attribute("envelope_source"));
+
+  // A file written without envelopes (all files before them) reads with none.
+  const fs::path old = dir.path() / "old.h5";
+  write_aero_database(old, p.make(), Publish::replace);
+  CHECK(read_aero_database(old).envelope().empty());
+}
+
+TEST_CASE("an envelope for an unknown table or of the wrong shape is refused") {
+  Parts p;
+  const TableEnvelope bad{"x", {}, {{"estimated"}}};
+  CHECK_THROWS_WITH(
+      AeroDatabase(p.id, p.wing, p.tail, p.wb, p.clean, p.iced, p.dw, p.lat, {{"/wing_body/CY", bad}}),
+      Contains("a table the schema has not"));
+  CHECK_THROWS_WITH(AeroDatabase(p.id, p.wing, p.tail, p.wb, p.clean, p.iced, p.dw, p.lat,
+                                 {{"/eta_t/eta_t_iced", bad}}),
+                    Contains("statuses for 1 axes, the table has 2"));
+}
