@@ -108,3 +108,8 @@ tailsim_add_test(NAME cli_disk_full_test
 target_compile_definitions(cli_disk_full_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>"
   TAILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_disk_full_test tailsim)
+tailsim_add_test(NAME cli_envelope_test
+  SOURCES cli_envelope_test.cpp
+  LIBS tailsim_workflows nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_envelope_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
+add_dependencies(cli_envelope_test tailsim)

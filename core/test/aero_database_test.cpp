@@ -274,18 +274,18 @@ TEST_CASE("aero database: reader refuses another schema or major version", "[aer
   CHECK_THAT(read_error("version", "1.7"), Contains("wing_body"));
 }
 
-TEST_CASE("table envelopes round-trip through the file; a file without them reads") {
+TEST_CASE("table envelopes round-trip through the file, and a file without them reads") {
   const TempDir dir;
   Parts p;
-  const TableEnvelope cx{"flight test: hand-made",
-                         {{"alpha", "rad", -0.1, 0.2},
-                          {"flap", "rad", 0.0, 0.0},
-                          {"thrust_coefficient", "1", 0.0, 0.14},
-                          {"airspeed", "m/s", 45.0, 80.0}},
-                         {{"extrapolated: lift_extension", "estimated", "estimated",
-                           "extrapolated: lift_extension"},
-                          {"estimated", "extrapolated: highest_tested_flap"},
-                          {"estimated", "estimated", "estimated"}}};
+  const TableEnvelope cx{
+      "flight test: hand-made",
+      {{"alpha", "rad", -0.1, 0.2},
+       {"flap", "rad", 0.0, 0.0},
+       {"thrust_coefficient", "1", 0.0, 0.14},
+       {"airspeed", "m/s", 45.0, 80.0}},
+      {{"extrapolated: lift_extension", "estimated", "estimated", "extrapolated: lift_extension"},
+       {"estimated", "extrapolated: highest_tested_flap"},
+       {"estimated", "estimated", "estimated"}}};
   const AeroDatabase with(p.id, p.wing, p.tail, p.wb, p.clean, p.iced, p.dw, p.lat,
                           {{"/wing_body/CX_wb", cx}});
   const fs::path file = dir.path() / "with.h5";
@@ -311,9 +311,9 @@ TEST_CASE("table envelopes round-trip through the file; a file without them read
 TEST_CASE("an envelope for an unknown table or of the wrong shape is refused") {
   Parts p;
   const TableEnvelope bad{"x", {}, {{"estimated"}}};
-  CHECK_THROWS_WITH(
-      AeroDatabase(p.id, p.wing, p.tail, p.wb, p.clean, p.iced, p.dw, p.lat, {{"/wing_body/CY", bad}}),
-      Contains("a table the schema has not"));
+  CHECK_THROWS_WITH(AeroDatabase(p.id, p.wing, p.tail, p.wb, p.clean, p.iced, p.dw, p.lat,
+                                 {{"/wing_body/CY", bad}}),
+                    Contains("a table the schema has not"));
   CHECK_THROWS_WITH(AeroDatabase(p.id, p.wing, p.tail, p.wb, p.clean, p.iced, p.dw, p.lat,
                                  {{"/eta_t/eta_t_iced", bad}}),
                     Contains("statuses for 1 axes, the table has 2"));
