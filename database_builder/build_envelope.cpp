@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -41,7 +42,7 @@ const std::vector<double>& breakpoints(const GriddedTable& t, std::size_t axis) 
 
 class Builder {
  public:
-  Builder(const BuildInputs& in)
+  explicit Builder(const BuildInputs& in)
       : in_(in),
         reference_(in.totals.source.starts_with("reference") ||
                    in.totals.source.starts_with("Reference")),
