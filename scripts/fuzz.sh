@@ -29,10 +29,10 @@ for target in "${targets[@]}"; do
   log="build/fuzz/$target.log"
   if build/fuzz/fuzz/"$target" -max_total_time="$seconds" -timeout=60 -rss_limit_mb=4096 \
       -print_final_stats=1 -artifact_prefix="$findings/" "$work" >"$log" 2>&1; then
-    # The target survived. Reports in the log and files in findings/ then come from the
-    # trial-read child processes of unsealed HDF5 files (core/hdf5_probe.h): the HDF5
-    # library failing inside the child, which tailsim turned into an InputError.
-    caught=$(grep -c "^SUMMARY: \|ERROR: libFuzzer: timeout" "$log" || true)
+    # The target survived. Files in findings/ then come from the trial-read child
+    # processes of unsealed HDF5 files (core/hdf5_probe.h; their stderr goes to /dev/null):
+    # the HDF5 library failing inside the child, which tailsim turned into an InputError.
+    caught=$(find "$findings" -type f | wc -l)
     rm -f "$findings"/*
     status="ok"
     [ "$caught" -gt 0 ] && status="ok ($caught HDF5 library failures caught in trial-read children)"

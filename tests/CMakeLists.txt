@@ -113,3 +113,8 @@ tailsim_add_test(NAME cli_lineage_test
   LIBS tailsim_workflows nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_lineage_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
 add_dependencies(cli_lineage_test tailsim)
+tailsim_add_test(NAME cli_envelope_test
+  SOURCES cli_envelope_test.cpp
+  LIBS tailsim_workflows nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_envelope_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
+add_dependencies(cli_envelope_test tailsim)

@@ -29,6 +29,7 @@
 #include "workflows/database_source.h"
 #include "workflows/database_tuning.h"
 #include "workflows/derived_database.h"
+#include "workflows/flight_coverage.h"
 #include "workflows/maneuver_replay.h"
 
 namespace tailsim::workflows {
@@ -377,6 +378,7 @@ PipelineResult run_pipeline(const PipelineCampaign& campaign, const PipelineOpti
       "tail, downwash and options from {}",
       build.inputs.identity.name, campaign.synthetic ? "SYNTHETIC " : "REAL ",
       campaign.path.filename().string(), campaign.build.filename().string());
+  build.inputs.coverage.flight = flight_coverage(estimation, build.inputs.wing, eo.ice);
   out.inputs = build.inputs;
   out.built = database_builder::build_database(build.inputs);
   out.candidate = o.candidate;
