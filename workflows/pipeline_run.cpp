@@ -378,7 +378,9 @@ PipelineResult run_pipeline(const PipelineCampaign& campaign, const PipelineOpti
       "tail, downwash and options from {}",
       build.inputs.identity.name, campaign.synthetic ? "SYNTHETIC " : "REAL ",
       campaign.path.filename().string(), campaign.build.filename().string());
-  build.inputs.coverage.flight = flight_coverage(estimation, build.inputs.wing, eo.ice);
+  // The ice state estimate_campaign estimated (its options' default).
+  build.inputs.coverage.flight =
+      flight_coverage(estimation, build.inputs.wing, CampaignEstimationOptions{}.ice);
   out.inputs = build.inputs;
   out.built = database_builder::build_database(build.inputs);
   out.candidate = o.candidate;
