@@ -7,6 +7,8 @@ add_library(tailsim_cli STATIC
   check_command.cpp
   data_commands.cpp
   db_commands.cpp
+  db_export_command.cpp
+  mass_properties_json.cpp
   estimate_command.cpp
   estimate_output_error.cpp
   linear_command.cpp

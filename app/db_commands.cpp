@@ -10,18 +10,18 @@
 #include <string>
 #include <vector>
 
+#include "app/db_export_command.h"
 #include "app/exit_code.h"
+#include "app/mass_properties_json.h"
 #include "core/aero_database.h"
 #include "core/hdf5_file.h"
 #include "core/input_error.h"
 #include "core/table_hdf5.h"
-#include "database_builder/jsbsim_export.h"
 #include "database_builder/published_database.h"
 #include "database_builder/registry.h"
 #include "database_builder/registry_gc.h"
 #include "database_builder/registry_path.h"
 #include "database_builder/semantic_version.h"
-#include "database_builder/sha256.h"
 #include "database_builder/table_diff.h"
 #include "tailsim_version.h"
 
@@ -41,22 +41,13 @@ struct DbOptions {
   std::string version;
   std::string notes;
   std::string a, b;
-  std::string out;
   bool json = false;
 };
 
 /// A registry version X.Y.Z or a .h5 path (checked against its index if it lies in a
 /// registry); hash checked either way.
 fs::path resolve(const db::Registry& registry, const std::string& spec) {
-  if (db::parse_semantic_version(spec)) return registry.resolve(spec);
-  std::error_code ec;
-  if (fs::symlink_status(spec, ec).type() == fs::file_type::not_found) {
-    InputLocation where;
-    where.file = spec;
-    throw InputError(std::move(where), "neither a version X.Y.Z nor an existing file",
-                     "give a version from 'tailsim db list' or the path of a database .h5");
-  }
-  return db::check_database_file(spec);
+  return db::resolve_database_spec(spec, registry.folder());
 }
 
 int run_publish(const DbOptions& o) {
@@ -66,14 +57,18 @@ int run_publish(const DbOptions& o) {
   request.tailsim_version = TAILSIM_VERSION_STRING;
   request.tailsim_git_hash = TAILSIM_GIT_HASH;
   const db::Registry registry(o.registry);
+  const bool fresh = !registry.exists();
   const db::IndexEntry e = registry.publish(o.candidate, request);
   fmt::print("{} {} {}\n", e.version, e.sha256, (registry.folder() / e.file).string());
+  if (fresh) std::fprintf(stderr, "created the registry folder %s\n", o.registry.c_str());
   std::fprintf(stderr, "published %s into %s\n", e.version.c_str(), o.registry.c_str());
   return kSuccess;
 }
 
 int run_list(const DbOptions& o) {
-  const std::vector<db::IndexEntry> entries = db::Registry(o.registry).list();
+  const db::Registry registry(o.registry);
+  registry.require_folder();  // a mistyped --registry must not look like an empty one
+  const std::vector<db::IndexEntry> entries = registry.list();
   if (o.json) {
     json versions = json::array();
     for (const db::IndexEntry& e : entries)
@@ -178,7 +173,10 @@ int run_show(const DbOptions& o) {
   json tables = json::array();
   for (const std::string& path : db::table_paths(file)) tables.push_back(table_json(root, path));
   if (o.json) {
-    std::puts(json{{"file", file.string()}, {"attributes", attributes}, {"tables", tables}}
+    std::puts(json{{"file", file.string()},
+                   {"attributes", attributes},
+                   {"mass_properties", mass_properties_json(database.mass_properties())},
+                   {"tables", tables}}
                   .dump(2)
                   .c_str());
     return kSuccess;
@@ -186,6 +184,7 @@ int run_show(const DbOptions& o) {
   fmt::print("{}\n", file.string());
   for (const auto& [key, value] : attributes.items())
     fmt::print("  {:<26} {}\n", key, value.is_string() ? value.get<std::string>() : value.dump());
+  fmt::print("{}", mass_properties_text(database.mass_properties()));
   fmt::print("tables (axis [unit] breakpoints min..max, valid range, out-of-range):\n");
   for (const json& t : tables) {
     fmt::print("  {} [{}]\n", t["path"].get<std::string>(), t["unit"].get<std::string>());
@@ -261,15 +260,6 @@ int run_gc(const DbOptions& o) {
   return kSuccess;
 }
 
-int run_export(const DbOptions& o) {
-  db::refuse_output_in_registry(o.out);
-  const fs::path file = resolve(db::Registry(o.registry), o.version);
-  const AeroDatabase database = read_aero_database(file);
-  db::write_jsbsim_aerodynamics(o.out, database, {o.version, db::sha256_file(file)});
-  std::fprintf(stderr, "wrote JSBSim aerodynamics of %s to %s\n", o.version.c_str(), o.out.c_str());
-  return kSuccess;
-}
-
 }  // namespace
 
 void add_registry_option(CLI::App& command, std::string& registry) {
@@ -323,14 +313,7 @@ void add_db_commands(CLI::App& app, int& result) {
   gc->add_flag("--json", o->json, "Write one JSON document to stdout");
   gc->callback([o, &result] { result = run_gc(*o); });
 
-  auto* exporter = group->add_subcommand("export", "Write a version in another tool's format");
-  exporter
-      ->add_option("--jsbsim", o->version,
-                   "JSBSim <aerodynamics> XML of VERSION (X.Y.Z in the registry, or a .h5)")
-      ->required();
-  exporter->add_option("--out", o->out, "XML file to write")->required();
-  registry_option(exporter);
-  exporter->callback([o, &result] { result = run_export(*o); });
+  add_db_export_command(*group, result);
 }
 
 }  // namespace tailsim::cli

@@ -8,13 +8,13 @@
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "app/exit_code.h"
 #include "app/json_number.h"
 #include "app/replay_json.h"
 #include "core/units.h"
 #include "database_builder/registry.h"
-#include "database_builder/table_diff.h"
 #include "tailsim_version.h"
 #include "workflows/pipeline_campaign.h"
 #include "workflows/pipeline_report.h"
@@ -37,14 +37,6 @@ struct PipelineArgs {
   bool json = false;
 };
 
-// True when `candidate` holds exactly the tables of `published` (same paths, grids and
-// values bit for bit).
-bool same_tables(const fs::path& candidate, const fs::path& published) {
-  for (const db::TableDifference& d : db::diff_database_files(candidate, published))
-    if (d.status != db::DiffStatus::compared || d.resampled || d.max_abs != 0.0) return false;
-  return true;
-}
-
 struct Publication {
   std::string version;  ///< empty: nothing published
   bool new_version = false;
@@ -56,14 +48,13 @@ Publication publish(const PipelineArgs& a, const workflows::PipelineCampaign& ca
   if (!r.passed()) return {"", false, "Not published: the candidate failed acceptance."};
   const db::Registry registry(a.registry);
   const std::vector<db::IndexEntry> versions = registry.list();
-  if (a.version.empty() && !versions.empty()) {
-    const db::IndexEntry& newest = versions.back();
-    if (same_tables(r.candidate, registry.resolve(newest.version)))
-      return {newest.version, false,
-              fmt::format("Already published: the candidate's tables are those of version {} "
-                          "in {}, bit for bit.",
-                          newest.version, a.registry)};
-  }
+  // Any version, not only the newest: a rerun must not publish 1.0.0's tables as 1.3.0.
+  if (const std::optional<db::IndexEntry> same = registry.version_with_same_tables(r.candidate))
+    return {same->version, false,
+            fmt::format("Already published: the candidate's tables are those of version {} "
+                        "in {}, bit for bit.",
+                        same->version, a.registry)};
+  const bool fresh = !registry.exists();
   db::SemanticVersion next{1, 0, 0};
   if (!a.version.empty()) {
     next = db::require_semantic_version(a.version);
@@ -80,9 +71,9 @@ Publication publish(const PipelineArgs& a, const workflows::PipelineCampaign& ca
   request.tailsim_version = TAILSIM_VERSION_STRING;
   request.tailsim_git_hash = TAILSIM_GIT_HASH;
   const db::IndexEntry e = registry.publish(r.candidate, request);
-  return {
-      e.version, true,
-      fmt::format("Published as version {} in {} (sha256 {}).", e.version, a.registry, e.sha256)};
+  return {e.version, true,
+          fmt::format("Published as version {} in {}{} (sha256 {}).", e.version, a.registry,
+                      fresh ? " (a new registry folder)" : "", e.sha256)};
 }
 
 Json result_json(const workflows::PipelineResult& r, const Publication& p, const fs::path& report) {

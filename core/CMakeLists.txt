@@ -12,10 +12,13 @@ add_library(tailsim_core STATIC
   hdf5_file.cpp
   table_hdf5.cpp
   atomic_file.cpp
+  atomic_directory.cpp
   regular_file.cpp
   sha256.cpp
   hdf5_seal.cpp
   hdf5_probe.cpp
+  mass_properties.cpp
+  mass_properties_hdf5.cpp
   aero_database.cpp
   quoted_text.cpp
 )

@@ -11,6 +11,7 @@
 
 #include "core/hdf5_file.h"
 #include "core/input_error.h"
+#include "core/mass_properties_hdf5.h"
 #include "core/table_hdf5.h"
 
 namespace tailsim {
@@ -180,7 +181,8 @@ std::optional<DatabaseKind> parse_database_kind(std::string_view text) {
 
 AeroDatabase::AeroDatabase(DatabaseIdentity identity, WingGeometry wing, TailGeometry tail,
                            WingBodyTables wing_body, TailTables tail_clean, TailTables tail_iced,
-                           DownwashTables downwash, LateralTables lateral)
+                           DownwashTables downwash, LateralTables lateral,
+                           std::optional<AircraftMassProperties> mass_properties)
     : identity_(std::move(identity)),
       wing_(wing),
       tail_(tail),
@@ -188,8 +190,10 @@ AeroDatabase::AeroDatabase(DatabaseIdentity identity, WingGeometry wing, TailGeo
       tail_clean_(std::move(tail_clean)),
       tail_iced_(std::move(tail_iced)),
       downwash_(std::move(downwash)),
-      lateral_(std::move(lateral)) {
+      lateral_(std::move(lateral)),
+      mass_properties_(std::move(mass_properties)) {
   check_geometry(wing_, tail_);
+  if (mass_properties_) check_mass_properties(*mass_properties_);
   check(wing_body_.cx, "/wing_body", "CX_wb", "1", kConfig);
   check(wing_body_.cz, "/wing_body", "CZ_wb", "1", kConfig);
   check(wing_body_.cm, "/wing_body", "Cm_wb", "1", kConfig);
@@ -253,6 +257,7 @@ void write_aero_database(const std::filesystem::path& path, const AeroDatabase& 
       root.write_double_attribute("moment_reference_station", r->station);
       root.write_double_attribute("moment_reference_waterline", r->waterline);
     }
+    if (const auto& m = db.mass_properties()) write_mass_properties(root, *m);
 
     const WingBodyTables& wb = db.wing_body();
     const hdf5::Group g_wb = root.create_group("wing_body");
@@ -308,6 +313,7 @@ AeroDatabase read_aero_database(const std::filesystem::path& path) {
     wing.moment_reference =
         MomentReference{root.read_double_attribute("moment_reference_station"),
                         root.read_double_attribute("moment_reference_waterline")};
+  std::optional<AircraftMassProperties> mass = read_mass_properties(root);
 
   const auto tables = [&root](std::string_view group) {
     hdf5::Group g = root.open_group(group);
@@ -331,7 +337,7 @@ AeroDatabase read_aero_database(const std::filesystem::path& path) {
                         lat("Cn_beta"), lat("Cn_p"), lat("Cn_r"), lat("Cn_da"), lat("Cn_dr")};
   try {
     return AeroDatabase(std::move(id), wing, tail, std::move(wing_body), std::move(clean),
-                        std::move(iced), std::move(downwash), std::move(lateral));
+                        std::move(iced), std::move(downwash), std::move(lateral), std::move(mass));
   } catch (const InputError& e) {
     throw e.in_file(file.name());
   }

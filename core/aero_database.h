@@ -21,6 +21,7 @@
 #include "core/atomic_file.h"
 #include "core/gridded_table.h"
 #include "core/ice_state.h"
+#include "core/mass_properties.h"
 
 namespace tailsim {
 
@@ -130,10 +131,12 @@ class AeroDatabase {
  public:
   /// Throws InputError (channel = the table's path, e.g. "/tail/iced/CL_t") when a table
   /// has another name, value unit or axis list than the schema's, or when a geometry
-  /// value is not finite, a length not positive, or an area negative.
+  /// value is not finite, a length not positive, or an area negative, or when the mass
+  /// properties (optional: nothing = not recorded) fail check_mass_properties.
   AeroDatabase(DatabaseIdentity identity, WingGeometry wing, TailGeometry tail,
                WingBodyTables wing_body, TailTables tail_clean, TailTables tail_iced,
-               DownwashTables downwash, LateralTables lateral);
+               DownwashTables downwash, LateralTables lateral,
+               std::optional<AircraftMassProperties> mass_properties = std::nullopt);
 
   const DatabaseIdentity& identity() const noexcept { return identity_; }
   const WingGeometry& wing() const noexcept { return wing_; }
@@ -145,6 +148,10 @@ class AeroDatabase {
   const DownwashTables& downwash() const noexcept { return downwash_; }
   const LateralTables& lateral() const noexcept { return lateral_; }
   const SharedGrids& shared_grids() const noexcept { return shared_; }
+  /// The mass properties the file records (group /mass_properties); nothing if it does not.
+  const std::optional<AircraftMassProperties>& mass_properties() const noexcept {
+    return mass_properties_;
+  }
 
  private:
   DatabaseIdentity identity_;
@@ -156,6 +163,7 @@ class AeroDatabase {
   DownwashTables downwash_;
   LateralTables lateral_;
   SharedGrids shared_;
+  std::optional<AircraftMassProperties> mass_properties_;
 };
 
 /// Writes the database as one HDF5 file, published atomically as `mode` says.

@@ -16,13 +16,17 @@ add_library(tailsim_database_builder STATIC
   registry.cpp
   registry_gc.cpp
   registry_path.cpp
+  database_tables.cpp
+  same_tables.cpp
   table_diff.cpp
   truth_recovery.cpp
   jsbsim_export.cpp
+  csv_export.cpp
+  mat_export.cpp
 )
 find_package(OpenSSL REQUIRED)
 tailsim_module(tailsim_database_builder database_builder)
 target_link_libraries(tailsim_database_builder
   PUBLIC tailsim_windtunnel_data tailsim_core nlohmann_json::nlohmann_json
-  PRIVATE OpenSSL::Crypto fmt::fmt)
+  PRIVATE OpenSSL::Crypto fmt::fmt PkgConfig::MATIO)
 

@@ -500,7 +500,7 @@ BuildResult build_database(const BuildInputs& in) {
   AeroDatabase db(in.identity, in.wing, in.tail, std::move(wb),
                   schema_tail_tables(clean3d, std::move(eta_clean_table)),
                   schema_tail_tables(iced3d, std::move(eta_iced_table)), std::move(downwash),
-                  std::move(lat));
+                  std::move(lat), in.mass_properties);
   return {std::move(db), std::move(report)};
 }
 

@@ -66,6 +66,8 @@ struct BuildInputs {
   DownwashGeometry downwash{};
   PowerEffect power{};
   BuildOptions options;
+  /// Recorded in the database as they are (nothing: not recorded).
+  std::optional<AircraftMassProperties> mass_properties;
 };
 
 struct ConfigurationReport {

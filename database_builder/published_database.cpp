@@ -126,7 +126,8 @@ std::string utc_now_iso8601() {
 }
 
 PublishedFile write_published_database(const fs::path& candidate, const fs::path& target,
-                                       const ReleaseRequest& request) {
+                                       const ReleaseRequest& request,
+                                       const std::function<void(const fs::path&)>& check) {
   // Read once, hash those bytes and check those bytes: a candidate changed meanwhile on
   // disk cannot slip in between the hash and the copy.
   const std::string bytes = read_bytes(candidate);
@@ -152,6 +153,7 @@ PublishedFile write_published_database(const fs::path& candidate, const fs::path
       where.file = candidate.string();
       throw InputError(std::move(where), e.problem(), e.fix());
     }
+    if (check) check(temp);
   });
   return meta;
 }

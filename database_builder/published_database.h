@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -49,10 +50,13 @@ std::string utc_now_iso8601();
 /// existing target (Publish::no_clobber). InputError if the candidate is not a regular
 /// file (a FIFO or a device is refused before it is read), is not a readable tailsim
 /// database of this schema's major version, is already published, or carries an invalid
-/// valid_range_<i>; nothing appears at `target` on any failure.
-PublishedFile write_published_database(const std::filesystem::path& candidate,
-                                       const std::filesystem::path& target,
-                                       const ReleaseRequest& request);
+/// valid_range_<i>; nothing appears at `target` on any failure. `check`, if given, is
+/// called with the finished temporary file before it is moved into place; what it throws
+/// is passed on unchanged and nothing is published.
+PublishedFile write_published_database(
+    const std::filesystem::path& candidate, const std::filesystem::path& target,
+    const ReleaseRequest& request,
+    const std::function<void(const std::filesystem::path& written)>& check = {});
 
 /// The release metadata of a published file (InputError if it is not one).
 struct ReleaseInfo {

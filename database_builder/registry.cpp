@@ -14,6 +14,7 @@
 #include "core/regular_file.h"
 #include "database_builder/registry_gc.h"
 #include "database_builder/registry_lock.h"
+#include "database_builder/same_tables.h"
 #include "database_builder/sha256.h"
 
 namespace tailsim::database_builder {
@@ -248,8 +249,17 @@ IndexEntry Registry::publish(const fs::path& candidate, const ReleaseRequest& re
                       "publish under a new version number");
   };
   if (!folder_exists(folder_)) {
+    // Only the registry folder itself is made: a mistyped --registry a/b/c is refused
+    // instead of growing a tree.
+    const fs::path parent = folder_.has_parent_path() ? folder_.parent_path() : fs::path(".");
     std::error_code ec;
-    fs::create_directories(folder_, ec);
+    if (!fs::is_directory(parent, ec))
+      throw file_error(
+          folder_,
+          "the registry folder does not exist, and neither does its parent " + parent.string(),
+          "give --registry an existing registry, or a new folder inside an existing "
+          "one");
+    fs::create_directory(folder_, ec);
     if (ec)
       throw file_error(folder_, "cannot create the registry folder: " + ec.message(),
                        "check the path and the permissions of its parent folder");
@@ -259,8 +269,18 @@ IndexEntry Registry::publish(const fs::path& candidate, const ReleaseRequest& re
     // Shared: other publishers run alongside, `db gc` waits until the rename is done.
     const RegistryLock publishing(lock_path(), LockMode::shared);
     if (find(list(), version) != nullptr) throw refuse();
+    // On the bytes being published (the temporary), not on the candidate's path, which
+    // could change in between.
+    const auto refuse_same_tables = [this](const fs::path& temp) {
+      if (const std::optional<IndexEntry> same = version_with_same_tables(temp))
+        throw file_error(
+            folder_ / same->file,
+            "the candidate's tables are bit for bit those of version " + same->version + " in " +
+                folder_.string() + ": nothing new to publish",
+            "use version " + same->version + ", or publish a candidate whose tables differ");
+    };
     try {
-      written = write_published_database(candidate, target, request);
+      written = write_published_database(candidate, target, request, refuse_same_tables);
     } catch (const InputError& e) {
       std::error_code ec;
       if (fs::symlink_status(target, ec).type() != fs::file_type::not_found &&
@@ -293,10 +313,28 @@ IndexEntry Registry::publish(const fs::path& candidate, const ReleaseRequest& re
   return mine;
 }
 
-VerifyReport Registry::verify() const {
+bool Registry::exists() const { return folder_exists(folder_); }
+
+void Registry::require_folder() const {
   if (!folder_exists(folder_))
     throw file_error(folder_, "no registry folder here",
                      "give --registry the folder that holds index.json");
+}
+
+std::optional<IndexEntry> Registry::version_with_same_tables(const fs::path& file) const {
+  const std::vector<StoredTable> mine = read_stored_tables(file);
+  for (const IndexEntry& e : list()) {
+    if (check_hash(folder_, e).status != "ok") continue;
+    try {
+      if (same_tables(mine, read_stored_tables(folder_ / e.file))) return e;
+    } catch (const InputError&) {  // unreadable: verify's business, not a duplicate
+    }
+  }
+  return std::nullopt;
+}
+
+VerifyReport Registry::verify() const {
+  require_folder();
   VerifyReport report;
   const std::vector<IndexEntry> entries = list();
   for (const IndexEntry& e : entries) {
@@ -330,6 +368,7 @@ VerifyReport Registry::verify() const {
 }
 
 fs::path Registry::resolve(std::string_view version) const {
+  require_folder();
   const std::vector<IndexEntry> entries = list();
   const IndexEntry* e = find(entries, version);
   if (e == nullptr)

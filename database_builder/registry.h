@@ -61,15 +61,32 @@ class Registry {
   std::filesystem::path lock_path() const { return folder_ / ".index.lock"; }
   std::filesystem::path file_for(const SemanticVersion& v) const;
 
+  /// True if the folder exists; InputError naming it if something else than a folder is
+  /// there.
+  bool exists() const;
+  /// InputError naming the folder unless it exists: what `db list`, `show`, `verify` and a
+  /// version given by number need, so a mistyped --registry fails instead of looking empty.
+  void require_folder() const;
+
   /// The index's entries sorted by version; none if there is no index (or no folder) yet.
   /// InputError naming index.json if it is malformed or not a regular file, naming the
   /// folder if that is not a directory.
   std::vector<IndexEntry> list() const;
 
-  /// Publishes `candidate` as request.version (creating the folder if needed). InputError
-  /// if the version is already in the index or its file exists (the existing file is not
-  /// touched), or as write_published_database says. Holds the registry lock shared while
-  /// its temporary file exists and exclusive while it updates the index.
+  /// The first listed version (in version order) whose tables are bit for bit those of the
+  /// database `file` (same_tables.h); nothing if none. A listed version whose file fails
+  /// its hash check or does not read is skipped ('db verify' reports it).
+  std::optional<IndexEntry> version_with_same_tables(const std::filesystem::path& file) const;
+
+  /// Publishes `candidate` as request.version. A registry folder that does not exist is
+  /// created, but only inside an existing folder (a mistyped --registry a/b/c must not
+  /// make a tree). InputError if the version is already in the index or its file exists
+  /// (the existing file is not touched), if a listed version holds the same tables
+  /// (version_with_same_tables, checked on the bytes being published; the message names
+  /// it), or as write_published_database says. Holds the registry lock shared while its
+  /// temporary file exists and exclusive while it updates the index. Two publishers of the
+  /// same tables under different versions at the same instant may both pass the check
+  /// (docs/publishing.md "Concurrency").
   IndexEntry publish(const std::filesystem::path& candidate, const ReleaseRequest& request) const;
 
   /// Re-hashes every listed file and reads it back. InputError if the folder does not
@@ -77,8 +94,9 @@ class Registry {
   VerifyReport verify() const;
 
   /// The file of a listed version after checking its SHA-256 against the index.
-  /// InputError if the version is not listed, its file is missing, not a regular file, or
-  /// does not match (the message names the file, the expected and the found SHA-256).
+  /// InputError if the registry folder does not exist, the version is not listed, its file is
+  /// missing, not a regular file, or does not match (the message names the file, the expected and
+  /// the found SHA-256).
   std::filesystem::path resolve(std::string_view version) const;
 
  private:

@@ -8,6 +8,7 @@
 #include "core/input_error.h"
 #include "core/regular_file.h"
 #include "database_builder/registry.h"
+#include "database_builder/semantic_version.h"
 
 namespace tailsim::database_builder {
 namespace {
@@ -89,6 +90,15 @@ fs::path check_database_file(const fs::path& file) {
                        " but is not a version its index lists",
                    "use a listed version ('tailsim db list --registry " + place->folder.string() +
                        "'), or copy the file out of the registry folder");
+}
+
+fs::path resolve_database_spec(std::string_view spec, const fs::path& registry) {
+  if (parse_semantic_version(spec)) return Registry(registry).resolve(spec);
+  const fs::path file{std::string(spec)};
+  if (type_at(file) == fs::file_type::not_found)
+    throw file_error(file, "neither a version X.Y.Z nor an existing file",
+                     "give a version from 'tailsim db list' or the path of a database .h5");
+  return check_database_file(file);
 }
 
 void refuse_output_in_registry(const fs::path& output) {

@@ -13,6 +13,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <string_view>
 
 namespace tailsim::database_builder {
 
@@ -29,6 +30,12 @@ std::optional<RegistryPlace> registry_place(const std::filesystem::path& file);
 /// Registry::resolve checks). InputError naming the file otherwise: missing, not a regular
 /// file, in a registry but not listed, or damaged (expected and found SHA-256).
 std::filesystem::path check_database_file(const std::filesystem::path& file);
+
+/// What a command's VERSION argument names (`db show`, `diff`, `export`): a version X.Y.Z
+/// of the registry `registry` (Registry::resolve: the folder must exist, the version be
+/// listed and its SHA-256 match) or the path of a database file (check_database_file).
+std::filesystem::path resolve_database_spec(std::string_view spec,
+                                            const std::filesystem::path& registry);
 
 /// InputError naming `output` if it lies in a registry: an export or any other output
 /// must never replace a published version or the index.

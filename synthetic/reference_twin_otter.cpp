@@ -7,6 +7,7 @@
 
 #include "core/units.h"
 #include "database_builder/tail_tables_from_sections.h"
+#include "simulator/twin_otter_mass.h"
 #include "synthetic/section_data.h"
 
 namespace tailsim::synthetic {
@@ -107,6 +108,23 @@ EstimatedTotals reference_twin_otter_totals() {
   return t;
 }
 
+namespace {
+
+// The analyses' 10,000 lb (simulator/twin_otter_mass.h); the seed gives no c.g. position.
+AircraftMassProperties reference_mass_properties() {
+  const simulator::MassProperties<double> m = simulator::twin_otter_mass();
+  return {m.mass,
+          m.ixx,
+          m.iyy,
+          m.izz,
+          m.ixz,
+          std::nullopt,
+          "seed Table 3.1 at 10,000 lb (inertias linear in weight between its 9,943 and 10,957 lb "
+          "entries); no c.g. given"};
+}
+
+}  // namespace
+
 BuildInputs reference_twin_otter_inputs() {
   DatabaseIdentity identity{
       "reference-twin-otter",
@@ -157,7 +175,8 @@ BuildInputs reference_twin_otter_inputs() {
       std::move(iced),
       DownwashGeometry{},
       PowerEffect{},
-      std::move(options)};
+      std::move(options),
+      reference_mass_properties()};
 }
 
 AeroDatabase reference_twin_otter() {

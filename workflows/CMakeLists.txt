@@ -20,6 +20,7 @@ add_library(tailsim_workflows STATIC
   tuning_model.cpp
   database_tuning.cpp
   pipeline_campaign.cpp
+  records_mass_properties.cpp
   pipeline_run.cpp
   pipeline_report.cpp
 )

@@ -60,6 +60,11 @@ struct BuildCampaignRanges {
   Range flap{-15.0, 60.0, "deg"};
   Range cl_max{0.5, 6.0, ""};
   Range cd_min_increment{0.0, 0.5, ""};
+  // [mass_properties]: a 1 m model (a few lb) to a 100 t transport (220,000 lb).
+  Range weight{1.0, 300000.0, "lb"};
+  Range inertia{1e-4, 1e8, "kg m^2"};
+  Range product_of_inertia{-1e8, 1e8, "kg m^2"};
+  Range cg_position{-500.0, 500.0, "ft"};
 };
 constexpr BuildCampaignRanges kRange{};
 // Breakpoints of the alpha grid, 2 extent / step + 1 (the fitted breakpoints replace those
@@ -88,12 +93,43 @@ EstimatedTotals estimate_totals(const std::vector<std::filesystem::path>& files,
   return estimate_campaign_totals(maneuvers, options).totals;
 }
 
+// [mass_properties] (optional): recorded in the database as they are.
+std::optional<AircraftMassProperties> mass_properties(const Reader& r, const toml::table& root) {
+  if (!root.get("mass_properties")) return std::nullopt;
+  const toml::table& m = r.table(root, "mass_properties");
+  r.known(m,
+          {"weight_lb", "ixx_kg_m2", "iyy_kg_m2", "izz_kg_m2", "ixz_kg_m2", "cg_station_ft",
+           "cg_waterline_ft", "source"},
+          "[mass_properties]");
+  AircraftMassProperties p;
+  p.mass = r.need_in(m, "weight_lb", kRange.weight) * units::kPoundMass;
+  p.ixx = r.need_in(m, "ixx_kg_m2", kRange.inertia);
+  p.iyy = r.need_in(m, "iyy_kg_m2", kRange.inertia);
+  p.izz = r.need_in(m, "izz_kg_m2", kRange.inertia);
+  p.ixz = r.need_in(m, "ixz_kg_m2", kRange.product_of_inertia);
+  const std::optional<double> station = r.number_in(m, "cg_station_ft", kRange.cg_position);
+  const std::optional<double> waterline = r.number_in(m, "cg_waterline_ft", kRange.cg_position);
+  if (station.has_value() != waterline.has_value())
+    r.fail(m.source(), station ? "cg_waterline_ft" : "cg_station_ft",
+           "[mass_properties] gives one of cg_station_ft and cg_waterline_ft",
+           "give both c.g. coordinates or neither");
+  if (station) p.cg = CgLocation{*station * kFoot, *waterline * kFoot};
+  p.source = *r.text(m, "source", true);
+  try {
+    check_mass_properties(p);
+  } catch (const InputError& e) {
+    r.fail(m.source(), "mass_properties", e.problem(), e.fix());
+  }
+  return p;
+}
+
 }  // namespace
 
 Campaign read_campaign(const std::filesystem::path& path, const EstimatedTotals* totals) {
   const Reader r(path, "docs/database-build.md");
   const toml::table root = r.parse();
-  r.known(root, {"campaign", "inputs", "tail", "geometry", "options", "flaps"}, "the campaign");
+  r.known(root, {"campaign", "inputs", "tail", "geometry", "options", "flaps", "mass_properties"},
+          "the campaign");
   const auto relative = [&](const std::string& p) { return r.relative(p); };
 
   const toml::table& c = r.table(root, "campaign");
@@ -283,14 +319,14 @@ Campaign read_campaign(const std::filesystem::path& path, const EstimatedTotals*
   };
   std::ostringstream json;
   json << toml::json_formatter{root};
-  return Campaign{
-      BuildInputs{std::move(identity), wing, tail,
-                  totals                   ? *totals
-                  : maneuver_paths.empty() ? read_estimated_totals_csv(totals_path)
-                                           : estimate_totals(maneuver_paths, path),
-                  section("clean_ice", "baseline"), section("iced_ice", "LEWICE"), std::move(clean),
-                  std::move(iced), DownwashGeometry{}, PowerEffect{}, std::move(options)},
-      totals_path, section_path, json.str(), maneuver_paths};
+  return Campaign{BuildInputs{std::move(identity), wing, tail,
+                              totals                   ? *totals
+                              : maneuver_paths.empty() ? read_estimated_totals_csv(totals_path)
+                                                       : estimate_totals(maneuver_paths, path),
+                              section("clean_ice", "baseline"), section("iced_ice", "LEWICE"),
+                              std::move(clean), std::move(iced), DownwashGeometry{}, PowerEffect{},
+                              std::move(options), mass_properties(r, root)},
+                  totals_path, section_path, json.str(), maneuver_paths};
 }
 
 }  // namespace tailsim::workflows

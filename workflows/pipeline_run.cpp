@@ -25,6 +25,7 @@
 #include "workflows/database_source.h"
 #include "workflows/database_tuning.h"
 #include "workflows/maneuver_replay.h"
+#include "workflows/records_mass_properties.h"
 
 namespace tailsim::workflows {
 namespace {
@@ -424,6 +425,13 @@ PipelineResult run_pipeline(const PipelineCampaign& campaign, const PipelineOpti
   start = std::chrono::steady_clock::now();
   Campaign build = read_campaign(campaign.build, &out.estimation.totals);
   adopt_estimation_geometry(build, estimation, axes, out.notes);
+  if (auto mass = records_mass_properties(
+          estimation, fmt::format("mean of the {} estimation records of {} ({})", estimation.size(),
+                                  campaign.path.filename().string(), campaign.name))) {
+    out.notes.push_back(
+        fmt::format("mass properties: the mean of the estimation records', {:.1f} kg", mass->mass));
+    build.inputs.mass_properties = std::move(mass);
+  }
   for (const std::string& note : out.notes) o.progress(fmt::format("build     {}", note));
   const bool local =
       std::any_of(out.estimation.configurations.begin(), out.estimation.configurations.end(),

@@ -136,7 +136,8 @@ AeroDatabase tuned_database(const AeroDatabase& db, const std::vector<TuningPara
   id.kind = DatabaseKind::candidate;
   id.description = fmt::format("{} (output-error tuned; /provenance lists the changes)",
                                db.identity().description);
-  return AeroDatabase(id, db.wing(), db.tail_geometry(), wb, clean, iced, db.downwash(), lat);
+  return AeroDatabase(id, db.wing(), db.tail_geometry(), wb, clean, iced, db.downwash(), lat,
+                      db.mass_properties());
 }
 
 }  // namespace tailsim::workflows
