@@ -11,8 +11,9 @@ tailsim_add_test(NAME database_build_test
 # the simulator's linear database (tests may link the simulator; the library does not).
 tailsim_add_test(NAME publishing_test
   SOURCES semantic_version_test.cpp registry_test.cpp table_diff_test.cpp
-    truth_recovery_test.cpp
-  LIBS tailsim_database_builder tailsim_simulator tailsim_synthetic nlohmann_json::nlohmann_json)
+    truth_recovery_test.cpp table_export_test.cpp
+  LIBS tailsim_database_builder tailsim_simulator tailsim_synthetic nlohmann_json::nlohmann_json
+    PkgConfig::MATIO)
 
 # JSBSim export, read back with libxml2 and compared with the simulator's build-up.
 find_package(LibXml2 REQUIRED)

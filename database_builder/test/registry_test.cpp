@@ -7,12 +7,15 @@
 
 #include <catch2/catch.hpp>
 #include <chrono>
+#include <cmath>
 #include <fstream>
+#include <functional>
 #include <future>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <regex>
+#include <span>
 #include <string>
 #include <thread>
 #include <vector>
@@ -25,6 +28,7 @@
 #include "database_builder/registry_gc.h"
 #include "database_builder/registry_lock.h"
 #include "database_builder/registry_path.h"
+#include "database_builder/same_tables.h"
 #include "database_builder/sha256.h"
 #include "tests/candidate_database.h"
 #include "tests/edit_hdf5.h"
@@ -45,6 +49,12 @@ ReleaseRequest request(const char* version, const char* notes = "test release") 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// A candidate whose tables differ from those of write_candidate and of every other k
+// (Cm_alpha scaled by 1 + k/100): a registry refuses to publish one set of tables twice.
+fs::path variant(const TempDir& dir, int k) {
+  return write_candidate(dir.path() / ("variant" + std::to_string(k) + ".h5"), 1.0 + 0.01 * k);
 }
 
 // Only the registry's own files: index, lock, version files.
@@ -203,7 +213,7 @@ TEST_CASE("verify finds a flipped byte, a missing file and an unindexed file") {
   const fs::path candidate = write_candidate(dir.path() / "candidate.h5");
   const Registry registry(dir.path() / "tables");
   registry.publish(candidate, request("1.0.0"));
-  registry.publish(candidate, request("1.1.0"));
+  registry.publish(variant(dir, 1), request("1.1.0"));
   REQUIRE(registry.verify().ok());
   const fs::path file = registry.folder() / "v1.0.0.h5";
   {
@@ -247,7 +257,7 @@ TEST_CASE("the next publish adopts a version file whose index update was lost") 
   fs::copy_file(first.folder() / "v1.0.0.h5", registry.folder() / "v1.0.0.h5");
   // A damaged file under a version name is not adopted.
   std::ofstream(registry.folder() / "v0.9.0.h5") << "truncated";
-  registry.publish(candidate, request("1.1.0"));
+  registry.publish(variant(dir, 1), request("1.1.0"));
   const std::vector<IndexEntry> listed = registry.list();
   REQUIRE(listed.size() == 2);
   CHECK(listed[0].version == "1.0.0");
@@ -261,9 +271,10 @@ TEST_CASE("the next publish adopts a version file whose index update was lost") 
 
 TEST_CASE("the index is sorted by semantic version and has the documented shape") {
   const TempDir dir;
-  const fs::path candidate = write_candidate(dir.path() / "candidate.h5");
   const Registry registry(dir.path() / "tables");
-  for (const char* v : {"1.10.0", "1.9.0", "0.1.2"}) registry.publish(candidate, request(v));
+  int k = 0;
+  for (const char* v : {"1.10.0", "1.9.0", "0.1.2"})
+    registry.publish(variant(dir, ++k), request(v));
   const nlohmann::json doc = nlohmann::json::parse(slurp(registry.index_path()));
   CHECK(doc["schema"] == "tailsim-database-registry");
   CHECK(doc["schema_version"] == 1);
@@ -300,7 +311,6 @@ int wait_exit(pid_t pid) {
 
 TEST_CASE("concurrent publishers: different versions all land, the same version once") {
   const TempDir dir;
-  const fs::path candidate = write_candidate(dir.path() / "candidate.h5");
   const Registry registry(dir.path() / "tables");
   constexpr int kRounds = 12;
   std::vector<std::string> expected;
@@ -308,10 +318,13 @@ TEST_CASE("concurrent publishers: different versions all land, the same version 
     const std::string a = "0." + std::to_string(round) + ".0";
     const std::string b = "0." + std::to_string(round) + ".1";
     const std::string same = "1." + std::to_string(round) + ".0";
-    const pid_t pa = spawn_publish(candidate, registry.folder(), a);
-    const pid_t pb = spawn_publish(candidate, registry.folder(), b);
-    const pid_t p1 = spawn_publish(candidate, registry.folder(), same);
-    const pid_t p2 = spawn_publish(candidate, registry.folder(), same);
+    // Each version its own tables; the two publishers of one version the same ones.
+    const fs::path ca = variant(dir, 3 * round + 1), cb = variant(dir, 3 * round + 2),
+                   cs = variant(dir, 3 * round + 3);
+    const pid_t pa = spawn_publish(ca, registry.folder(), a);
+    const pid_t pb = spawn_publish(cb, registry.folder(), b);
+    const pid_t p1 = spawn_publish(cs, registry.folder(), same);
+    const pid_t p2 = spawn_publish(cs, registry.folder(), same);
     CHECK(wait_exit(pa) == 0);
     CHECK(wait_exit(pb) == 0);
     const int c1 = wait_exit(p1), c2 = wait_exit(p2);
@@ -344,7 +357,8 @@ TEST_CASE("a publisher killed at any instant leaves no version or a whole one") 
   constexpr int kKills = 30;
   for (int i = 0; i < kKills; ++i) {
     const std::string v = "2." + std::to_string(i) + ".0";
-    const pid_t pid = spawn_publish(candidate, registry.folder(), v);
+    const fs::path tables = variant(dir, i + 1);  // before the clock: not part of the span
+    const pid_t pid = spawn_publish(tables, registry.folder(), v);
     std::this_thread::sleep_for(std::chrono::microseconds(delay(random)));
     ::kill(pid, SIGKILL);
     wait_exit(pid);
@@ -358,7 +372,7 @@ TEST_CASE("a publisher killed at any instant leaves no version or a whole one") 
     }
   }
   // One more publish adopts every whole orphan; the stale temporaries are only reported.
-  registry.publish(candidate, request("3.0.0"));
+  registry.publish(variant(dir, 100), request("3.0.0"));
   const VerifyReport r = registry.verify();
   CHECK(r.ok());
   CHECK(r.unindexed.empty());
@@ -372,7 +386,7 @@ Registry two_versions(const TempDir& dir) {
   const fs::path candidate = write_candidate(dir.path() / "candidate.h5");
   const Registry registry(dir.path() / "tables");
   registry.publish(candidate, request("1.0.0"));
-  registry.publish(candidate, request("1.1.0"));
+  registry.publish(variant(dir, 1), request("1.1.0"));
   return registry;
 }
 
@@ -575,7 +589,7 @@ TEST_CASE("a symlink under a version name is not adopted") {
   const Registry registry(dir.path() / "tables");
   registry.publish(candidate, request("1.0.0"));
   fs::create_symlink(elsewhere.folder() / "v5.0.0.h5", registry.folder() / "v5.0.0.h5");
-  registry.publish(candidate, request("1.1.0"));
+  registry.publish(variant(dir, 1), request("1.1.0"));
   CHECK(registry.list().size() == 2);
   CHECK(registry.verify().unindexed == std::vector<std::string>{"v5.0.0.h5"});
 }
@@ -670,6 +684,128 @@ TEST_CASE("after the kill test's stale temporaries, gc leaves a clean registry")
   CHECK(r.ok());
   CHECK(r.stale_temporaries.empty());
   CHECK(only_registry_files(registry.folder()));
+}
+
+// ---- One set of tables, one version (docs/publishing.md "Identical tables") ----
+
+TEST_CASE("publishing tables bit-identical to a listed version is refused, naming it") {
+  const TempDir dir;
+  const fs::path candidate = write_candidate(dir.path() / "candidate.h5");
+  const Registry registry(dir.path() / "tables");
+  registry.publish(candidate, request("1.0.0"));
+  registry.publish(variant(dir, 1), request("1.1.0"));
+  const std::string index = slurp(registry.index_path());
+  // The same file again, and a rebuild with other identity and provenance but the same
+  // tables: both are 1.0.0's tables, although 1.1.0 is the newest version.
+  const fs::path rebuilt = dir.path() / "rebuilt.h5";
+  fs::copy_file(candidate, rebuilt);
+  tailsim::test::edit_hdf5(rebuilt, [](const hdf5::Group& root) {
+    root.remove_attribute("description");
+    root.write_string_attribute("description", "rebuilt on another day");
+    root.create_group("provenance").write_string_attribute("campaign_sha256", std::string(64, 'b'));
+  });
+  for (const fs::path& again : {candidate, rebuilt}) {
+    INFO(again);
+    try {
+      registry.publish(again, request("1.2.0"));
+      FAIL("published tables that version 1.0.0 holds");
+    } catch (const InputError& e) {
+      CHECK(e.where().file == (registry.folder() / "v1.0.0.h5").string());
+      CHECK_THAT(e.problem(), Catch::Contains("bit for bit those of version 1.0.0"));
+    }
+    CHECK_FALSE(fs::exists(registry.folder() / "v1.2.0.h5"));
+    CHECK(slurp(registry.index_path()) == index);
+    CHECK(only_registry_files(registry.folder()));  // no temporary left
+  }
+  REQUIRE(registry.version_with_same_tables(rebuilt));
+  CHECK(registry.version_with_same_tables(rebuilt)->version == "1.0.0");
+  CHECK(registry.version_with_same_tables(dir.path() / "variant1.h5")->version == "1.1.0");
+  CHECK_FALSE(registry.version_with_same_tables(variant(dir, 2)));
+  registry.publish(variant(dir, 2), request("1.2.0"));  // new tables: published
+  CHECK(registry.list().size() == 3);
+}
+
+TEST_CASE("same_tables tells one ulp, a signed zero, a policy and a table path apart") {
+  const TempDir dir;
+  const std::vector<StoredTable> a = read_stored_tables(write_candidate(dir.path() / "a.h5"));
+  REQUIRE(a.size() == 33);
+  CHECK(same_tables(a, a));
+  CHECK(same_tables(dir.path() / "a.h5", write_candidate(dir.path() / "b.h5")));
+  // The linear database's Cm0_trim_bias is 0 everywhere (simulator/linear_database.h).
+  const auto bias = std::find_if(a.begin(), a.end(), [](const StoredTable& t) {
+    return t.path == "/wing_body/Cm0_trim_bias";
+  });
+  REQUIRE(bias != a.end());
+  const std::size_t at = static_cast<std::size_t>(bias - a.begin());
+  REQUIRE(bias->table.values()[3] == 0.0);
+  const auto changed = [&](const std::function<GriddedTable(const GriddedTable&)>& edit) {
+    std::vector<StoredTable> b = a;
+    b[at].table = edit(b[at].table);
+    return b;
+  };
+  const auto with_value = [](const GriddedTable& t, double v) {
+    std::vector<double> values = t.values();
+    values[3] = v;
+    return GriddedTable(t.name(), t.unit(), t.description(), t.grid().axes(), std::move(values));
+  };
+  CHECK_FALSE(same_tables(a, changed([&](const GriddedTable& t) {
+                            return with_value(
+                                t, std::nextafter(0.0, 1.0));  // one ulp (the smallest subnormal)
+                          })));
+  // 0.0 made -0.0: equal as numbers, not as bits.
+  CHECK_FALSE(same_tables(a, changed([&](const GriddedTable& t) { return with_value(t, -0.0); })));
+  CHECK_FALSE(same_tables(
+      a, changed([](const GriddedTable& t) {
+        std::vector<Axis> axes = t.grid().axes();
+        axes[0].out_of_range =
+            axes[0].out_of_range == OutOfRange::clamp ? OutOfRange::error : OutOfRange::clamp;
+        return GriddedTable(t.name(), t.unit(), t.description(), std::move(axes), t.values());
+      })));
+  std::vector<StoredTable> renamed = a;
+  renamed[at].path += "_other";
+  CHECK_FALSE(same_tables(a, renamed));
+  CHECK_FALSE(same_tables(a, std::span(a).first(32)));
+  // Attributes beyond the table format (fitted ranges, release metadata) do not count.
+  std::vector<StoredTable> annotated = a;
+  annotated[at].attributes.push_back({"valid_range_0", std::vector<double>{0.0, 0.1}});
+  CHECK(same_tables(a, annotated));
+}
+
+TEST_CASE("publish makes a registry folder only inside an existing folder") {
+  const TempDir dir;
+  const fs::path candidate = write_candidate(dir.path() / "candidate.h5");
+  const Registry deep(dir.path() / "a" / "b" / "c");
+  try {
+    deep.publish(candidate, request("1.0.0"));
+    FAIL("made a folder tree for a registry");
+  } catch (const InputError& e) {
+    CHECK(e.where().file == deep.folder().string());
+    CHECK_THAT(e.problem(), Catch::Contains("neither does its parent"));
+  }
+  CHECK_FALSE(fs::exists(dir.path() / "a"));
+  const Registry fresh(dir.path() / "new");
+  CHECK_FALSE(fresh.exists());
+  fresh.publish(candidate, request("1.0.0"));
+  CHECK(fresh.exists());
+  CHECK(fresh.list().size() == 1);
+}
+
+TEST_CASE("a registry folder that does not exist: resolve and verify refuse, naming it") {
+  const TempDir dir;
+  const Registry missing(dir.path() / "typo");
+  CHECK(missing.list().empty());  // nothing published yet: what publish starts from
+  for (const auto& call : std::vector<std::function<void()>>{
+           [&] { missing.require_folder(); }, [&] { (void)missing.verify(); },
+           [&] { (void)missing.resolve("1.0.0"); }}) {
+    try {
+      call();
+      FAIL("a missing registry passed");
+    } catch (const InputError& e) {
+      CHECK(e.where().file == missing.folder().string());
+      CHECK_THAT(e.problem(), Catch::Contains("no registry folder"));
+    }
+  }
+  CHECK_FALSE(fs::exists(missing.folder()));
 }
 
 }  // namespace
