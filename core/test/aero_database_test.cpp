@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -74,7 +75,9 @@ struct Parts {
                          t("Cn_r", 62),    t("Cn_da", 63),   t("Cn_dr", 64)};
   }();
 
-  AeroDatabase make() const { return AeroDatabase(id, wing, tail, wb, clean, iced, dw, lat); }
+  std::optional<AircraftMassProperties> mass;
+
+  AeroDatabase make() const { return AeroDatabase(id, wing, tail, wb, clean, iced, dw, lat, mass); }
 };
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
@@ -192,6 +195,53 @@ TEST_CASE("aero database: HDF5 round trip is bit-exact", "[aero_database]") {
 
   // no_clobber refuses to overwrite a released file.
   CHECK_THROWS_AS(write_aero_database(file, db, Publish::no_clobber), InputError);
+}
+
+TEST_CASE("aero database: mass properties round trip, or are not recorded", "[aero_database]") {
+  const TempDir dir;
+  Parts parts;
+  const fs::path none = dir.path() / "none.h5";
+  write_aero_database(none, parts.make(), Publish::replace);
+  CHECK_FALSE(read_aero_database(none).mass_properties());  // an older file: not recorded
+  CHECK_FALSE(hdf5::File::open(none).root().exists("mass_properties"));
+
+  // Seed Table 3.1's low weight, in SI (docs/simulator.md), with a c.g. that is not.
+  parts.mass = AircraftMassProperties{
+      9943.0 * 0.45359237,         26189.0, 33459.0, 47918.0, 1490.0, CgLocation{6.1, -0.25},
+      "seed Table 3.1, low weight"};
+  const fs::path file = dir.path() / "mass.h5";
+  write_aero_database(file, parts.make(), Publish::replace);
+  const std::optional<AircraftMassProperties> back = read_aero_database(file).mass_properties();
+  REQUIRE(back);
+  CHECK(*back == *parts.mass);  // every double bit for bit, the source text
+  // The layout of docs/aero-database.md "Mass properties".
+  const hdf5::Group g = hdf5::File::open(file).root().open_group("mass_properties");
+  CHECK(g.attribute_names() == std::vector<std::string>{"cg_station", "cg_waterline", "ixx", "ixz",
+                                                        "iyy", "izz", "mass", "source"});
+  CHECK(g.read_double_attribute("mass") == 9943.0 * 0.45359237);
+  CHECK(g.read_string_attribute("source") == "seed Table 3.1, low weight");
+
+  parts.mass->cg.reset();
+  write_aero_database(file, parts.make(), Publish::replace);
+  CHECK_FALSE(read_aero_database(file).mass_properties()->cg);
+
+  const auto refused = [&parts](auto change, const std::string& text) {
+    Parts p = parts;
+    change(*p.mass);
+    try {
+      p.make();
+      FAIL("accepted: " << text);
+    } catch (const InputError& e) {
+      CHECK(e.where().channel == "/mass_properties");
+      CHECK_THAT(e.problem(), Contains(text));
+    }
+  };
+  refused([](AircraftMassProperties& m) { m.mass = 0.0; }, "mass");
+  refused([](AircraftMassProperties& m) { m.iyy = std::nan(""); }, "Iyy");
+  // 40000^2 = 1.6e9 > Ixx Izz = 26189 x 47918 = 1.25e9.
+  refused([](AircraftMassProperties& m) { m.ixz = 40000.0; }, "positive definite");
+  refused([](AircraftMassProperties& m) { m.source.clear(); }, "where they come from");
+  refused([](AircraftMassProperties& m) { m.cg = CgLocation{INFINITY, 0.0}; }, "c.g.");
 }
 
 TEST_CASE("aero database: construction validates names, units and axes", "[aero_database]") {

@@ -56,6 +56,45 @@ TEST_CASE("the shipped build campaign reads", "[build_campaign]") {
         Approx(tailsim::units::kDegree));
 }
 
+TEST_CASE("the shipped campaign's mass properties: seed Table 3.1 at 10,000 lb",
+          "[build_campaign]") {
+  const auto m = read_campaign(kCampaigns / "twin_otter.toml").inputs.mass_properties;
+  REQUIRE(m);
+  CHECK(m->mass == Approx(10000.0 * 0.45359237).epsilon(1e-15));  // lb -> kg, exactly
+  // Linear in weight between 9,943 lb (26,189 ...) and 10,957 lb (26,659 ...) kg m^2,
+  // written to 3 decimals: s = 57/1014.
+  CHECK(m->ixx == Approx(26189.0 + 470.0 * 57.0 / 1014.0).margin(5e-4));
+  CHECK(m->iyy == Approx(33459.0 + 1190.0 * 57.0 / 1014.0).margin(5e-4));
+  CHECK(m->izz == Approx(47918.0 + 3730.0 * 57.0 / 1014.0).margin(5e-4));
+  CHECK(m->ixz == Approx(1490.0 + 70.0 * 57.0 / 1014.0).margin(5e-4));
+  CHECK_FALSE(m->cg);
+  CHECK(m->source.find("seed Table 3.1") != std::string::npos);
+}
+
+TEST_CASE("[mass_properties]: ranges, both c.g. coordinates or neither, optional",
+          "[build_campaign]") {
+  const TempDir dir;
+  const fs::path heavy = campaign_with(dir, "weight_lb = 10000.0", "weight_lb = 1e7");
+  check_range_error(config_error([&] { read_campaign(heavy); }), heavy, "weight_lb",
+                    "1..300000 lb");
+  const fs::path half =
+      campaign_with(dir, "weight_lb = 10000.0", "weight_lb = 10000.0\ncg_station_ft = 20.0");
+  check_names(config_error([&] { read_campaign(half); }), half, "cg_waterline_ft");
+  const fs::path both = campaign_with(dir, "weight_lb = 10000.0",
+                                      "weight_lb = 10000.0\ncg_station_ft = 20.0\n"
+                                      "cg_waterline_ft = -1.0");
+  const auto cg = read_campaign(both).inputs.mass_properties->cg;
+  REQUIRE(cg);
+  CHECK(cg->station == Approx(20.0 * 0.3048));
+  CHECK(cg->waterline == Approx(-0.3048));
+  // Without the table the database records none.
+  const std::string text = shipped();
+  const std::size_t from = text.find("[mass_properties]"), to = text.find("[tail]");
+  REQUIRE(from < to);
+  const auto c = read_campaign(campaign_with(dir, text.substr(from, to - from), ""));
+  CHECK_FALSE(c.inputs.mass_properties);
+}
+
 TEST_CASE("a runaway alpha grid is an error naming the key, before any memory goes",
           "[build_campaign]") {
   const TempDir dir;
