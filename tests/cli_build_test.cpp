@@ -66,6 +66,11 @@ TEST_CASE("tailsim build with no campaign builds the shipped one from the repo r
   CHECK(j["configurations"].size() == 15);  // flaps 0..40 x CT 0, 0.07, 0.14
   const tailsim::AeroDatabase db = tailsim::read_aero_database(out);
   CHECK(db.identity().kind == tailsim::DatabaseKind::candidate);
+  // The campaign's [mass_properties]: 10,000 lb, seed Table 3.1's inertias interpolated.
+  REQUIRE(db.mass_properties());
+  CHECK(db.mass_properties()->mass == Approx(10000.0 * 0.45359237));
+  CHECK(db.mass_properties()->iyy == Approx(33459.0 + 1190.0 * 57.0 / 1014.0).margin(5e-4));
+  CHECK(db.mass_properties()->source.find("seed Table 3.1") != std::string::npos);
 
   const auto file = tailsim::hdf5::File::open(out);
   const auto prov = file.root().open_group("provenance");

@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +18,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/aero_database.h"
+#include "simulator/linear_database.h"
 #include "tests/candidate_database.h"
 #include "tests/run_command.h"
 #include "tests/temp_dir.h"
@@ -33,16 +36,20 @@ std::string q(const fs::path& p) { return std::string("'").append(p.string()).ap
 
 bool single_line(const std::string& s) { return !s.empty() && s.find('\n') == s.size() - 1; }
 
+// "db publish 'CANDIDATE'": every publication in this file starts with it, so an option
+// every publish needs is added here once.
+std::string publish_args(const fs::path& candidate) { return "db publish " + q(candidate); }
+
 TEST_CASE("db publish twice with one version: exit 1, file and index unchanged") {
   const TempDir dir;
   const fs::path c = write_candidate(dir.path() / "c.h5");
   const fs::path c2 = write_candidate(dir.path() / "c2.h5", 1.2);
   const fs::path reg = dir.path() / "tables";
-  const auto first = run_tailsim("db publish " + q(c) + " --version 1.0.0 --notes 'first one'" +
+  const auto first = run_tailsim(publish_args(c) + " --version 1.0.0 --notes 'first one'" +
                                  " --registry " + q(reg));
   REQUIRE(first.exit_code == 0);
   const std::string file = slurp(reg / "v1.0.0.h5"), index = slurp(reg / "index.json");
-  const auto again = run_tailsim("db publish " + q(c2) + " --version 1.0.0 --registry " + q(reg));
+  const auto again = run_tailsim(publish_args(c2) + " --version 1.0.0 --registry " + q(reg));
   CHECK(again.exit_code == 1);
   CHECK(single_line(again.err));
   CHECK(again.err.find("already published") != std::string::npos);
@@ -56,32 +63,30 @@ TEST_CASE("db publish with a bad version or candidate leaves no file") {
   const fs::path reg = dir.path() / "tables";
   for (const char* bad : {"1.0", "1.0.0-rc1", "01.0.0", "x"}) {
     INFO(bad);
-    const auto r =
-        run_tailsim("db publish " + q(c) + " --version '" + bad + "' --registry " + q(reg));
+    const auto r = run_tailsim(publish_args(c) + " --version '" + bad + "' --registry " + q(reg));
     CHECK(r.exit_code == 1);
     CHECK(single_line(r.err));
   }
   CHECK_FALSE(fs::exists(reg));
   const fs::path junk = dir.write("junk.h5", "garbage");
-  CHECK(run_tailsim("db publish " + q(junk) + " --version 1.0.0 --registry " + q(reg)).exit_code ==
-        1);
+  CHECK(run_tailsim(publish_args(junk) + " --version 1.0.0 --registry " + q(reg)).exit_code == 1);
   for (const auto& e : fs::directory_iterator(reg))  // only the empty lock file
     CHECK(e.path().filename() == ".index.lock");
-  CHECK(run_tailsim("db publish " + q(c) + " --registry " + q(reg)).exit_code == 2);  // usage
+  CHECK(run_tailsim(publish_args(c) + " --registry " + q(reg)).exit_code == 2);  // usage
 }
 
 TEST_CASE("db list --json has the contract shape, and the default registry is ./tables") {
   const TempDir dir;
   const fs::path c = write_candidate(dir.path() / "c.h5");
   // Run from inside the temporary folder so the default ./tables is used.
-  const auto r = std::system(("cd " + q(dir.path()) + " && '" + TAILSIM_EXE + "' db publish " +
-                              q(c) + " --version 0.1.0 >/dev/null 2>&1")
+  const auto r = std::system(("cd " + q(dir.path()) + " && '" + TAILSIM_EXE + "' " +
+                              publish_args(c) + " --version 0.1.0 >/dev/null 2>&1")
                                  .c_str());
   REQUIRE(r == 0);
   REQUIRE(fs::exists(dir.path() / "tables" / "v0.1.0.h5"));
   const fs::path reg = dir.path() / "tables";
-  REQUIRE(run_tailsim("db publish " + q(c) + " --version 0.10.0 --registry " + q(reg)).exit_code ==
-          0);
+  const fs::path c2 = write_candidate(dir.path() / "c2.h5", 1.1);  // new tables
+  REQUIRE(run_tailsim(publish_args(c2) + " --version 0.10.0 --registry " + q(reg)).exit_code == 0);
   const auto list = run_tailsim("db list --json --registry " + q(reg));
   REQUIRE(list.exit_code == 0);
   const auto doc = nlohmann::json::parse(list.out);
@@ -100,11 +105,10 @@ TEST_CASE("db list --json has the contract shape, and the default registry is ./
 TEST_CASE("db verify passes a clean registry and fails on one corrupted byte") {
   const TempDir dir;
   const fs::path c = write_candidate(dir.path() / "c.h5");
+  const fs::path c2 = write_candidate(dir.path() / "c2.h5", 1.1);
   const fs::path reg = dir.path() / "tables";
-  REQUIRE(run_tailsim("db publish " + q(c) + " --version 1.0.0 --registry " + q(reg)).exit_code ==
-          0);
-  REQUIRE(run_tailsim("db publish " + q(c) + " --version 1.1.0 --registry " + q(reg)).exit_code ==
-          0);
+  REQUIRE(run_tailsim(publish_args(c) + " --version 1.0.0 --registry " + q(reg)).exit_code == 0);
+  REQUIRE(run_tailsim(publish_args(c2) + " --version 1.1.0 --registry " + q(reg)).exit_code == 0);
   const auto ok = run_tailsim("db verify --json --registry " + q(reg));
   CHECK(ok.exit_code == 0);
   CHECK(nlohmann::json::parse(ok.out)["ok"] == true);
@@ -134,10 +138,8 @@ TEST_CASE("db diff reports per-table max and RMS change and where") {
   const fs::path reg = dir.path() / "tables";
   const fs::path c1 = write_candidate(dir.path() / "c1.h5");
   const fs::path c2 = write_candidate(dir.path() / "c2.h5", 1.25);  // Cm_alpha x 1.25
-  REQUIRE(run_tailsim("db publish " + q(c1) + " --version 1.0.0 --registry " + q(reg)).exit_code ==
-          0);
-  REQUIRE(run_tailsim("db publish " + q(c2) + " --version 1.1.0 --registry " + q(reg)).exit_code ==
-          0);
+  REQUIRE(run_tailsim(publish_args(c1) + " --version 1.0.0 --registry " + q(reg)).exit_code == 0);
+  REQUIRE(run_tailsim(publish_args(c2) + " --version 1.1.0 --registry " + q(reg)).exit_code == 0);
   const auto r = run_tailsim("db diff 1.0.0 1.1.0 --json --registry " + q(reg));
   REQUIRE(r.exit_code == 0);
   const auto doc = nlohmann::json::parse(r.out);
@@ -170,9 +172,8 @@ TEST_CASE("db show prints release metadata and per-table ranges") {
   const TempDir dir;
   const fs::path reg = dir.path() / "tables";
   const fs::path c = write_candidate(dir.path() / "c.h5");
-  REQUIRE(
-      run_tailsim("db publish " + q(c) + " --version 2.0.0 --notes 'hello' --registry " + q(reg))
-          .exit_code == 0);
+  REQUIRE(run_tailsim(publish_args(c) + " --version 2.0.0 --notes 'hello' --registry " + q(reg))
+              .exit_code == 0);
   const auto r = run_tailsim("db show 2.0.0 --json --registry " + q(reg));
   REQUIRE(r.exit_code == 0);
   const auto doc = nlohmann::json::parse(r.out);
@@ -188,8 +189,7 @@ TEST_CASE("db export --jsbsim writes well-formed JSBSim aerodynamics XML") {
   const TempDir dir;
   const fs::path reg = dir.path() / "tables";
   const fs::path c = write_candidate(dir.path() / "c.h5");
-  REQUIRE(run_tailsim("db publish " + q(c) + " --version 1.0.0 --registry " + q(reg)).exit_code ==
-          0);
+  REQUIRE(run_tailsim(publish_args(c) + " --version 1.0.0 --registry " + q(reg)).exit_code == 0);
   const fs::path out = dir.path() / "aero.xml";
   const auto r = run_tailsim("db export --jsbsim 1.0.0 --out " + q(out) + " --registry " + q(reg));
   REQUIRE(r.exit_code == 0);
@@ -241,14 +241,15 @@ bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
-// A registry with versions 1.0.0 and 1.1.0 published from one candidate.
+// A registry with versions 1.0.0 (c.h5) and 1.1.0 (c2.h5, other tables).
 fs::path published_registry(const TempDir& dir) {
-  const fs::path c = write_candidate(dir.path() / "c.h5");
   const fs::path reg = dir.path() / "tables";
-  for (const char* v : {"1.0.0", "1.1.0"})
-    REQUIRE(
-        run_tailsim("db publish " + q(c) + " --version " + v + " --registry " + q(reg)).exit_code ==
-        0);
+  const std::pair<const char*, double> versions[] = {{"1.0.0", 1.0}, {"1.1.0", 1.1}};
+  for (const auto& [v, scale] : versions) {
+    const fs::path c = write_candidate(dir.path() / (scale == 1.0 ? "c.h5" : "c2.h5"), scale);
+    REQUIRE(run_tailsim(publish_args(c) + " --version " + v + " --registry " + q(reg)).exit_code ==
+            0);
+  }
   return reg;
 }
 
@@ -496,7 +497,7 @@ TEST_CASE("a lock file that is a directory stops a publish before any file is wr
   const fs::path c = write_candidate(dir.path() / "c.h5");
   const fs::path reg = dir.path() / "tables";
   fs::create_directories(reg / ".index.lock");
-  const auto r = run_tailsim("db publish " + q(c) + " --version 1.0.0 --registry " + q(reg));
+  const auto r = run_tailsim(publish_args(c) + " --version 1.0.0 --registry " + q(reg));
   CHECK(r.exit_code == 1);
   CHECK(single_line(r.err));
   CHECK(contains(r.err, (reg / ".index.lock").string()));
@@ -511,7 +512,7 @@ TEST_CASE("db publish refuses a FIFO as candidate without blocking, leaving noth
   const fs::path reg = dir.path() / "tables";
   const fs::path fifo = dir.path() / "c.h5";
   REQUIRE(::mkfifo(fifo.c_str(), 0644) == 0);
-  const auto r = run_within("db publish " + q(fifo) + " --version 1.0.0 --registry " + q(reg), 20);
+  const auto r = run_within(publish_args(fifo) + " --version 1.0.0 --registry " + q(reg), 20);
   CHECK(r.exit_code == 1);
   CHECK(single_line(r.err));
   CHECK(contains(r.err, "FIFO"));
@@ -580,4 +581,221 @@ TEST_CASE("db gc removes stale publisher temporaries and nothing else") {
   const auto nowhere = run_tailsim("db gc --registry " + q(dir.path() / "typo"));
   CHECK(nowhere.exit_code == 1);
   CHECK(single_line(nowhere.err));
+}
+
+// ---- One set of tables per version, registries that must exist, --db VERSION everywhere,
+// mass properties, CSV and MATLAB exports (issue 21 "Registry" and "Contents"). ----
+
+namespace {
+
+std::vector<std::string> names_in(const fs::path& folder) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(folder)) names.push_back(e.path().filename());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+}  // namespace
+
+TEST_CASE("db publish of tables bit-identical to a listed version: exit 1 naming it") {
+  const TempDir dir;
+  const fs::path reg = published_registry(dir);  // 1.0.0 = c.h5, 1.1.0 = c2.h5
+  const std::string index = slurp(reg / "index.json");
+  // The same file as another version, and a candidate rebuilt with the same tables.
+  const fs::path rebuilt = write_candidate(dir.path() / "rebuilt.h5");
+  for (const auto& [candidate, holder] :
+       {std::pair{dir.path() / "c2.h5", "1.1.0"}, {rebuilt, "1.0.0"}}) {
+    INFO(candidate);
+    const auto r = run_tailsim(publish_args(candidate) + " --version 1.2.0 --registry " + q(reg));
+    CHECK(r.exit_code == 1);
+    CHECK(single_line(r.err));
+    CHECK(contains(r.err, std::string("bit for bit those of version ") + holder));
+    CHECK(contains(r.err, (reg / (std::string("v") + holder + ".h5")).string()));
+    CHECK_FALSE(fs::exists(reg / "v1.2.0.h5"));
+    CHECK(slurp(reg / "index.json") == index);
+    CHECK(names_in(reg) ==
+          std::vector<std::string>{".index.lock", "index.json", "v1.0.0.h5", "v1.1.0.h5"});
+  }
+  const fs::path changed = write_candidate(dir.path() / "c3.h5", 1.2);
+  CHECK(run_tailsim(publish_args(changed) + " --version 1.2.0 --registry " + q(reg)).exit_code ==
+        0);
+}
+
+TEST_CASE("list, show, verify and --db on a registry that does not exist: exit 1 naming it") {
+  const TempDir dir;
+  const fs::path typo = dir.path() / "typo";
+  for (const std::string& args : std::vector<std::string>{
+           "db list", "db list --json", "db verify", "db verify --json", "db show 1.0.0",
+           "db show 1.0.0 --json", "db diff 1.0.0 1.1.0",
+           "db export 1.0.0 --csv " + q(dir.path() / "out"), "trim --db 1.0.0" + kTrimPoint}) {
+    INFO(args);
+    const auto r = run_tailsim(args + " --registry " + q(typo));
+    CHECK(r.exit_code == 1);
+    CHECK(single_line(r.err));
+    CHECK(contains(r.err, typo.string()));
+    CHECK(contains(r.err, "no registry folder"));
+    if (contains(args, "--json")) {  // the error document, never "ok": true
+      const auto doc = nlohmann::json::parse(r.out);
+      CHECK(doc.contains("error"));
+      CHECK_FALSE(doc.contains("ok"));
+    }
+  }
+  CHECK_FALSE(fs::exists(typo));
+  CHECK_FALSE(fs::exists(dir.path() / "out"));
+}
+
+TEST_CASE("db publish creates a registry folder only inside an existing one, and says so") {
+  const TempDir dir;
+  const fs::path c = write_candidate(dir.path() / "c.h5");
+  const auto deep =
+      run_tailsim(publish_args(c) + " --version 1.0.0 --registry " + q(dir.path() / "a/b/c"));
+  CHECK(deep.exit_code == 1);
+  CHECK(single_line(deep.err));
+  CHECK(contains(deep.err, "does not exist"));
+  CHECK(contains(deep.err, (dir.path() / "a/b").string()));
+  CHECK_FALSE(fs::exists(dir.path() / "a"));
+  const fs::path fresh = dir.path() / "new";
+  const auto made = run_tailsim(publish_args(c) + " --version 1.0.0 --registry " + q(fresh));
+  CHECK(made.exit_code == 0);
+  CHECK(contains(made.err, "created the registry folder " + fresh.string()));
+  const fs::path c2 = write_candidate(dir.path() / "c2.h5", 1.1);
+  const auto again = run_tailsim(publish_args(c2) + " --version 1.1.0 --registry " + q(fresh));
+  CHECK(again.exit_code == 0);
+  CHECK_FALSE(contains(again.err, "created"));  // only the first time
+}
+
+TEST_CASE("every command with --db takes VERSION --registry DIR, hash checked") {
+  const TempDir dir;
+  const fs::path reg = published_registry(dir);
+  const fs::path copy = dir.path() / "copy.h5";  // the same bytes, outside any registry
+  fs::copy_file(reg / "v1.0.0.h5", copy);
+  const fs::path sim_case = dir.write("case.toml", R"(duration_s = 2.0
+[trim]
+kcas = 100.0
+alt_ft = 7000.0
+flap_deg = 0.0
+[inputs]
+elevator_deg = [[0.0, 0.0], [0.5, -1.0], [1.0, 0.0]]
+)");
+  const std::string maneuver =
+      q(fs::path(TAILSIM_SOURCE_DIR) / "data/campaign/f00_ct000_clean_lon_e3211_105kt.csv");
+  // What follows --db in each command; {} is where the database goes.
+  const std::vector<std::pair<std::string, std::string>> commands = {
+      {"trim", kTrimPoint},
+      {"linear", " --kcas 100 --alt-ft 7000 --flap-deg 0 --ct 0.05 --json"},
+      {"vn", " --flap-deg 0 --ct 0 --kcas-count 2 --json"},
+      {"sim", " --case " + q(sim_case) + " --json"},
+      {"pushover", " --flap-deg 0 --kcas 100 --ice clean --command elevator --json"},
+      {"replay", " " + maneuver + " --json"},
+      {"tune", " --maneuvers " + maneuver + " --params Cmq_wb --json --out "}};
+  for (const auto& [command, rest] : commands) {
+    INFO(command);
+    const bool tune = command == "tune";
+    const auto by_version = run_tailsim(command + " --db 1.0.0 --registry " + q(reg) + rest +
+                                        (tune ? q(dir.path() / "tuned_v.h5") : std::string()));
+    const auto by_copy = run_tailsim(command + " --db " + q(copy) + rest +
+                                     (tune ? q(dir.path() / "tuned_c.h5") : std::string()));
+    CHECK(by_version.exit_code == 0);
+    CHECK(by_version.exit_code == by_copy.exit_code);
+    if (!tune) CHECK(by_version.out == by_copy.out);  // tune's JSON names its own output
+  }
+  flip_byte_near_end(reg / "v1.0.0.h5");
+  for (const auto& [command, rest] : commands)
+    for (const std::string& db : {"1.0.0 --registry " + q(reg), q(reg / "v1.0.0.h5")}) {
+      INFO(command + " --db " + db);
+      const auto r = run_tailsim(command + " --db " + db + rest +
+                                 (command == "tune" ? q(dir.path() / "t.h5") : std::string()));
+      CHECK(r.exit_code == 1);
+      CHECK(contains(r.err, (reg / "v1.0.0.h5").string()));
+      CHECK(contains(r.err, "SHA-256"));
+    }
+  CHECK_FALSE(fs::exists(dir.path() / "t.h5"));
+}
+
+TEST_CASE("db show: mass properties with their source, or not recorded") {
+  const TempDir dir;
+  const fs::path reg = published_registry(dir);  // the linear candidates record none
+  const auto none = run_tailsim("db show 1.0.0 --json --registry " + q(reg));
+  REQUIRE(none.exit_code == 0);
+  CHECK(nlohmann::json::parse(none.out)["mass_properties"].is_null());
+  CHECK(contains(run_tailsim("db show 1.0.0 --registry " + q(reg)).out,
+                 "mass properties: not recorded"));
+
+  tailsim::simulator::LinearDatabaseInput in = tailsim::simulator::uiuc_twin_otter_linear();
+  in.identity.kind = tailsim::DatabaseKind::candidate;
+  const tailsim::AeroDatabase plain = tailsim::simulator::make_linear_database(in);
+  const tailsim::AircraftMassProperties mass{4535.9237,
+                                             26189.0,
+                                             33459.0,
+                                             47918.0,
+                                             1490.0,
+                                             tailsim::CgLocation{6.25, 0.5},
+                                             "weighed on 2026-12-01"};
+  const fs::path c = dir.path() / "weighed.h5";
+  tailsim::write_aero_database(
+      c,
+      tailsim::AeroDatabase(plain.identity(), plain.wing(), plain.tail_geometry(),
+                            plain.wing_body(), plain.tail(tailsim::IceState::clean),
+                            plain.tail(tailsim::IceState::iced), plain.downwash(), plain.lateral(),
+                            mass),
+      tailsim::Publish::replace);
+  // Shown by path: its tables are 1.0.0's, so the registry would not take it as a version.
+  const auto shown = run_tailsim("db show " + q(c) + " --json");
+  REQUIRE(shown.exit_code == 0);
+  const auto m = nlohmann::json::parse(shown.out)["mass_properties"];
+  CHECK(m["mass_kg"] == 4535.9237);
+  CHECK(m["ixx_kg_m2"] == 26189.0);
+  CHECK(m["iyy_kg_m2"] == 33459.0);
+  CHECK(m["izz_kg_m2"] == 47918.0);
+  CHECK(m["ixz_kg_m2"] == 1490.0);
+  CHECK(m["cg_station_m"] == 6.25);
+  CHECK(m["cg_waterline_m"] == 0.5);
+  CHECK(m["source"] == "weighed on 2026-12-01");
+  const std::string text = run_tailsim("db show " + q(c)).out;
+  CHECK(contains(text, "mass properties (weighed on 2026-12-01):"));
+  CHECK(contains(text, "c.g. station 6.2500 m, waterline 0.5000 m"));
+}
+
+TEST_CASE("db export VERSION --csv DIR | --mat FILE | --jsbsim FILE.xml") {
+  const TempDir dir;
+  const fs::path reg = published_registry(dir);
+  const std::string at = " --registry " + q(reg);
+  const fs::path csv = dir.path() / "csv";
+  const auto r = run_tailsim("db export 1.1.0 --csv " + q(csv) + at);
+  REQUIRE(r.exit_code == 0);
+  CHECK(names_in(csv).size() == 33);
+  const std::string cx = slurp(csv / "wing_body__CX_wb.csv");
+  CHECK(contains(cx, "# source: 1.1.0 (sha256 " + sha256_in_index(reg, "1.1.0") + ")\n"));
+  CHECK(contains(cx, "# attribute valid_range_source: [\"breakpoints\",\"breakpoints\","));
+  CHECK(contains(cx, "\nalpha_rad,flap_rad,thrust_coefficient_1,CX_wb_1\n"));
+  // Never over an existing folder, nor inside a registry.
+  const auto again = run_tailsim("db export 1.1.0 --csv " + q(csv) + at);
+  CHECK(again.exit_code == 1);
+  CHECK(single_line(again.err));
+  CHECK(slurp(csv / "wing_body__CX_wb.csv") == cx);
+  CHECK(run_tailsim("db export 1.1.0 --csv " + q(reg / "csv") + at).exit_code == 1);
+  CHECK_FALSE(fs::exists(reg / "csv"));
+
+  const fs::path mat = dir.path() / "tables.mat";
+  REQUIRE(run_tailsim("db export 1.1.0 --mat " + q(mat) + at).exit_code == 0);
+  CHECK(slurp(mat).starts_with("MATLAB 5.0 MAT-file, tailsim db export of 1.1.0"));
+  const std::string mat_bytes = slurp(mat);
+  CHECK(run_tailsim("db export 1.1.0 --mat " + q(mat) + at).exit_code == 1);
+  CHECK(slurp(mat) == mat_bytes);
+  CHECK(run_tailsim("db export 1.1.0 --mat " + q(reg / "t.mat") + at).exit_code == 1);
+
+  // VERSION first, and the older --jsbsim VERSION --out FILE: the same XML.
+  const fs::path a = dir.path() / "a.xml", b = dir.path() / "b.xml";
+  REQUIRE(run_tailsim("db export 1.1.0 --jsbsim " + q(a) + at).exit_code == 0);
+  REQUIRE(run_tailsim("db export --jsbsim 1.1.0 --out " + q(b) + at).exit_code == 0);
+  CHECK(slurp(a) == slurp(b));
+  CHECK(contains(slurp(a), "aerodynamics"));
+  // Usage: no format, two formats, --out with VERSION first.
+  for (const char* args : {"db export 1.1.0", "db export 1.1.0 --csv x --mat y.mat",
+                           "db export 1.1.0 --jsbsim x.xml --out y.xml", "db export --csv x"}) {
+    INFO(args);
+    CHECK(run_tailsim(std::string(args) + at).exit_code == 2);
+  }
+  CHECK(run_tailsim("db export 9.9.9 --csv " + q(dir.path() / "none") + at).exit_code == 1);
+  CHECK_FALSE(fs::exists(dir.path() / "none"));
 }
