@@ -73,7 +73,7 @@ Publication publish(const PipelineArgs& a, const workflows::PipelineCampaign& ca
   const db::IndexEntry e = registry.publish(r.candidate, request);
   return {e.version, true,
           fmt::format("Published as version {} in {}{} (sha256 {}).", e.version, a.registry,
-                      fresh ? " (a new registry folder)" : "", e.sha256)};
+                      fresh ? ", a registry folder made for it" : "", e.sha256)};
 }
 
 Json result_json(const workflows::PipelineResult& r, const Publication& p, const fs::path& report) {

@@ -428,8 +428,8 @@ PipelineResult run_pipeline(const PipelineCampaign& campaign, const PipelineOpti
   if (auto mass = records_mass_properties(
           estimation, fmt::format("mean of the {} estimation records of {} ({})", estimation.size(),
                                   campaign.path.filename().string(), campaign.name))) {
-    out.notes.push_back(
-        fmt::format("mass properties: the mean of the estimation records', {:.1f} kg", mass->mass));
+    out.notes.push_back(fmt::format(
+        "mass properties: the mean of the estimation records' ({:.1f} kg)", mass->mass));
     build.inputs.mass_properties = std::move(mass);
   }
   for (const std::string& note : out.notes) o.progress(fmt::format("build     {}", note));
