@@ -9,6 +9,8 @@ add_library(tailsim_cli STATIC
   db_commands.cpp
   envelope_json.cpp
   envelope_warnings.cpp
+  db_export_command.cpp
+  mass_properties_json.cpp
   estimate_command.cpp
   estimate_output_error.cpp
   linear_command.cpp

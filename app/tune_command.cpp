@@ -169,7 +169,7 @@ void add_tune_command(CLI::App& app, int& result) {
       "with the nonlinear simulator; write the tuned candidate");
   cmd->add_option(
          "--db", o->db,
-         "Starting database: reference, a version X.Y.Z of --registry, or a database .h5 file")
+         "Starting database: reference, a published X.Y.Z (see --registry) or a database .h5")
       ->required();
   add_registry_option(*cmd, o->registry);
   cmd->add_option("--maneuvers", o->files, "CSV, SIDPAC .mat or campaign .h5 maneuver files")

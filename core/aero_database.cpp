@@ -11,6 +11,7 @@
 
 #include "core/hdf5_file.h"
 #include "core/input_error.h"
+#include "core/mass_properties_hdf5.h"
 #include "core/table_hdf5.h"
 
 namespace tailsim {
@@ -181,7 +182,8 @@ std::optional<DatabaseKind> parse_database_kind(std::string_view text) {
 AeroDatabase::AeroDatabase(DatabaseIdentity identity, WingGeometry wing, TailGeometry tail,
                            WingBodyTables wing_body, TailTables tail_clean, TailTables tail_iced,
                            DownwashTables downwash, LateralTables lateral,
-                           DatabaseEnvelope envelope)
+                           DatabaseEnvelope envelope,
+                           std::optional<AircraftMassProperties> mass_properties)
     : identity_(std::move(identity)),
       wing_(wing),
       tail_(tail),
@@ -190,8 +192,10 @@ AeroDatabase::AeroDatabase(DatabaseIdentity identity, WingGeometry wing, TailGeo
       tail_iced_(std::move(tail_iced)),
       downwash_(std::move(downwash)),
       lateral_(std::move(lateral)),
-      envelope_(std::move(envelope)) {
+      envelope_(std::move(envelope)),
+      mass_properties_(std::move(mass_properties)) {
   check_geometry(wing_, tail_);
+  if (mass_properties_) check_mass_properties(*mass_properties_);
   check(wing_body_.cx, "/wing_body", "CX_wb", "1", kConfig);
   check(wing_body_.cz, "/wing_body", "CZ_wb", "1", kConfig);
   check(wing_body_.cm, "/wing_body", "Cm_wb", "1", kConfig);
@@ -290,6 +294,7 @@ void write_aero_database(const std::filesystem::path& path, const AeroDatabase& 
       root.write_double_attribute("moment_reference_station", r->station);
       root.write_double_attribute("moment_reference_waterline", r->waterline);
     }
+    if (const auto& m = db.mass_properties()) write_mass_properties(root, *m);
 
     const WingBodyTables& wb = db.wing_body();
     const hdf5::Group g_wb = root.create_group("wing_body");
@@ -349,6 +354,7 @@ AeroDatabase read_aero_database(const std::filesystem::path& path) {
     wing.moment_reference =
         MomentReference{root.read_double_attribute("moment_reference_station"),
                         root.read_double_attribute("moment_reference_waterline")};
+  std::optional<AircraftMassProperties> mass = read_mass_properties(root);
 
   const auto tables = [&root](std::string_view group) {
     hdf5::Group g = root.open_group(group);
@@ -378,10 +384,10 @@ AeroDatabase read_aero_database(const std::filesystem::path& path) {
     for (const auto& [path, table] : database_tables(db))
       if (std::optional<TableEnvelope> e = read_table_envelope(root.open_dataset(path.substr(1))))
         envelope.emplace_back(path, std::move(*e));
-    if (envelope.empty()) return db;
+    if (envelope.empty() && !mass) return db;
     return AeroDatabase(db.identity(), db.wing(), db.tail_geometry(), db.wing_body(),
                         db.tail(IceState::clean), db.tail(IceState::iced), db.downwash(),
-                        db.lateral(), std::move(envelope));
+                        db.lateral(), std::move(envelope), std::move(mass));
   } catch (const InputError& e) {
     throw e.in_file(file.name());
   }

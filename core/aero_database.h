@@ -23,6 +23,7 @@
 #include "core/gridded_table.h"
 #include "core/ice_state.h"
 #include "core/table_envelope.h"
+#include "core/mass_properties.h"
 
 namespace tailsim {
 
@@ -136,11 +137,13 @@ class AeroDatabase {
  public:
   /// Throws InputError (channel = the table's path, e.g. "/tail/iced/CL_t") when a table
   /// has another name, value unit or axis list than the schema's, or when a geometry
-  /// value is not finite, a length not positive, or an area negative; or when `envelope`
-  /// names a table the schema has not or does not fit its table (check_envelope).
+  /// value is not finite, a length not positive, or an area negative; when `envelope`
+  /// names a table the schema has not or does not fit its table (check_envelope); or when
+  /// the mass properties (optional: nothing = not recorded) fail check_mass_properties.
   AeroDatabase(DatabaseIdentity identity, WingGeometry wing, TailGeometry tail,
                WingBodyTables wing_body, TailTables tail_clean, TailTables tail_iced,
-               DownwashTables downwash, LateralTables lateral, DatabaseEnvelope envelope = {});
+               DownwashTables downwash, LateralTables lateral, DatabaseEnvelope envelope = {},
+               std::optional<AircraftMassProperties> mass_properties = std::nullopt);
 
   const DatabaseIdentity& identity() const noexcept { return identity_; }
   const WingGeometry& wing() const noexcept { return wing_; }
@@ -154,6 +157,10 @@ class AeroDatabase {
   const SharedGrids& shared_grids() const noexcept { return shared_; }
   /// The tables' validity envelopes (table_envelope.h); empty: none recorded.
   const DatabaseEnvelope& envelope() const noexcept { return envelope_; }
+  /// The mass properties the file records (group /mass_properties); nothing if it does not.
+  const std::optional<AircraftMassProperties>& mass_properties() const noexcept {
+    return mass_properties_;
+  }
 
  private:
   DatabaseIdentity identity_;
@@ -166,6 +173,7 @@ class AeroDatabase {
   LateralTables lateral_;
   SharedGrids shared_;
   DatabaseEnvelope envelope_;
+  std::optional<AircraftMassProperties> mass_properties_;
 };
 
 /// Every table of the database with its path ("/wing_body/CX_wb", ...), in file order.

@@ -501,12 +501,12 @@ BuildResult build_database(const BuildInputs& in) {
   AeroDatabase db(in.identity, in.wing, in.tail, std::move(wb),
                   schema_tail_tables(clean3d, std::move(eta_clean_table)),
                   schema_tail_tables(iced3d, std::move(eta_iced_table)), std::move(downwash),
-                  std::move(lat));
+                  std::move(lat), {}, in.mass_properties);
   // The same tables with what the data behind each covered (build_envelope.h).
   DatabaseEnvelope envelope = build_envelope(in, db);
   AeroDatabase with_envelope(db.identity(), db.wing(), db.tail_geometry(), db.wing_body(),
                              db.tail(IceState::clean), db.tail(IceState::iced), db.downwash(),
-                             db.lateral(), std::move(envelope));
+                             db.lateral(), std::move(envelope), db.mass_properties());
   return {std::move(with_envelope), std::move(report)};
 }
 

@@ -68,6 +68,8 @@ struct BuildInputs {
   PowerEffect power{};
   BuildOptions options;
   DataCoverage coverage{};  ///< for the tables' envelopes (build_envelope.h)
+  /// Recorded in the database as they are (nothing: not recorded).
+  std::optional<AircraftMassProperties> mass_properties;
 };
 
 struct ConfigurationReport {

@@ -7,6 +7,7 @@
 
 #include "core/units.h"
 #include "database_builder/tail_tables_from_sections.h"
+#include "simulator/twin_otter_mass.h"
 #include "synthetic/section_data.h"
 
 namespace tailsim::synthetic {
@@ -118,6 +119,19 @@ SectionCoverage synthetic_runs(const windtunnel_data::SectionDataSet& sections, 
   return c;
 }
 
+// The analyses' 10,000 lb (simulator/twin_otter_mass.h); the seed gives no c.g. position.
+AircraftMassProperties reference_mass_properties() {
+  const simulator::MassProperties<double> m = simulator::twin_otter_mass();
+  return {m.mass,
+          m.ixx,
+          m.iyy,
+          m.izz,
+          m.ixz,
+          std::nullopt,
+          "seed Table 3.1 at 10,000 lb (inertias linear in weight between its 9,943 and 10,957 lb "
+          "entries); no c.g. given"};
+}
+
 }  // namespace
 
 BuildInputs reference_twin_otter_inputs() {
@@ -173,7 +187,8 @@ BuildInputs reference_twin_otter_inputs() {
       std::move(options),
       DataCoverage{{},
                    synthetic_runs(sections, "baseline", speed),
-                   synthetic_runs(sections, "LEWICE", speed)}};
+                   synthetic_runs(sections, "LEWICE", speed)},
+      reference_mass_properties()};
 }
 
 AeroDatabase reference_twin_otter() {

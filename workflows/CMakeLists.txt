@@ -25,6 +25,7 @@ add_library(tailsim_workflows STATIC
   validation_replay.cpp
   derived_database.cpp
   candidate_acceptance.cpp
+  records_mass_properties.cpp
   pipeline_run.cpp
   pipeline_report.cpp
 )

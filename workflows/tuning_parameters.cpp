@@ -138,7 +138,7 @@ AeroDatabase tuned_database(const AeroDatabase& db, const std::vector<TuningPara
                                db.identity().description);
   // Tuned on the data the tables were estimated from: the envelope stays theirs.
   return AeroDatabase(id, db.wing(), db.tail_geometry(), wb, clean, iced, db.downwash(), lat,
-                      db.envelope());
+                      db.envelope(), db.mass_properties());
 }
 
 }  // namespace tailsim::workflows
