@@ -35,7 +35,7 @@ AeroDatabase configured_database(const AeroDatabase& db, double flap,
                     held(l.cy_rudder), held(l.cl_beta), held(l.cl_p), held(l.cl_r),
                     held(l.cl_aileron), held(l.cl_rudder), held(l.cn_beta), held(l.cn_p),
                     held(l.cn_r), held(l.cn_aileron), held(l.cn_rudder)},
-      db.mass_properties());
+      DatabaseEnvelope{}, db.mass_properties());
 }
 
 }  // namespace tailsim::simulator

@@ -741,7 +741,7 @@ TEST_CASE("db show: mass properties with their source, or not recorded") {
       tailsim::AeroDatabase(plain.identity(), plain.wing(), plain.tail_geometry(),
                             plain.wing_body(), plain.tail(tailsim::IceState::clean),
                             plain.tail(tailsim::IceState::iced), plain.downwash(), plain.lateral(),
-                            mass),
+                            plain.envelope(), mass),
       tailsim::Publish::replace);
   // Shown by path: its tables are 1.0.0's, so the registry would not take it as a version.
   const auto shown = run_tailsim("db show " + q(c) + " --json");

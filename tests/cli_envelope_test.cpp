@@ -233,8 +233,8 @@ TEST_CASE("a build without flap-20 maneuvers records flaps 0..10 and estimates n
 
   SECTION("publishing keeps the envelope, the valid ranges now the builder's") {
     const fs::path registry = dir.path() / "tables";
-    const auto p =
-        run_tailsim("db publish " + quoted(c) + " --version 1.0.0 --registry " + quoted(registry));
+    const auto p = run_tailsim("db publish --unaccepted " + quoted(c) +
+                               " --version 1.0.0 --registry " + quoted(registry));
     INFO(p.err);
     REQUIRE(p.exit_code == 0);
     const json v = show("1.0.0", " --registry " + quoted(registry));

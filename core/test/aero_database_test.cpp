@@ -77,7 +77,9 @@ struct Parts {
 
   std::optional<AircraftMassProperties> mass;
 
-  AeroDatabase make() const { return AeroDatabase(id, wing, tail, wb, clean, iced, dw, lat, mass); }
+  AeroDatabase make() const {
+    return AeroDatabase(id, wing, tail, wb, clean, iced, dw, lat, {}, mass);
+  }
 };
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {

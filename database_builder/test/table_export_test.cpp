@@ -122,21 +122,31 @@ TEST_CASE("a table's CSV: header with units and attributes, one row per grid poi
   CHECK(has("# attribute note: [\"multi\\nline\"]"));     // one line, JSON-escaped
   CHECK(has("# attribute count: [7.0]"));
   CHECK(has("# column breakpoint_status_1: one entry per breakpoint of axis 1 (flap)"));
-  CHECK(fields_of(lines[k++]) == std::vector<std::string>{"alpha_rad", "flap_rad",
-                                                          "thrust_coefficient_1", "CX_wb_1",
-                                                          "breakpoint_status_1"});
+  // The reference database's envelope: a status per breakpoint of every axis, so a column
+  // per axis (core/table_envelope.h).
+  const TableEnvelope* envelope = find_envelope(db.envelope(), "/wing_body/CX_wb");
+  REQUIRE(envelope != nullptr);
+  REQUIRE(envelope->status.size() == 3);
+  CHECK(has("# column envelope_status_0: one entry per breakpoint of axis 0 (alpha)"));
+  CHECK(fields_of(lines[k++]) ==
+        std::vector<std::string>{"alpha_rad", "flap_rad", "thrust_coefficient_1", "CX_wb_1",
+                                 "breakpoint_status_1", "envelope_status_0", "envelope_status_1",
+                                 "envelope_status_2"});
   REQUIRE(lines.size() - k == 34 * 5 * 3);
   for (std::size_t i = 0; i < 34; ++i)
     for (std::size_t j = 0; j < 5; ++j)
       for (std::size_t l = 0; l < 3; ++l, ++k) {
         const std::vector<std::string> f = fields_of(lines[k]);
-        REQUIRE(f.size() == 5);
+        REQUIRE(f.size() == 8);
         CHECK(same_bits(parse(f[0]), cx.grid().axis(0).breakpoints[i]));
         CHECK(same_bits(parse(f[1]), cx.grid().axis(1).breakpoints[j]));
         CHECK(same_bits(parse(f[2]), cx.grid().axis(2).breakpoints[l]));
         const double at[] = {parse(f[0]), parse(f[1]), parse(f[2])};
         CHECK(same_bits(parse(f[3]), cx(std::span<const double>(at))));  // a grid point
         CHECK(f[4] == kFlapStatus[j]);
+        CHECK(f[5] == envelope->status[0][i]);
+        CHECK(f[6] == envelope->status[1][j]);
+        CHECK(f[7] == envelope->status[2][l]);
       }
 }
 
