@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "core/aero_database.h"
 #include "core/hdf5_file.h"
 #include "database_builder/acceptance_record.h"
 #include "tests/edit_hdf5.h"
@@ -100,6 +101,13 @@ TEST_CASE("pipeline -> tune -> accept -> publish: provenance kept, lineage walke
     CHECK(child.root().read_string_attribute("source_notes").find("tailsim tune") !=
           std::string::npos);
     CHECK_FALSE(child.root().exists("acceptance"));  // new tables: no record yet
+    // What tuning does not change stays the parent's: the envelopes (the data behind the
+    // tables is the same) and the mass properties.
+    const AeroDatabase parent_db = read_aero_database(v1), tuned_db = read_aero_database(tuned);
+    REQUIRE_FALSE(parent_db.envelope().empty());
+    CHECK(tuned_db.envelope() == parent_db.envelope());
+    REQUIRE(parent_db.mass_properties());
+    CHECK(tuned_db.mass_properties() == parent_db.mass_properties());
   }
 
   // Never accepted: refused, naming the file and both fixes; nothing published.

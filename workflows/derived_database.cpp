@@ -40,7 +40,8 @@ ParentDatabase load_parent_database(std::string_view spec, const fs::path& regis
 
 AeroDatabase with_identity(const AeroDatabase& d, DatabaseIdentity identity) {
   return AeroDatabase(std::move(identity), d.wing(), d.tail_geometry(), d.wing_body(),
-                      d.tail(IceState::clean), d.tail(IceState::iced), d.downwash(), d.lateral());
+                      d.tail(IceState::clean), d.tail(IceState::iced), d.downwash(), d.lateral(),
+                      d.envelope(), d.mass_properties());
 }
 
 void write_derived_database(const fs::path& path, const AeroDatabase& database,
