@@ -121,6 +121,7 @@ BENCHMARK(BM_output_error)
 // One maneuver of `samples` samples (issue 20 goal: 1M samples in under 1.5 GB). The
 // counter peak_rss_MB is the process's peak resident set (getrusage), so it is this case's
 // only when the case runs alone: --benchmark_filter=BM_output_error_samples/1000000.
+// covariance_s is the wall time of the bounds (CRB and corrected errors).
 void BM_output_error_samples(benchmark::State& state) {
   const Data d = make_data(1, static_cast<std::size_t>(state.range(0)));
   OeOptions options;
@@ -136,6 +137,7 @@ void BM_output_error_samples(benchmark::State& state) {
   getrusage(RUSAGE_SELF, &usage);
   state.counters["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
   state.counters["iterations"] = r.iterations;
+  state.counters["covariance_s"] = r.timings.covariance;
 }
 
 BENCHMARK(BM_output_error_samples)

@@ -11,6 +11,7 @@ add_library(tailsim_estimation STATIC
   force_moment_coefficients.cpp
   data_compatibility.cpp
   output_error.cpp
+  output_error_model.cpp
   oe_lateral_model.cpp
   oe_longitudinal_model.cpp
 )

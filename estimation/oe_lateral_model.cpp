@@ -1,5 +1,6 @@
 #include "estimation/oe_lateral_model.h"
 
+#include <array>
 #include <cmath>
 
 #include "core/units.h"
@@ -42,15 +43,27 @@ struct LateralDynamics {
   }
 
   template <class T>
-  static void simulate(const OeRecord& rec, const T* s, const T* l, T* y) {
+  using State = std::array<T, 4>;  // β, p, r, φ
+
+  template <class T>
+  static State<T> initial_state(const T* l) {
+    return {l[0], l[1], l[2], l[3]};
+  }
+
+  // Calls sink(k, y_k) with the kOutputs outputs of samples k = begin .. end − 1 in turn,
+  // advancing x from sample begin to sample end (the last sample's state is not stepped).
+  template <class T, class Sink>
+  static void simulate(const OeRecord& rec, const T* s, const T* l, State<T>& x, Eigen::Index begin,
+                       Eigen::Index end, Sink&& sink) {
     const Eigen::Index n = rec.z.rows();
     const double h = rec.dt;
-    T x[4] = {l[0], l[1], l[2], l[3]};
-    for (Eigen::Index k = 0;; ++k) {
-      output(rec.c, s, l, x, rec.u(k, 1), y + k * kOutputs);
+    for (Eigen::Index k = begin; k < end; ++k) {
+      T y[kOutputs];
+      output(rec.c, s, l, x.data(), rec.u(k, 1), y);
+      sink(k, static_cast<const T*>(y));
       if (k + 1 == n) break;
       T k1[4], xm[4], k2[4];
-      derivative(rec.c, s, l, x, rec.u(k, 0), rec.u(k, 1), k1);
+      derivative(rec.c, s, l, x.data(), rec.u(k, 0), rec.u(k, 1), k1);
       for (int i = 0; i < 4; ++i) xm[i] = x[i] + (0.5 * h) * k1[i];
       const double da = 0.5 * (rec.u(k, 0) + rec.u(k + 1, 0));
       const double dr = 0.5 * (rec.u(k, 1) + rec.u(k + 1, 1));
@@ -146,6 +159,19 @@ class LateralModel final : public OutputErrorModel {
                                      std::shared_ptr<const Eigen::VectorXd> weights,
                                      Differentiation differentiation) const override {
     return detail::make_cost_function<LateralDynamics>(record, std::move(weights), differentiation);
+  }
+
+  std::vector<ceres::CostFunction*> cost_functions(const OeRecord& record,
+                                                   std::shared_ptr<const Eigen::VectorXd> weights,
+                                                   Differentiation differentiation) const override {
+    return detail::make_cost_functions<LateralDynamics>(record, std::move(weights), differentiation,
+                                                        true);
+  }
+
+  bool residual_jacobian(const OeRecord& record, std::shared_ptr<const Eigen::VectorXd> weights,
+                         const Eigen::VectorXd& shared, const Eigen::VectorXd& local,
+                         const JacobianRows& rows) const override {
+    return detail::stream_residual_jacobian<LateralDynamics>(record, *weights, shared, local, rows);
   }
 
  private:

@@ -1,5 +1,6 @@
 #include "estimation/oe_longitudinal_model.h"
 
+#include <array>
 #include <cmath>
 
 #include "core/units.h"
@@ -45,22 +46,33 @@ struct LongitudinalDynamics {
   }
 
   template <class T>
-  static void simulate(const OeRecord& rec, const T* s, const T* l, T* y) {
+  using State = std::array<T, 2>;  // α, q
+
+  template <class T>
+  static State<T> initial_state(const T* l) {
+    return {l[0], l[1]};
+  }
+
+  // Calls sink(k, y_k) with the kOutputs outputs of samples k = begin .. end − 1 in turn,
+  // advancing x from sample begin to sample end (the last sample's state is not stepped).
+  template <class T, class Sink>
+  static void simulate(const OeRecord& rec, const T* s, const T* l, State<T>& x, Eigen::Index begin,
+                       Eigen::Index end, Sink&& sink) {
     const Eigen::Index n = rec.z.rows();
     const double h = rec.dt;
     const double g0 = units::kStandardGravity;
-    T x[2] = {l[0], l[1]};
     double now[kColumns], mid[kColumns];
-    for (Eigen::Index k = 0;; ++k) {
+    for (Eigen::Index k = begin; k < end; ++k) {
       for (int j = 0; j < kColumns; ++j) now[j] = rec.u(k, j);
-      T* yk = y + k * kOutputs;
+      T yk[kOutputs];
       yk[0] = x[0];
       yk[1] = x[1];
       yk[2] = now[7] * rec.c[0] * cz(rec.c, s, l, x[0], now[0]) / (now[10] * g0) + l[4];
+      sink(k, static_cast<const T*>(yk));
       if (k + 1 == n) break;
       for (int j = 0; j < kColumns; ++j) mid[j] = 0.5 * (now[j] + rec.u(k + 1, j));
       T k1[2], xm[2], k2[2];
-      derivative(rec.c, s, l, x, now, k1);
+      derivative(rec.c, s, l, x.data(), now, k1);
       for (int i = 0; i < 2; ++i) xm[i] = x[i] + (0.5 * h) * k1[i];
       derivative(rec.c, s, l, xm, mid, k2);
       for (int i = 0; i < 2; ++i) x[i] = x[i] + h * k2[i];
@@ -157,6 +169,20 @@ class LongitudinalModel final : public OutputErrorModel {
                                      Differentiation differentiation) const override {
     return detail::make_cost_function<LongitudinalDynamics>(record, std::move(weights),
                                                             differentiation);
+  }
+
+  std::vector<ceres::CostFunction*> cost_functions(const OeRecord& record,
+                                                   std::shared_ptr<const Eigen::VectorXd> weights,
+                                                   Differentiation differentiation) const override {
+    return detail::make_cost_functions<LongitudinalDynamics>(record, std::move(weights),
+                                                             differentiation, true);
+  }
+
+  bool residual_jacobian(const OeRecord& record, std::shared_ptr<const Eigen::VectorXd> weights,
+                         const Eigen::VectorXd& shared, const Eigen::VectorXd& local,
+                         const JacobianRows& rows) const override {
+    return detail::stream_residual_jacobian<LongitudinalDynamics>(record, *weights, shared, local,
+                                                                  rows);
   }
 
  private:

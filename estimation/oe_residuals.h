@@ -13,6 +13,14 @@
 
 namespace tailsim::estimation {
 
+/// One weighted residual (y − z)·w: the arithmetic every cost function shares, so residuals
+/// weighed in place (below) and those streamed sample by sample (oe_cost_function.h) agree
+/// bit for bit.
+template <class T>
+T weighted_residual(const T& y, double z, double w) {
+  return (y - z) * w;
+}
+
 /// Turns the simulated outputs `y` of `record` (row-major: y[k·m + j], m = z's columns) into
 /// residuals in place: y_kj ← (y_kj − z_kj)·weights_j.
 template <class T>
@@ -22,7 +30,7 @@ void weigh_residuals(const OeRecord& record, const Eigen::VectorXd& weights, T* 
   for (Eigen::Index k = 0; k < n; ++k)
     for (Eigen::Index j = 0; j < m; ++j) {
       T& r = y[k * m + j];
-      r = (r - record.z(k, j)) * weights[j];
+      r = weighted_residual(r, record.z(k, j), weights[j]);
     }
 }
 

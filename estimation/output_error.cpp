@@ -166,8 +166,9 @@ struct NoiseEstimate {
 };
 
 // The Ceres problem over the result's own parameter vectors: the shared block, and per
-// maneuver its residual block and local block (the model's held entries fixed). Returns the
-// Schur ordering: the local blocks eliminated first (group 0), the shared block last.
+// maneuver its residual blocks (model.cost_functions) and local block (the model's held
+// entries fixed). Returns the Schur ordering: the local blocks eliminated first (group 0),
+// the shared block last.
 std::shared_ptr<ceres::ParameterBlockOrdering> add_maneuvers(
     ceres::Problem& problem, const OutputErrorModel& model, const std::vector<OeRecord>& records,
     const std::vector<int>& held, const std::shared_ptr<Eigen::VectorXd>& weights,
@@ -179,8 +180,8 @@ std::shared_ptr<ceres::ParameterBlockOrdering> add_maneuvers(
   ordering->AddElementToGroup(result.shared.data(), 1);
   for (std::size_t i = 0; i < records.size(); ++i) {
     double* local = result.local[i].data();
-    problem.AddResidualBlock(model.cost_function(records[i], weights, differentiation), nullptr,
-                             result.shared.data(), local);
+    for (ceres::CostFunction* cost : model.cost_functions(records[i], weights, differentiation))
+      problem.AddResidualBlock(cost, nullptr, result.shared.data(), local);
     if (static_cast<int>(held.size()) == nl) {
       problem.SetParameterBlockConstant(local);
     } else if (!held.empty()) {
@@ -392,43 +393,80 @@ struct InformationBlock {
   bool ok = false;
 };
 
+// The rows of each output in `outputs` of the residual Jacobian (∂r_kj/∂p = w_j·∂y_kj/∂p,
+// p the shared then the free local parameters), N × p each, filled from the model's streamed
+// Jacobian: no N·outputs × parameters matrix of all outputs and all locals is formed. Empty
+// when the cost function failed.
+std::vector<Eigen::MatrixXd> output_jacobians(const OutputErrorModel& model, const OeRecord& record,
+                                              const std::shared_ptr<Eigen::VectorXd>& weights,
+                                              const Eigen::VectorXd& shared,
+                                              const Eigen::VectorXd& local,
+                                              const std::vector<int>& local_free,
+                                              const std::vector<Eigen::Index>& outputs) {
+  const Eigen::Index ns = shared.size(), nl = local.size();
+  const auto nlf = static_cast<Eigen::Index>(local_free.size());
+  std::vector<Eigen::MatrixXd> out(outputs.size(), Eigen::MatrixXd(record.z.rows(), ns + nlf));
+  const bool ok = model.residual_jacobian(
+      record, weights, shared, local, [&](Eigen::Index k, const double* rows) {
+        for (std::size_t o = 0; o < outputs.size(); ++o) {
+          const double* row = rows + outputs[o] * (ns + nl);
+          Eigen::MatrixXd& m = out[o];
+          for (Eigen::Index c = 0; c < ns; ++c) m(k, c) = row[c];
+          for (Eigen::Index c = 0; c < nlf; ++c)
+            m(k, ns + c) = row[ns + local_free[static_cast<std::size_t>(c)]];
+        }
+      });
+  if (!ok) out.clear();
+  return out;
+}
+
+// Memory for the outputs' Jacobian rows that one streamed pass may fill (below).
+constexpr double kPassBytes = 256.0 * 1024.0 * 1024.0;
+
+// mi = Σ_j J_jᵀ J_j over the outputs' Jacobian rows J_j; ci from the sensitivities
+// S_j/R_jj = (w_j·S_j)·w_j = J_j·w_j. With each output's autocorrelation alone (the default),
+// ci needs one output's rows at a time: when all outputs' rows (N × p each) exceed
+// kPassBytes, the Jacobian is streamed again for each group of outputs that fits, so a long
+// record holds one group and one output's spectra (coloured_information) at a time. The
+// values do not depend on the grouping (outputs are added in order). Cross-correlated
+// outputs need all outputs' rows together: one pass.
 InformationBlock maneuver_information(const OutputErrorModel& model, const OeRecord& record,
                                       const std::shared_ptr<Eigen::VectorXd>& weights,
                                       const Eigen::VectorXd& shared, const Eigen::VectorXd& local,
                                       const std::vector<int>& local_free,
                                       const ResidualCorrelation& correlation,
                                       bool cross_correlated_outputs) {
-  const int ns = static_cast<int>(model.shared_names().size());
-  const int nl = static_cast<int>(model.local_names().size());
   const auto ny = static_cast<Eigen::Index>(model.output_names().size());
-  const auto nlf = static_cast<Eigen::Index>(local_free.size());
+  const auto p = shared.size() + static_cast<Eigen::Index>(local_free.size());
   InformationBlock b;
-  const Eigen::Index n = record.z.rows();
-  const auto nr = n * ny;
-  std::unique_ptr<ceres::CostFunction> cost(
-      model.cost_function(record, weights, Differentiation::automatic));
-  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  RowMajor js(nr, ns), jl(nr, nl);
-  Eigen::VectorXd rv(nr);
-  const double* params[2] = {shared.data(), local.data()};
-  double* jac[2] = {js.data(), jl.data()};
-  if (!cost->Evaluate(params, rv.data(), jac)) return b;
-  Eigen::MatrixXd j(nr, ns + nlf);
-  j.leftCols(ns) = js;
-  for (Eigen::Index c = 0; c < nlf; ++c)
-    j.col(ns + c) = jl.col(local_free[static_cast<std::size_t>(c)]);
-  b.mi = j.transpose() * j;
-  b.ci = Eigen::MatrixXd::Zero(j.cols(), j.cols());
-  std::vector<Eigen::MatrixXd> per_output;
+  b.mi = Eigen::MatrixXd::Zero(p, p);
+  b.ci = Eigen::MatrixXd::Zero(p, p);
+  const double output_bytes =
+      static_cast<double>(record.z.rows()) * static_cast<double>(p) * sizeof(double);
+  const Eigen::Index per_pass =
+      cross_correlated_outputs
+          ? ny
+          : std::clamp<Eigen::Index>(static_cast<Eigen::Index>(kPassBytes / output_bytes), 1, ny);
+  std::vector<std::vector<Eigen::Index>> passes;
   for (Eigen::Index out = 0; out < ny; ++out) {
-    // Rows of output `out`: w·S; the factor wants S/R = (w·S)·w.
-    Eigen::MatrixXd s(n, j.cols());
-    for (Eigen::Index k = 0; k < n; ++k) s.row(k) = j.row(k * ny + out) * (*weights)[out];
-    if (!cross_correlated_outputs)
-      b.ci += coloured_information(s, correlation.autocorrelation[static_cast<std::size_t>(out)]);
-    per_output.push_back(std::move(s));
+    if (out % per_pass == 0) passes.emplace_back();
+    passes.back().push_back(out);
   }
-  if (cross_correlated_outputs) b.ci = coloured_information(per_output, correlation.cross);
+  for (const auto& outputs : passes) {
+    std::vector<Eigen::MatrixXd> s =
+        output_jacobians(model, record, weights, shared, local, local_free, outputs);
+    if (s.empty()) return b;
+    for (std::size_t o = 0; o < outputs.size(); ++o) {
+      b.mi.selfadjointView<Eigen::Lower>().rankUpdate(s[o].transpose());
+      s[o] *= (*weights)[outputs[o]];
+      if (cross_correlated_outputs) continue;
+      b.ci += coloured_information(
+          s[o], correlation.autocorrelation[static_cast<std::size_t>(outputs[o])]);
+      s[o] = Eigen::MatrixXd();  // done with: its spectra and the next output's need room
+    }
+    if (cross_correlated_outputs) b.ci = coloured_information(s, correlation.cross);
+  }
+  b.mi = Eigen::MatrixXd(b.mi.selfadjointView<Eigen::Lower>());
   b.ok = true;
   return b;
 }

@@ -1,12 +1,14 @@
 // Output error on synthetic lateral maneuvers: the model's simulation against an exact
 // first-order-hold solution of the documented equations (built here independently), recovery
 // of random true derivatives within 3 CRB, the scatter over 30 noise seeds against the CRBs,
-// the finite-difference Jacobian reaching the same optimum, and the statuses.
+// the finite-difference Jacobian reaching the same optimum, the statuses, and a long record's
+// residual blocks and streamed Jacobian against the one-pass cost function.
 
 #include "estimation/output_error.h"
 #include "estimation/oe_lateral_model.h"
 #include "estimation/oe_longitudinal_model.h"
 
+#include <ceres/cost_function.h>
 #include <catch2/catch.hpp>
 
 #include <unsupported/Eigen/MatrixFunctions>
@@ -14,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -365,4 +368,78 @@ TEST_CASE("longitudinal model holds an unaccelerated flight condition (independe
   const auto y2 = model->simulate(rec, shared, local);
   CHECK(y2(20, 1) < 0.0);
   CHECK(y2(20, 0) < alpha);
+}
+
+TEST_CASE(
+    "a long record's residual blocks and streamed Jacobian equal the one-pass cost function") {
+  // 45,001 samples: the lateral model cuts them into residual blocks of 19,065 samples (2^21
+  // Jacobian entries each), each continuing from the state where the previous one ended.
+  const auto model = make_lateral_model({.hold_initial_state = false});
+  OeRecord rec = model->prepare(lateral_maneuver(900.0, 0.02));
+  Eigen::VectorXd local = biases();
+  local.head(4) << 0.01, -0.02, 0.005, 0.03;
+  add_noise(rec, model->simulate(rec, random_truth(5), local), 5);
+  const auto weights = std::make_shared<Eigen::VectorXd>(kNoise.cwiseInverse());
+  const std::unique_ptr<ceres::CostFunction> whole(
+      model->cost_function(rec, weights, Differentiation::automatic));
+  std::vector<std::unique_ptr<ceres::CostFunction>> blocks;
+  for (ceres::CostFunction* c : model->cost_functions(rec, weights, Differentiation::automatic))
+    blocks.emplace_back(c);
+  REQUIRE(blocks.size() == 3);
+  const int nr = whole->num_residuals();
+  REQUIRE(nr == 45001 * 5);
+
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  struct Evaluation {
+    Eigen::VectorXd r;
+    RowMajor js, jl;
+  };
+  const auto evaluate = [](const ceres::CostFunction& c, const Eigen::VectorXd& s,
+                           const Eigen::VectorXd& l, bool jacobians) {
+    Evaluation e{Eigen::VectorXd::Zero(c.num_residuals()),
+                 RowMajor::Zero(c.num_residuals(), s.size()),
+                 RowMajor::Zero(c.num_residuals(), l.size())};
+    const double* p[2] = {s.data(), l.data()};
+    double* j[2] = {e.js.data(), e.jl.data()};
+    REQUIRE(c.Evaluate(p, e.r.data(), jacobians ? j : nullptr));
+    return e;
+  };
+  // Blocks in the given order, placed at their rows; compared with the whole record exactly.
+  const auto check = [&](const Eigen::VectorXd& s, const Eigen::VectorXd& l,
+                         const std::vector<std::size_t>& order, bool jacobians) {
+    const Evaluation expected = evaluate(*whole, s, l, jacobians);
+    std::vector<int> first(blocks.size() + 1, 0);
+    for (std::size_t b = 0; b < blocks.size(); ++b)
+      first[b + 1] = first[b] + blocks[b]->num_residuals();
+    REQUIRE(first.back() == nr);
+    for (std::size_t b : order) {
+      const Evaluation e = evaluate(*blocks[b], s, l, jacobians);
+      const int rows = blocks[b]->num_residuals();
+      CHECK((e.r.array() == expected.r.segment(first[b], rows).array()).all());
+      CHECK((e.js.array() == expected.js.middleRows(first[b], rows).array()).all());
+      CHECK((e.jl.array() == expected.jl.middleRows(first[b], rows).array()).all());
+    }
+    return expected;
+  };
+  const Eigen::VectorXd start = 1.3 * random_truth(5);
+  const Eigen::VectorXd local_start = Eigen::VectorXd::Zero(9);
+  check(start, local_start, {2, 1, 0}, true);   // the last block integrates from the start
+  check(start, local_start, {0, 1, 2}, false);  // in double
+  const Evaluation moved = check(1.1 * start, local, {1, 0, 2}, true);  // a new point
+
+  // The streamed Jacobian (the bounds' input) row by row against the one pass.
+  Eigen::Index samples = 0;
+  bool equal = true;
+  REQUIRE(model->residual_jacobian(
+      rec, weights, 1.1 * start, local, [&](Eigen::Index k, const double* rows) {
+        equal = equal && k == samples;
+        for (Eigen::Index j = 0; j < 5; ++j)
+          for (Eigen::Index c = 0; c < 22; ++c) {
+            const double expected = c < 13 ? moved.js(k * 5 + j, c) : moved.jl(k * 5 + j, c - 13);
+            equal = equal && rows[j * 22 + c] == expected;
+          }
+        ++samples;
+      }));
+  CHECK(samples == 45001);
+  CHECK(equal);
 }
