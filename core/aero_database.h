@@ -22,8 +22,8 @@
 #include "core/atomic_file.h"
 #include "core/gridded_table.h"
 #include "core/ice_state.h"
-#include "core/table_envelope.h"
 #include "core/mass_properties.h"
+#include "core/table_envelope.h"
 
 namespace tailsim {
 
