@@ -235,7 +235,9 @@ AeroDatabase::AeroDatabase(DatabaseIdentity identity, WingGeometry wing, TailGeo
   shared_.eta_held_iced = eta_held(tail_iced_);
 
   const auto tables = database_tables(*this);
-  for (const auto& [path, envelope_of] : envelope_) {
+  for (const auto& recorded : envelope_) {
+    const std::string& path = recorded.first;
+    const TableEnvelope& envelope_of = recorded.second;
     const auto t = std::find_if(tables.begin(), tables.end(),
                                 [&](const auto& entry) { return entry.first == path; });
     if (t == tables.end())

@@ -48,10 +48,11 @@ void write_derived_database(const fs::path& path, const AeroDatabase& database,
                             const ParentDatabase& parent, db::LineageStep step,
                             const ProvenanceAttributes& added) {
   ProvenanceAttributes provenance;
-  for (const auto& [key, value] : parent.provenance) {
+  for (const auto& inherited : parent.provenance) {
+    const std::string& key = inherited.first;
     const auto mine =
         std::find_if(added.begin(), added.end(), [&key](const auto& a) { return a.first == key; });
-    provenance.emplace_back(key, mine == added.end() ? value : mine->second);
+    provenance.emplace_back(key, mine == added.end() ? inherited.second : mine->second);
   }
   for (const auto& a : added)
     if (std::none_of(provenance.begin(), provenance.end(),
