@@ -16,8 +16,9 @@
 namespace tailsim::hdf5 {
 
 /// Wall-clock limit of the trial read (a sane tailsim file of any size reads in well
-/// under a second; this only catches files that make the library loop).
-inline constexpr unsigned kProbeSeconds = 30;
+/// under a second; this only catches files that make the library loop). Kept short: a
+/// caller that retries the read (libFuzzer re-runs an input to confirm a leak) pays it twice.
+inline constexpr unsigned kProbeSeconds = 10;
 
 /// Returns if a child process read every object of `path` without crashing, hanging or
 /// exceeding the size limits; otherwise an InputError naming the file and what happened.

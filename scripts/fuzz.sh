@@ -32,13 +32,16 @@ for target in "${targets[@]}"; do
     # The target survived. Files in findings/ then come from the trial-read child
     # processes of unsealed HDF5 files (core/hdf5_probe.h; their stderr goes to /dev/null):
     # the HDF5 library failing inside the child, which tailsim turned into an InputError.
-    caught=$(find "$findings" -type f | wc -l)
+    # (libFuzzer's slow-unit-* files are inputs that ran long but within -timeout.)
+    caught=$(find "$findings" -type f ! -name 'slow-unit-*' | wc -l)
     rm -f "$findings"/*
     status="ok"
     [ "$caught" -gt 0 ] && status="ok ($caught HDF5 library failures caught in trial-read children)"
   else
     status="FINDING (see $log)"
     failed=1
+    echo "--- last lines of $log:"
+    grep -v '^#[0-9]' "$log" | tail -40
   fi
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || echo 0)
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || echo 0)
