@@ -3,6 +3,7 @@
 add_library(tailsim_cli STATIC
   cli_app.cpp
   error_report.cpp
+  usage_hint.cpp
   build_command.cpp
   check_command.cpp
   data_commands.cpp

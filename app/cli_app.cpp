@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "app/accept_command.h"
 #include "app/build_command.h"
@@ -25,6 +26,7 @@
 #include "app/sim_command.h"
 #include "app/trim_command.h"
 #include "app/tune_command.h"
+#include "app/usage_hint.h"
 #include "app/vn_command.h"
 #include "core/hdf5_file.h"
 #include "tailsim_version.h"
@@ -35,6 +37,7 @@ int run(int argc, char** argv) {
   CLI::App app{"tailsim: flight-test data to a validated, versioned aerodynamic database"};
   app.set_version_flag("--version", std::string("tailsim ") + TAILSIM_VERSION_STRING + " (" +
                                         TAILSIM_GIT_HASH + ")");
+  app.name("tailsim");  // the usage lines say "tailsim", not the path it was started by
   app.require_subcommand(1);
 
   // Each subcommand stores what its run returns; parsing only wires options.
@@ -69,13 +72,17 @@ int run(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "tailsim: %s (see 'tailsim --help' or '<command> --help')\n", e.what());
+    // CLI11 says "A subcommand is required" for a misspelt command: name the word instead.
+    const std::string hint = usage_hint(app, std::vector<std::string>(argv + 1, argv + argc));
+    const std::string message = hint.empty() ? std::string(e.what()) : hint;
+    std::fprintf(stderr, "tailsim: %s (see 'tailsim --help' or '<command> --help')\n",
+                 message.c_str());
     if (json)
-      std::fprintf(stdout, "%s\n",
-                   nlohmann::json{
-                       {"error", {{"message", e.what()}, {"kind", "bad_usage"}, {"exit_code", 2}}}}
-                       .dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
-                       .c_str());
+      std::fprintf(
+          stdout, "%s\n",
+          nlohmann::json{{"error", {{"message", message}, {"kind", "bad_usage"}, {"exit_code", 2}}}}
+              .dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
+              .c_str());
     return kBadUsage;
   } catch (const std::exception& e) {
     return report_error(e, json);

@@ -71,8 +71,8 @@ int run_trim(const TrimPointOptions& o) {
   const TrimResult t = simulator::trim(db, aircraft_setup(o), trim_request(o));
   if (o.json)
     std::puts(trim_json(t).dump(2).c_str());
-  else
-    print_trim(t);
+  else if (t.trimmed())
+    print_trim(t);  // a failure is said once, on stderr
   if (!t.trimmed()) {
     std::fprintf(stderr, "tailsim: error: %s\n", t.message.c_str());
     return kBadInput;

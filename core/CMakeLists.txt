@@ -21,6 +21,7 @@ add_library(tailsim_core STATIC
   mass_properties_hdf5.cpp
   aero_database.cpp
   table_envelope.cpp
+  nearest_name.cpp
   quoted_text.cpp
 )
 tailsim_module(tailsim_core core)

@@ -15,7 +15,10 @@ std::string format(const InputLocation& w, const std::string& problem, const std
     s.append("line ").append(std::to_string(*w.line)).append(": ");
   }
   if (w.column) s.append("column ").append(std::to_string(*w.column)).append(": ");
-  if (!w.channel.empty()) s.append("channel '").append(w.channel).append("': ");
+  // A command-line option ("--model") is named as one, not as a data channel.
+  const bool option = w.channel.rfind("--", 0) == 0;
+  if (!w.channel.empty())
+    s.append(option ? "option '" : "channel '").append(w.channel).append("': ");
   if (w.sample) s.append("sample ").append(std::to_string(*w.sample)).append(": ");
   s.append(problem);
   if (!fix.empty()) s.append(" (fix: ").append(fix).append(")");

@@ -16,15 +16,15 @@ target_link_libraries(tailsim_synthetic
 
 # Regenerates data/windtunnel/osu_twin_otter_synthetic.csv (see data/windtunnel/README.md).
 add_executable(tailsim_generate_section_data tools/generate_section_data.cpp)
-target_link_libraries(tailsim_generate_section_data PRIVATE tailsim_synthetic tailsim_options)
+target_link_libraries(tailsim_generate_section_data PRIVATE tailsim_synthetic tailsim_options CLI11::CLI11)
 
 # Regenerates data/campaigns/reference_totals.csv (docs/database-build.md).
 add_executable(tailsim_write_reference_totals tools/write_reference_totals.cpp)
-target_link_libraries(tailsim_write_reference_totals PRIVATE tailsim_synthetic tailsim_options)
+target_link_libraries(tailsim_write_reference_totals PRIVATE tailsim_synthetic tailsim_options CLI11::CLI11)
 
 # Regenerates the SYNTHETIC reference campaign data/campaign/ (docs/campaign.md).
 add_executable(tailsim_generate_campaign tools/generate_campaign.cpp)
-target_link_libraries(tailsim_generate_campaign PRIVATE tailsim_synthetic tailsim_options)
+target_link_libraries(tailsim_generate_campaign PRIVATE tailsim_synthetic tailsim_options CLI11::CLI11)
 # build/<preset>/<tool>, beside the tailsim program.
 set_target_properties(tailsim_generate_section_data tailsim_write_reference_totals
                       tailsim_generate_campaign PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

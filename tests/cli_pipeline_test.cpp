@@ -167,7 +167,15 @@ TEST_CASE("a bad pipeline campaign is an error naming file, line and key", "[pip
     const auto r = run_tailsim(pipeline(campaign, dir.path() / "out", dir.path() / "tables"));
     CHECK(r.exit_code == 1);
     CHECK(r.err.find("campaign.toml:") != std::string::npos);
-    CHECK(r.err.find("unknown key 'buidl' in [pipeline]") != std::string::npos);
+    CHECK(r.err.find("unknown key 'buidl' in [pipeline] (did you mean 'build'?)") !=
+          std::string::npos);
+  }
+  SECTION("a campaign file that does not exist") {
+    const auto r = run_tailsim(
+        pipeline(dir.path() / "nofile.toml", dir.path() / "out", dir.path() / "tables"));
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find("nofile.toml: the file does not exist") != std::string::npos);
+    CHECK(r.err.find("TOML syntax") == std::string::npos);
   }
   SECTION("missing maneuver file") {
     const fs::path campaign = campaign_copy(dir.path(), ".csv\"", ".csv.missing\"", "[[maneuver]]");

@@ -13,7 +13,9 @@
 #include "tests/run_command.h"
 
 namespace fs = std::filesystem;
+using tailsim::test::run_program;
 using tailsim::test::run_tailsim;
+using tailsim::test::sibling_program;
 
 namespace {
 
@@ -55,6 +57,20 @@ TEST_CASE("the help flag works on the program and on each data command", "[cli]"
   }
 }
 
+TEST_CASE("every program answers --help and refuses unknown options", "[cli]") {
+  for (const char* name : {"tailsim_generate_campaign", "tailsim_generate_section_data",
+                           "tailsim_write_reference_totals"}) {
+    INFO(name);
+    const auto help = run_program(sibling_program(name), "--help");
+    CHECK(help.exit_code == 0);
+    CHECK(help.out.find(std::string("Usage: ") + name) != std::string::npos);
+    CHECK(help.out.find("SYNTHETIC") != std::string::npos);  // says what it makes
+    const auto bad = run_program(sibling_program(name), "--no-such-option x");
+    CHECK(bad.exit_code == 2);
+    CHECK(bad.err.find("--no-such-option") != std::string::npos);
+  }
+}
+
 TEST_CASE("bad usage exits 2 with one line on stderr", "[cli]") {
   for (const char* args : {"", "no-such-command", "data info", "data info --no-such-flag x.csv"}) {
     INFO(args);
@@ -62,6 +78,30 @@ TEST_CASE("bad usage exits 2 with one line on stderr", "[cli]") {
     CHECK(r.exit_code == 2);
     CHECK(single_line(r.err));
   }
+}
+
+TEST_CASE("a misspelt command or option is named, with the nearest known one", "[cli]") {
+  const std::vector<std::pair<const char*, const char*>> cases{
+      {"pipline x.toml", "unknown command 'pipline' for 'tailsim' (did you mean 'pipeline'?)"},
+      {"db shwo 1.0.0", "unknown command 'shwo' for 'tailsim db' (did you mean 'show'?)"},
+      {"estimate --modle lon x.csv",
+       "unknown option '--modle' for 'tailsim estimate' (did you mean '--model'?)"},
+      {"data info --jsn x.csv", "unknown option '--jsn' for 'tailsim data info' (did you mean"},
+      {"frobnicate", "unknown command 'frobnicate' for 'tailsim' (see"},  // nothing near
+  };
+  for (const auto& [args, expected] : cases) {
+    INFO(args);
+    const auto r = run_tailsim(args);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find(expected) != std::string::npos);
+    CHECK(single_line(r.err));
+  }
+  // With --json the same message is also the error document on stdout.
+  const auto r = run_tailsim("estimate --modle lon x.csv --json");
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["error"]["kind"] == "bad_usage");
+  CHECK(j["error"]["message"].get<std::string>().find("did you mean '--model'") !=
+        std::string::npos);
 }
 
 TEST_CASE("data info --json reports samples, rate, duration and ranges in file units", "[cli]") {

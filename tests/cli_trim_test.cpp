@@ -104,6 +104,11 @@ TEST_CASE("tailsim trim: no trim exits 1 with the reason", "[cli_trim]") {
   CHECK(j["alpha_deg"].is_null());  // no numbers for a point that is not a trim
   CHECK(r.err.find("elevator limit -26.6 deg reached") != std::string::npos);
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  // Without --json the reason is said once, on stderr, not also on stdout.
+  const auto text = run_tailsim("trim " + arg + " --kcas 40 --alt-ft 7000 --flap-deg 0");
+  CHECK(text.exit_code == 1);
+  CHECK(text.out.find("elevator limit") == std::string::npos);
+  CHECK(text.err.find("elevator limit -26.6 deg reached") != std::string::npos);
 }
 
 TEST_CASE("tailsim trim and linear: bad usage and bad input", "[cli_trim]") {

@@ -6,8 +6,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <system_error>
 
 #include "core/input_error.h"
+#include "core/nearest_name.h"
 #include "estimation/regressor_pool.h"
 #include "workflows/toml_reader.h"
 
@@ -159,6 +162,15 @@ Model read_model_file(const std::string& file) {
 Model model_for(const std::string& name) {
   if (name == "lat") return builtin_lateral();
   if (name == "lon") return builtin_longitudinal();
+  // Anything else is a model file; a word that is no file is a misspelt model name.
+  std::error_code ec;
+  if (!std::filesystem::exists(name, ec) && name.find('/') == std::string::npos &&
+      std::filesystem::path(name).extension() != ".toml") {
+    throw InputError({.channel = "--model"},
+                     fmt::format("unknown model '{}'{}", name,
+                                 did_you_mean(name, {"lat", "lon", "sidpac-lat", "sidpac-lon"})),
+                     "give lat or lon, or the path of a model file (TOML, docs/estimation.md)");
+  }
   return read_model_file(name);
 }
 

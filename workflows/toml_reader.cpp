@@ -6,12 +6,20 @@
 #include <cmath>
 
 #include "core/input_error.h"
+#include "core/nearest_name.h"
+#include "core/regular_file.h"
 
 namespace tailsim::workflows {
 
 toml::table TomlReader::parse() const {
+  // Read through RegularFile first: a missing file, a directory or a FIFO is reported as
+  // such (toml++ would say only "could not be opened"), and the size is bounded.
+  constexpr std::uintmax_t kMaxBytes = std::uintmax_t{16} << 20;
+  const RegularFile in(file_, "the file",
+                       fmt::format("check the path ({} shows a valid file)", docs_));
+  const std::string text = in.read_all(kMaxBytes);
   try {
-    return toml::parse_file(file_.string());
+    return toml::parse(text, file_.string());
   } catch (const toml::parse_error& e) {
     fail(e.source(), {}, std::string(e.description()),
          fmt::format("fix the TOML syntax ({} shows a valid file)", docs_));
@@ -34,8 +42,10 @@ void TomlReader::known(const toml::table& t, const std::vector<std::string_view>
     if (std::find(keys.begin(), keys.end(), key.str()) != keys.end()) continue;
     std::string list;
     for (const auto k : keys) list.append(list.empty() ? "" : ", ").append(k);
+    const std::vector<std::string> names(keys.begin(), keys.end());
     fail(key.source(), std::string(key.str()),
-         fmt::format("unknown key '{}' in {}", key.str(), where), fmt::format("use only {}", list));
+         fmt::format("unknown key '{}' in {}{}", key.str(), where, did_you_mean(key.str(), names)),
+         fmt::format("use only {}", list));
   }
 }
 

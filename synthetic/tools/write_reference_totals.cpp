@@ -3,18 +3,23 @@
 // Usage: tailsim_write_reference_totals OUT.csv
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "database_builder/estimated_totals_csv.h"
 #include "synthetic/reference_twin_otter.h"
+#include "synthetic/tools/tool_command_line.h"
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: tailsim_write_reference_totals OUT.csv\n");
-    return 2;
-  }
+  std::string output;
+  CLI::App app{
+      "Writes the reference Twin Otter totals (SYNTHETIC, the simulator's reference model) as "
+      "the estimated-totals CSV the shipped campaign reads (docs/database-build.md).",
+      "tailsim_write_reference_totals"};
+  app.add_option("OUT", output, "Output CSV")->required();
+  if (const auto stop = tailsim::synthetic::parse_command_line(app, argc, argv)) return *stop;
   try {
     tailsim::database_builder::write_estimated_totals_csv(
-        argv[1], tailsim::synthetic::reference_twin_otter_totals());
+        output, tailsim::synthetic::reference_twin_otter_totals());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tailsim_write_reference_totals: %s\n", e.what());
     return 1;
