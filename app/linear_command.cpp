@@ -3,13 +3,17 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "app/exit_code.h"
 #include "app/trim_command.h"
 #include "core/units.h"
+#include "simulator/flight_modes.h"
 #include "simulator/linearization.h"
 #include "simulator/step_response.h"
 #include "workflows/database_source.h"
@@ -57,6 +61,25 @@ void print_peaks(const char* name, const sim::StepPeaks& p) {
       deg(p.alpha_tail.peak), p.alpha_tail.peak_time);
 }
 
+// One entry per mode; null where a figure does not apply (period of a real root).
+Json modes_json(const std::vector<sim::FlightMode>& modes) {
+  Json out = Json::array();
+  for (const sim::FlightMode& m : modes) {
+    Json j{{"name", m.name},
+           {"eigenvalue", {m.eigenvalue.real(), m.eigenvalue.imag()}},
+           {"oscillatory", m.oscillatory},
+           {"stable", m.stable}};
+    j["wn_rad_s"] = m.oscillatory ? Json(m.frequency) : Json(nullptr);
+    j["zeta"] = m.oscillatory ? Json(m.damping) : Json(nullptr);
+    j["period_s"] = m.oscillatory ? Json(m.period) : Json(nullptr);
+    j["time_constant_s"] = std::isfinite(m.time_constant) ? Json(m.time_constant) : Json(nullptr);
+    j[m.stable ? "time_to_half_s" : "time_to_double_s"] =
+        std::isfinite(m.time_to_half_or_double) ? Json(m.time_to_half_or_double) : Json(nullptr);
+    out.push_back(j);
+  }
+  return out;
+}
+
 int run_linear(const TrimPointOptions& o) {
   const AeroDatabase db = workflows::load_database(o.db, o.registry);
   const sim::AircraftSetup setup = aircraft_setup(o);
@@ -66,6 +89,7 @@ int run_linear(const TrimPointOptions& o) {
     return kBadInput;
   }
   const sim::LinearModel lin = sim::linearize(db, setup, t);
+  const std::vector<sim::FlightMode> modes = sim::flight_modes(lin.a, t.true_airspeed);
   const sim::ShortPeriodAnalysis sp =
       sim::short_period(sim::short_period_derivatives(db, setup, t));
   // +1 deg (TED) step over 3 s: two-state model, linearised simulator, nonlinear simulator.
@@ -79,6 +103,7 @@ int run_linear(const TrimPointOptions& o) {
     Json eig = Json::array();
     for (const auto& l : lin.eigenvalues) eig.push_back({l.real(), l.imag()});
     j["eigenvalues"] = eig;
+    j["modes"] = modes_json(modes);
     j["step_response"] = {{"step_deg", deg(step.step)},
                           {"duration_s", step.duration},
                           {"two_state", peaks_json(step.two_state)},
@@ -111,8 +136,19 @@ int run_linear(const TrimPointOptions& o) {
   print_peaks("two-state", step.two_state);
   print_peaks("linearised", step.linearized);
   print_peaks("nonlinear", step.nonlinear);
-  fmt::print("eigenvalues of A (u v w p q r phi theta eps_lag):\n");
-  for (const auto& l : lin.eigenvalues) fmt::print("  {:+.6f} {:+.6f}i\n", l.real(), l.imag());
+  fmt::print("modes of the linearised simulator (states u v w p q r phi theta eps_lag):\n");
+  for (const sim::FlightMode& m : modes) {
+    const std::string when = m.stable ? "to half" : "to double";
+    if (m.oscillatory)
+      fmt::print(
+          "  {:<13} {:+.5f} {:+.5f}i  wn {:.4f} rad/s  zeta {:+.4f}  period {:.2f} s  "
+          "time {} {:.2f} s\n",
+          m.name, m.eigenvalue.real(), m.eigenvalue.imag(), m.frequency, m.damping, m.period, when,
+          m.time_to_half_or_double);
+    else
+      fmt::print("  {:<13} {:+.5f}            time constant {:.3f} s  time {} {:.2f} s\n", m.name,
+                 m.eigenvalue.real(), m.time_constant, when, m.time_to_half_or_double);
+  }
   return kSuccess;
 }
 

@@ -15,6 +15,7 @@ add_library(tailsim_simulator STATIC
   trim.cpp
   twin_otter_mass.cpp
   linearization.cpp
+  flight_modes.cpp
   simulation.cpp
   fit_metrics.cpp
   replay.cpp

@@ -2,6 +2,7 @@
 // (simulator/linear_database.h): the JSON keys of cli-contract.md, the edge units (KCAS,
 // ft, deg, lbf) against the library called in SI, no-trim exit codes and bad usage.
 #include <algorithm>
+#include <vector>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -153,6 +154,17 @@ TEST_CASE("tailsim linear --json: short period and eigenvalues", "[cli_trim]") {
     found = found ||
             std::abs(std::hypot(e[0].get<double>(), e[1].get<double>()) - wn_lin) < 1e-9 * wn_lin;
   CHECK(found);
+  // The modes are named (simulator/flight_modes_test.cpp pins the naming); the short period
+  // among them is the linearised pair, and a real root has no period.
+  std::vector<std::string> names;
+  for (const Json& m : j["modes"]) {
+    names.push_back(m["name"].get<std::string>());
+    if (m["name"] == "short period")
+      CHECK(m["wn_rad_s"].get<double>() == Approx(wn_lin).epsilon(1e-12));
+    if (m["name"] == "roll") CHECK(m["period_s"].is_null());
+  }
+  for (const char* name : {"short period", "phugoid", "Dutch roll", "roll", "spiral"})
+    CHECK(std::count(names.begin(), names.end(), name) == 1);
   // A trailing-edge-down step pitches the nose down.
   CHECK(j["short_period"]["step_elevator_1deg"]["alpha_ss_deg"].get<double>() < 0.0);
   // The step comparison block: the library's compare_step_response at the same trim (same

@@ -3,7 +3,7 @@ tailsim_add_test(NAME simulator_test
   SOURCES rigid_body_test.cpp rk4_test.cpp state_vector_test.cpp
           elevator_circuit_test.cpp pilot_model_test.cpp
           aero_buildup_test.cpp downwash_lag_test.cpp aircraft_model_test.cpp
-          trim_test.cpp linearization_test.cpp shared_grid_buildup_test.cpp
+          trim_test.cpp linearization_test.cpp flight_modes_test.cpp shared_grid_buildup_test.cpp
   LIBS tailsim_simulator Ceres::ceres)
 
 # Runs, replay and batch (simulation.h, replay.h, batch.h).
