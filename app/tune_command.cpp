@@ -6,12 +6,14 @@
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/db_commands.h"
 #include "app/exit_code.h"
 #include "core/input_error.h"
+#include "core/units.h"
 #include "database_builder/lineage.h"
 #include "database_builder/registry_path.h"
 #include "database_builder/sha256.h"
@@ -21,6 +23,7 @@
 #include "workflows/database_source.h"
 #include "workflows/database_tuning.h"
 #include "workflows/derived_database.h"
+#include "workflows/fit_change.h"
 
 namespace tailsim::cli {
 namespace {
@@ -37,6 +40,47 @@ struct TuneOptions {
   double start_window = 0.0;  ///< s; 0: replays from the measured first sample
   bool json = false;
 };
+
+// A replay's fit, or null when it failed.
+Json fit_json(const std::optional<simulator::FitMetrics>& f) {
+  if (!f) return nullptr;
+  return {{"rms", f->rms}, {"theil_u", f->theil_u}};
+}
+
+Json fits_json(const std::vector<workflows::FitChange>& changes) {
+  Json out = Json::array();
+  for (const auto& c : changes)
+    out.push_back({{"maneuver", c.maneuver},
+                   {"channel", c.channel},
+                   {"before", fit_json(c.before)},
+                   {"after", fit_json(c.after)}});
+  return out;
+}
+
+// RMS in the channel's display unit (deg, deg/s, m/s, m/s^2) for reading at a glance.
+void print_fits(const std::vector<workflows::FitChange>& changes) {
+  fmt::print("fit of each maneuver, nonlinear replay with the database before -> after:\n");
+  fmt::print("    {:<6} {:<6} {:>9} {:>7}    {:>9} {:>7}\n", "output", "unit", "RMS", "Theil U",
+             "RMS", "Theil U");
+  const auto angle = [](const std::string& c) {
+    return c == "alpha" || c == "beta" || c == "theta" || c == "phi" || c == "psi";
+  };
+  const auto rate = [](const std::string& c) { return c == "p" || c == "q" || c == "r"; };
+  std::string maneuver;
+  for (const auto& c : changes) {
+    if (c.maneuver != maneuver) fmt::print("  {}\n", maneuver = c.maneuver);
+    const double k = angle(c.channel) || rate(c.channel) ? 1.0 / units::kDegree : 1.0;
+    const std::string unit = angle(c.channel)   ? "deg"
+                             : rate(c.channel)  ? "deg/s"
+                             : c.channel == "V" ? "m/s"
+                                                : "m/s^2";
+    const auto cell = [&](const std::optional<simulator::FitMetrics>& f) {
+      return f ? fmt::format("{:>9.4g} {:>7.3f}", f->rms * k, f->theil_u)
+               : fmt::format("{:>17}", "(replay failed)");
+    };
+    fmt::print("    {:<6} {:<6} {} -> {}\n", c.channel, unit, cell(c.before), cell(c.after));
+  }
+}
 
 int run_tune(const TuneOptions& o) {
   database_builder::refuse_output_in_registry(o.out);  // never over a published version
@@ -136,6 +180,12 @@ int run_tune(const TuneOptions& o) {
                      {"cost_final", r.cost_final}};
   workflows::write_derived_database(o.out, tuned, parent, step, provenance);
 
+  // Before/after: each maneuver replayed with the starting and the tuned database.
+  std::vector<std::string> channels;
+  for (const auto& f : r.outputs) channels.push_back(f.name);
+  const std::vector<workflows::FitChange> changes =
+      workflows::fit_change(db, tuned, maneuvers, replay_start, channels);
+
   if (o.json) {
     const Json j = {{"params", pj},
                     {"cost_initial", r.cost_initial},
@@ -144,16 +194,22 @@ int run_tune(const TuneOptions& o) {
                     {"db_out", o.out},
                     {"status", estimation::to_string(r.status)},
                     {"relaxations", r.relaxations},
-                    {"outputs", outputs}};
+                    {"outputs", outputs},
+                    {"fits", fits_json(changes)}};
     std::puts(j.dump(2).c_str());
   } else {
-    fmt::print("tuned {} parameters on {} maneuvers: cost {:.6g} -> {:.6g}, {} iterations\n",
-               params.size(), maneuvers.size(), r.cost_initial, r.cost_final, r.iterations);
-    fmt::print("  {:<14} {:>12} {:>12} {:>12}\n", "parameter", "initial", "value", "crb");
+    fmt::print("tuned {} parameters on {} maneuvers ({} iterations, status {})\n", params.size(),
+               maneuvers.size(), r.iterations, estimation::to_string(r.status));
+    // sigma: the corrected standard error (coloured residuals, docs/output-error.md), the
+    // realistic bound; the Cramer-Rao bound assumes white residuals and is smaller.
+    fmt::print("  {:<14} {:>12} {:>12} {:>12} {:>12}\n", "parameter", "initial", "value", "sigma",
+               "crb");
     for (std::size_t i = 0; i < params.size(); ++i)
-      fmt::print("  {:<14} {:>12.6g} {:>12.6g} {:>12.3g}{}\n", params[i].name,
-                 start[static_cast<Eigen::Index>(i)], r.parameters[i].value, r.parameters[i].crb,
+      fmt::print("  {:<14} {:>12.6g} {:>12.6g} {:>12.3g} {:>12.3g}{}\n", params[i].name,
+                 start[static_cast<Eigen::Index>(i)], r.parameters[i].value,
+                 r.parameters[i].stderr_corrected, r.parameters[i].crb,
                  r.parameters[i].bound_exceeds_value ? "  bound exceeds value" : "");
+    print_fits(changes);
     fmt::print("candidate: {}\n", o.out);
   }
   return kSuccess;

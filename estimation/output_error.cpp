@@ -14,6 +14,7 @@
 #include <optional>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include "estimation/coloured_residuals.h"
 
@@ -496,9 +497,21 @@ bool set_bounds(const Eigen::MatrixXd& information, const Eigen::MatrixXd& middl
                 OeResult& result) {
   const auto nf = static_cast<Eigen::Index>(result.free_index.size());
   const Eigen::VectorXd d = information.diagonal().cwiseSqrt();
+  const auto name = [&](Eigen::Index f) -> const std::string& {
+    return result
+        .parameters[static_cast<std::size_t>(result.free_index[static_cast<std::size_t>(f)])]
+        .name;
+  };
   if (!(d.array() > 0.0).all()) {
+    std::string none;
+    int count = 0;
+    for (Eigen::Index f = 0; f < nf; ++f)
+      if (!(d[f] > 0.0)) none.append(count++ ? ", " : "").append(name(f));
     result.status = OeStatus::singular;
-    result.message = "a parameter has no influence on any output (zero sensitivity)";
+    result.message = fmt::format(
+        "{} {} no influence on any output (zero sensitivity): leave {} out or add a maneuver "
+        "that excites {}",
+        none, count > 1 ? "have" : "has", count > 1 ? "them" : "it", count > 1 ? "them" : "it");
     return false;
   }
   const Eigen::MatrixXd scaled =
@@ -506,11 +519,26 @@ bool set_bounds(const Eigen::MatrixXd& information, const Eigen::MatrixXd& middl
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(scaled);
   const double rcond = eig.eigenvalues().minCoeff() / eig.eigenvalues().maxCoeff();
   if (!(rcond > 1e-14)) {
+    // The weakest direction (eigenvector of the smallest eigenvalue, the solver sorts them
+    // ascending) names the parameters that trade against each other.
+    const Eigen::VectorXd weak = eig.eigenvectors().col(0);
+    std::vector<Eigen::Index> order(static_cast<std::size_t>(nf));
+    for (Eigen::Index f = 0; f < nf; ++f) order[static_cast<std::size_t>(f)] = f;
+    std::stable_sort(order.begin(), order.end(), [&](Eigen::Index x, Eigen::Index y) {
+      return std::abs(weak[x]) > std::abs(weak[y]);
+    });
+    std::string together;
+    for (const Eigen::Index f : order) {
+      if (std::abs(weak[f]) < 0.1) break;  // components of a unit vector: the rest is noise
+      together.append(together.empty() ? "" : ", ")
+          .append(fmt::format("{} ({:+.2f})", name(f), weak[f]));
+    }
     result.status = OeStatus::singular;
     result.message = fmt::format(
-        "the information matrix is singular (reciprocal condition "
-        "{:.2g}): some parameters are not identifiable together",
-        rcond);
+        "the information matrix is singular (reciprocal condition {:.2g}): {} cannot be "
+        "told apart by these maneuvers (the weakest combination); fix or leave out one of "
+        "them, or add a maneuver that separates them",
+        rcond, together);
     return false;
   }
   const Eigen::MatrixXd scaled_inverse = eig.eigenvectors() *

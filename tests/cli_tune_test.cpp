@@ -69,6 +69,20 @@ TEST_CASE("tailsim tune recovers scale factors and writes a candidate with prove
     CHECK(std::abs(p["value"].get<double>() - truth[i]) < 3.0 * p["crb"].get<double>());
     values.push_back(p["value"].get<double>());
   }
+  // Before/after: 4 maneuvers x 5 longitudinal outputs, each replayed with the reference
+  // (30 % off in Cmq_wb, 8 % in CL_t) and with the tuned database. The records were flown
+  // on the truth with noise, so the tuned fit must be better on the pitch channels, and
+  // close to the noise floor (Theil U well under the 0.10 the campaigns accept).
+  REQUIRE(j["fits"].size() == 4u * 5u);
+  for (const auto& f : j["fits"]) {
+    INFO(f.dump());
+    REQUIRE(f["before"].is_object());
+    REQUIRE(f["after"].is_object());
+    const std::string c = f["channel"].get<std::string>();
+    if (c == "q" || c == "alpha")
+      CHECK(f["after"]["rms"].get<double>() < f["before"]["rms"].get<double>());
+    CHECK(f["after"]["theil_u"].get<double>() < 0.10);
+  }
   // The candidate is the starting database with the estimated changes, nothing else.
   const AeroDatabase tuned = read_aero_database(out);
   const AeroDatabase expect = workflows::tuned_database(ref, params, values, IceState::clean);

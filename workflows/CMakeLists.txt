@@ -21,6 +21,7 @@ add_library(tailsim_workflows STATIC
   tuning_parameters.cpp
   tuning_model.cpp
   database_tuning.cpp
+  fit_change.cpp
   pipeline_campaign.cpp
   validation_replay.cpp
   derived_database.cpp

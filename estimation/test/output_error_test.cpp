@@ -278,7 +278,15 @@ TEST_CASE("output error reports statuses with reasons") {
   const auto s = output_error(*model, {flat}, truth);
   CHECK(s.status == OeStatus::singular);
   INFO(s.message);
-  CHECK(!s.message.empty());
+  // The message names the parameters a user must drop: every rudder derivative, nothing
+  // else (their sensitivities are exactly zero without a rudder input).
+  for (const std::string& name : model->shared_names()) {
+    INFO(name);
+    const bool rudder = name.find("rudder") != std::string::npos;
+    CHECK((s.message.find(name + ",") != std::string::npos ||
+           s.message.find(name + " ha") != std::string::npos) == rudder);
+  }
+  CHECK(s.message.find("zero sensitivity") != std::string::npos);
 }
 
 TEST_CASE("output error reports the relaxation steps it performed") {
