@@ -144,7 +144,7 @@ TEST_CASE("every other section's keys and numbers are checked", "[pipeline_campa
     const auto f = campaign_with(dir, "synthetic = true", "synthetic = true\nsynthtic = true");
     const auto e = config_error([&] { read_pipeline_campaign(f); });
     check_names(e, f, "synthtic");
-    CHECK(e.problem() == "unknown key 'synthtic' in [campaign]");
+    CHECK(e.problem() == "unknown key 'synthtic' in [campaign] (did you mean 'synthetic'?)");
   }
   SECTION("a negative peak_time_s") {
     const auto f = campaign_with(dir, "peak_time_s = 0.1", "peak_time_s = -0.1");
