@@ -122,7 +122,7 @@ int run_linear(const TrimPointOptions& o) {
       "trim: alpha {:.3f} deg, elevator {:.3f} deg, gamma {:.3f} deg, CT {:.4f}, KTAS {:.2f}\n",
       deg(t.alpha), deg(t.elevator), deg(t.flight_path_angle), t.thrust_coefficient,
       t.true_airspeed / units::kKnot);
-  fmt::print("short period (two-state, seed Ch. 4): wn {:.4f} rad/s, zeta {:.4f}\n", sp.frequency,
+  fmt::print("short period (two-state, Hiltner 1998 Ch. 4): wn {:.4f} rad/s, zeta {:.4f}\n", sp.frequency,
              sp.damping);
   fmt::print("  +1 deg elevator step: alpha ss {:.4f} peak {:.4f} deg at {:.3f} s\n",
              sp.alpha.steady_state, sp.alpha.peak, sp.alpha.peak_time);

@@ -238,7 +238,7 @@ void add_pushover_command(CLI::App& app, int& result) {
   auto o = std::make_shared<PushoverOptions>();
   auto* cmd = app.add_subcommand(
       "pushover",
-      "Zero-g or alternate pushover (seed Ch. 6): min alpha_t, load factor, flags "
+      "Zero-g or alternate pushover (Hiltner 1998 Ch. 6): min alpha_t, load factor, flags "
       "(docs/analyses.md)");
   cmd->add_option(
          "--db", o->db,
@@ -264,7 +264,7 @@ void add_pushover_command(CLI::App& app, int& result) {
                   "Stick-force lightening: reduction of dFs/dn flagged, fraction")
       ->capture_default_str();
   cmd->add_flag("--alternate", o->alternate,
-                "The seed's alternate pushover (§6.6): direct push to 0.3 g; exit 1 if it fails");
+                "Hiltner's alternate pushover (1998, §6.6): direct push to 0.3 g; exit 1 if it fails");
   cmd->add_flag("--battery", o->battery, "Run every --flaps x --kcas-list x ice combination");
   cmd->add_option("--flaps", o->flaps, "Battery flap deflections, deg")
       ->delimiter(',')

@@ -94,7 +94,7 @@ void add_trim_point_options(CLI::App& cmd, TrimPointOptions& o, bool full) {
   cmd.add_option("--ice", o.ice, "Tail ice state")
       ->check(CLI::IsMember({"clean", "iced"}))
       ->capture_default_str();
-  cmd.add_option("--weight-lb", o.weight_lb, "Weight, lbf (inertias from seed Table 3.1)")
+  cmd.add_option("--weight-lb", o.weight_lb, "Weight, lbf (inertias from Hiltner 1998 Table 3.1)")
       ->capture_default_str();
   if (full) {
     cmd.add_option("--gamma-deg", o.gamma_deg,

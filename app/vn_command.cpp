@@ -197,7 +197,7 @@ void add_vn_command(CLI::App& app, int& result) {
       ->capture_default_str();
   cmd->add_option("--alt-ft", o->alt_ft, "Pressure altitude (standard day), ft")
       ->capture_default_str();
-  cmd->add_option("--weight-lb", o->weight_lb, "Weight, lbf (inertias from seed Table 3.1)")
+  cmd->add_option("--weight-lb", o->weight_lb, "Weight, lbf (inertias from Hiltner 1998 Table 3.1)")
       ->capture_default_str();
   cmd->add_option("--kcas-min", o->kcas_min, "Lowest calibrated airspeed, kt")
       ->capture_default_str();

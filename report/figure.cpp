@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -44,13 +46,54 @@ void check(const Figure& figure) {
   }
 }
 
-const char* plot_style(SeriesStyle style) {
-  switch (style) {
-    case SeriesStyle::line: return "with lines lw 1.5";
-    case SeriesStyle::points: return "with points pt 7 ps 0.6";
-    case SeriesStyle::error_bars: return "with yerrorbars pt 7 ps 0.6";
+// Okabe & Ito (2008) colours without yellow (too pale on white), each with its own marker
+// (gnuplot point types: filled circle, square, triangle, diamond, open circle, ...) and dash.
+constexpr const char* kColours[kPaletteSize] = {"#000000", "#e69f00", "#0072b2", "#009e73",
+                                                "#d55e00", "#56b4e9", "#cc79a7"};
+constexpr int kMarkers[kPaletteSize] = {7, 5, 9, 13, 6, 4, 11};
+constexpr int kDashes[kPaletteSize] = {1, 2, 4, 5, 3, 1, 2};
+
+std::string plot_style(const Series& s, std::size_t position, std::size_t points) {
+  const int i = (s.colour >= 0 ? s.colour : static_cast<int>(position)) % kPaletteSize;
+  const std::string look = fmt::format("lc rgb '{}' pt {} ps 0.7", kColours[i], kMarkers[i]);
+  switch (s.style) {
+    case SeriesStyle::line:
+      // About eight markers along the line, so it can be told apart in grey print too.
+      return fmt::format("with linespoints lw 1.5 dt {} {} pi {}", kDashes[i], look,
+                         std::max<std::size_t>(1, points / 8));
+    case SeriesStyle::points: return "with points " + look;
+    case SeriesStyle::truth: return fmt::format("with lines lw 1.2 dt 3 lc rgb '{}'", kColours[i]);
+    case SeriesStyle::error_bars: return "with yerrorbars " + look;
   }
   return "";
+}
+
+// The points of a line that survive thinning to `buckets` columns (all of them when the
+// line is short): per bucket of consecutive samples its minimum and maximum, in their
+// order, and the line's first and last sample. NaN samples (gaps) are kept.
+std::vector<std::size_t> thinned(const Series& s, std::size_t buckets) {
+  const std::size_t n = s.x.size();
+  std::vector<std::size_t> keep;
+  if (s.style != SeriesStyle::line || n <= 2 * buckets) {
+    for (std::size_t k = 0; k < n; ++k) keep.push_back(k);
+    return keep;
+  }
+  keep.push_back(0);
+  for (std::size_t b = 0; b < buckets; ++b) {
+    const std::size_t lo = b * n / buckets, hi = (b + 1) * n / buckets;
+    std::size_t lowest = lo, highest = lo;
+    for (std::size_t k = lo; k < hi; ++k) {
+      if (std::isnan(s.y[k])) keep.push_back(k);
+      if (s.y[k] < s.y[lowest]) lowest = k;
+      if (s.y[k] > s.y[highest]) highest = k;
+    }
+    keep.push_back(std::min(lowest, highest));
+    keep.push_back(std::max(lowest, highest));
+  }
+  keep.push_back(n - 1);
+  std::sort(keep.begin(), keep.end());
+  keep.erase(std::unique(keep.begin(), keep.end()), keep.end());
+  return keep;
 }
 
 std::string read_all(const std::filesystem::path& path) {
@@ -81,12 +124,18 @@ int run_gnuplot(const std::filesystem::path& script, const std::filesystem::path
 std::string gnuplot_script(const Figure& figure, const std::filesystem::path& svg) {
   check(figure);
   std::ostringstream s;
+  // Buckets of about 3 pixels of the plot area (the figure less its margins).
+  const auto buckets = static_cast<std::size_t>(std::max(figure.width_px / 4, 50));
+  std::vector<std::size_t> drawn;
   for (std::size_t i = 0; i < figure.series.size(); ++i) {
     const Series& series = figure.series[i];
+    const std::vector<std::size_t> keep = thinned(series, buckets);
+    drawn.push_back(keep.size());
     s << "$d" << i << " << EOD\n";
-    for (std::size_t k = 0; k < series.x.size(); ++k) {
-      s << fmt::format("{:.17g} {:.17g}", series.x[k], series.y[k]);
-      if (series.style == SeriesStyle::error_bars) s << fmt::format(" {:.17g}", series.y_error[k]);
+    // 9 significant digits: far below a pixel, and the same figure gives the same script.
+    for (const std::size_t k : keep) {
+      s << fmt::format("{:.9g} {:.9g}", series.x[k], series.y[k]);
+      if (series.style == SeriesStyle::error_bars) s << fmt::format(" {:.9g}", series.y_error[k]);
       s << '\n';
     }
     s << "EOD\n";
@@ -97,12 +146,15 @@ std::string gnuplot_script(const Figure& figure, const std::filesystem::path& sv
     << "set title " << quoted(figure.title) << '\n'
     << "set xlabel " << quoted(figure.x_label) << '\n'
     << "set ylabel " << quoted(figure.y_label) << '\n'
-    << "set grid\nset key outside right top\nset datafile missing 'nan'\nplot ";
+    << "set grid\nset key below left Left reverse maxrows 3\nset datafile missing 'nan'\n";
+  if (std::isfinite(figure.y_min) && std::isfinite(figure.y_max) && figure.y_min < figure.y_max)
+    s << fmt::format("set yrange [{:.9g}:{:.9g}]\n", figure.y_min, figure.y_max);
+  s << "plot ";
   for (std::size_t i = 0; i < figure.series.size(); ++i) {
     const Series& series = figure.series[i];
     s << (i ? ", " : "") << "$d" << i << " using 1:2"
-      << (series.style == SeriesStyle::error_bars ? ":3" : "") << ' ' << plot_style(series.style)
-      << " title " << quoted(series.label);
+      << (series.style == SeriesStyle::error_bars ? ":3" : "") << ' '
+      << plot_style(series, i, drawn[i]) << " title " << quoted(series.label);
   }
   s << "\nunset output\n";
   return s.str();

@@ -1,8 +1,12 @@
 #pragma once
-/// A self-contained HTML report: headings, paragraphs, tables and SVG figures. Figures are
-/// embedded inline (their SVG text, XML prolog removed), so the one file opens offline with
-/// nothing beside it; the SVG files themselves stay beside it for reuse. All text is
-/// escaped; the page has no scripts and no external references.
+/// An HTML report a person reads at a glance: a verdict banner, a table of contents made
+/// from the section headings, tables (cells may carry a class, e.g. a heat-map shade),
+/// collapsible detail blocks and figures laid out in a grid. Figures are SVG files shown
+/// with <img loading="lazy">, by a path relative to the report's folder: a browser draws an
+/// image far faster than hundreds of inline SVG trees, fetches only the figures near the
+/// screen, and the page stays small. The report's folder
+/// (the HTML and its figures/) is what stands alone: no scripts, no external references.
+/// All text is escaped.
 
 #include <filesystem>
 #include <string>
@@ -10,17 +14,36 @@
 
 namespace tailsim::report {
 
+/// A table cell with an optional CSS class of the report's style sheet: "good", "near",
+/// "bad" (heat-map shades against a limit), "muted" (not judged).
+struct Cell {
+  std::string text;
+  std::string css_class{};
+};
+
 class HtmlReport {
  public:
-  explicit HtmlReport(std::string title);
+  /// `folder` is where the HTML will be written: figure paths are made relative to it.
+  explicit HtmlReport(std::string title, std::filesystem::path folder = {});
 
+  /// Level 2 headings are the sections: they get an id and an entry in the contents.
   void heading(const std::string& text, int level = 2);
   void paragraph(const std::string& text);
+  /// The verdict, first on the page: green when `passed`, red otherwise; `lines` below it.
+  void banner(bool passed, const std::string& headline, const std::vector<std::string>& lines);
+  /// Where the table of contents of every level-2 heading (before or after it) goes.
+  void contents();
   /// Every row must have as many cells as `header` (std::invalid_argument otherwise).
   void table(const std::vector<std::string>& header,
              const std::vector<std::vector<std::string>>& rows);
-  /// Embeds the SVG file; std::runtime_error naming it when it cannot be read or holds no
-  /// <svg> element.
+  /// The same with a class per cell (heat maps, muted rows).
+  void cell_table(const std::vector<std::string>& header,
+                  const std::vector<std::vector<Cell>>& rows);
+  /// A block closed by default, opened by a click on `summary` (HTML <details>).
+  void begin_details(const std::string& summary);
+  void end_details();
+  /// Shows the SVG file (std::runtime_error naming it when it cannot be read or holds no
+  /// <svg> element). Consecutive figures share one grid.
   void figure(const std::filesystem::path& svg, const std::string& caption);
 
   std::string html() const;
@@ -28,8 +51,14 @@ class HtmlReport {
   void write(const std::filesystem::path& path) const;
 
  private:
+  void close_grid();
+
   std::string title_;
+  std::filesystem::path folder_;
   std::string body_;
+  std::vector<std::pair<std::string, std::string>> sections_;  ///< id, text
+  std::vector<std::string> ids_;
+  bool in_grid_ = false;
 };
 
 /// Text with &, <, >, " and ' escaped for HTML.

@@ -118,3 +118,9 @@ tailsim_add_test(NAME cli_envelope_test
   LIBS tailsim_workflows nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_envelope_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
 add_dependencies(cli_envelope_test tailsim)
+# The pipeline report in headless Chromium (skips without it).
+tailsim_add_test(NAME report_browser_test
+  SOURCES report_browser_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(report_browser_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
+add_dependencies(report_browser_test tailsim)

@@ -117,14 +117,23 @@ TEST_CASE("the shipped campaign passes, publishes, and reruns bit for bit", "[pi
     CHECK(j["nasa"].empty());
   }
 
-  // The report opens offline: one HTML file with the figures inline, no scripts, nothing
-  // fetched.
+  // The report's folder opens offline: the HTML and its figures beside it, every figure
+  // referenced there, no scripts, nothing fetched (report_browser_test renders it).
   const std::string html = slurp(j["report"].get<std::string>());
-  CHECK(html.find("<svg") != std::string::npos);
   CHECK(html.find("<script") == std::string::npos);
   CHECK(html.find("src=\"http") == std::string::npos);
   CHECK(html.find("href=\"http") == std::string::npos);
   CHECK(fs::is_directory(dir.path() / "a" / "figures"));
+  const std::regex image("<img src=\"([^\"]+)\"");
+  int images = 0;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), image);
+       it != std::sregex_iterator(); ++it, ++images) {
+    INFO((*it)[1].str());
+    CHECK((*it)[1].str().rfind("figures/", 0) == 0);
+    CHECK(fs::is_regular_file(dir.path() / "a" / (*it)[1].str()));
+  }
+  CHECK(images > 50);
+  CHECK(html.find("id=\"verdict\" class=\"banner pass\"") != std::string::npos);
 
   // A rerun: the same tables bit for bit, so nothing new is published.
   const auto second = run_tailsim(pipeline(kCampaign, dir.path() / "b", dir.path() / "tables"));

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <optional>
 
 #include "core/units.h"
 #include "database_builder/estimated_totals.h"
@@ -42,6 +43,24 @@ class Document {
     ops_.push_back(
         [h = std::move(header), r = std::move(rows)](report::HtmlReport& out) { out.table(h, r); });
   }
+  void cell_table(std::vector<std::string> header, std::vector<std::vector<report::Cell>> rows) {
+    if (rows.empty()) return;
+    ops_.push_back([h = std::move(header), r = std::move(rows)](report::HtmlReport& out) {
+      out.cell_table(h, r);
+    });
+  }
+  void banner(bool passed, std::string headline, std::vector<std::string> lines) {
+    ops_.push_back([=](report::HtmlReport& r) { r.banner(passed, headline, lines); });
+  }
+  void contents() {
+    ops_.push_back([](report::HtmlReport& r) { r.contents(); });
+  }
+  void begin_details(std::string summary) {
+    ops_.push_back([=](report::HtmlReport& r) { r.begin_details(summary); });
+  }
+  void end_details() {
+    ops_.push_back([](report::HtmlReport& r) { r.end_details(); });
+  }
   void figure(Figure f, const std::string& name, std::string caption) {
     if (f.series.empty()) return;
     const fs::path svg = figures_ / (name + ".svg");
@@ -58,7 +77,7 @@ class Document {
           return 0;
         },
         threads);
-    report::HtmlReport r(title);
+    report::HtmlReport r(title, html.parent_path());
     for (const auto& op : ops_) op(r);
     r.write(html);
   }
@@ -88,7 +107,26 @@ std::pair<double, const char*> display(const std::string& channel) {
   if (channel == "ax" || channel == "ay" || channel == "az")
     return {1.0 / units::kStandardGravity, "g"};
   if (channel == "V") return {1.0, "m/s"};
+  if (channel == "elevator" || channel == "aileron" || channel == "rudder")
+    return {1.0 / kDegree, "deg"};
+  if (channel == "alt") return {1.0, "m"};
+  if (channel.starts_with("thrust")) return {1.0, "N"};
+  if (channel == "qbar") return {1.0, "Pa"};
+  if (channel == "rho") return {1.0, "kg/m^3"};
   return {1.0, "SI"};
+}
+
+// The NASA output-error models' outputs: angles in rad, rates in rad/s, accelerations in g.
+std::pair<double, const char*> nasa_display(const std::string& output) {
+  if (output == "ay" || output == "az" || output == "ax") return {1.0, "g"};
+  return display(output);
+}
+
+// Heat-map shade of a Theil U against its limit: well inside, within 20 % of it, over it.
+std::string shade(double u, std::optional<double> limit) {
+  if (!std::isfinite(u) || !limit) return "muted";
+  if (u > *limit) return "bad";
+  return u > 0.8 * *limit ? "near" : "good";
 }
 
 std::vector<double> scaled(std::span<const double> x, double k) {
@@ -176,19 +214,123 @@ double truth_value(const std::string& column, const TotalsAtAlpha& truth, double
   return v;
 }
 
+std::string u3(double u) { return std::isfinite(u) ? f3(u) : "-"; }
+
+// The verdict and a one-screen summary: the Theil U of every held-out maneuver on the
+// channels it is judged on (a heat map against the limits), the truth recovery against its
+// bounds, and the real-data result; then the contents.
 void summary(Document& d, const PipelineCampaign& c, const PipelineResult& r,
              const std::string& publication) {
+  std::vector<std::string> lines{publication};
+  constexpr std::size_t kShown = 8;
+  for (std::size_t i = 0; i < r.failures.size() && i < kShown; ++i)
+    lines.push_back("Failed: " + r.failures[i]);
+  if (r.failures.size() > kShown)
+    lines.push_back(
+        fmt::format("... and {} more failed limits (Replay validation, Truth "
+                    "recovery).",
+                    r.failures.size() - kShown));
+  lines.push_back(c.synthetic ? "Data: SYNTHETIC (flown by tailsim's simulator against a known "
+                                "truth database; docs/campaign.md), not flight-test data."
+                              : "Data: real flight-test maneuvers where marked real below.");
+  d.banner(r.passed(),
+           r.passed() ? "PASSED every acceptance limit"
+                      : fmt::format("FAILED {} acceptance limit{}", r.failures.size(),
+                                    r.failures.size() == 1 ? "" : "s"),
+           lines);
+
+  // Heat map: maneuvers x judged channels.
+  std::vector<std::string> channels;
+  for (const auto& v : r.validation)
+    for (const auto& ch : v.channels)
+      if (ch.theil_u_max &&
+          std::find(channels.begin(), channels.end(), ch.channel) == channels.end())
+        channels.push_back(ch.channel);
+  std::vector<std::vector<report::Cell>> rows;
+  for (const auto& v : r.validation) {
+    std::vector<report::Cell> row{{v.plan.id}, {v.synthetic ? "synthetic" : "real"}};
+    for (const auto& name : channels) {
+      const auto ch = std::find_if(v.channels.begin(), v.channels.end(),
+                                   [&](const ChannelValidation& x) { return x.channel == name; });
+      if (ch == v.channels.end() || !ch->theil_u_max)
+        row.push_back({"", "muted"});
+      else
+        row.push_back({f3(ch->fit.theil_u), shade(ch->fit.theil_u, ch->theil_u_max)});
+    }
+    std::string means;
+    bool means_ok = true;
+    for (const auto& m : v.means) {
+      means.append(means.empty() ? "" : "; ")
+          .append(fmt::format("{} {} (ref. {})", m.axis, u3(m.candidate), u3(m.reference)));
+      if (m.limit.max && !(m.candidate <= *m.limit.max)) means_ok = false;
+      if (m.limit.below_reference && !(m.candidate < m.reference)) means_ok = false;
+    }
+    row.push_back({means, v.means.empty() ? "muted" : (means_ok ? "good" : "bad")});
+    rows.push_back(std::move(row));
+  }
+  if (!rows.empty()) {
+    d.heading("At a glance");
+    std::vector<std::string> limits;
+    for (const auto& name : channels) {
+      std::optional<double> lo, hi;
+      for (const auto& v : r.validation)
+        for (const auto& ch : v.channels)
+          if (ch.channel == name && ch.theil_u_max) {
+            lo = lo ? std::min(*lo, *ch.theil_u_max) : *ch.theil_u_max;
+            hi = hi ? std::max(*hi, *ch.theil_u_max) : *ch.theil_u_max;
+          }
+      limits.push_back(*lo == *hi ? fmt::format("{} {:.2f}", name, *lo)
+                                  : fmt::format("{} {:.2f}..{:.2f}", name, *lo, *hi));
+    }
+    d.paragraph(fmt::format(
+        "Theil U of each held-out maneuver's nonlinear replay with the candidate, on the "
+        "channels it is judged on (blank: not judged on that channel). Blue: within 80 % of "
+        "the limit; amber: within the limit but near it; orange, bold: over it. Limits: {}. "
+        "Last column: mean U over the primary channels, with the built-in reference "
+        "database's on the same replay.",
+        fmt::join(limits, ", ")));
+    std::vector<std::string> head{"maneuver", "data"};
+    head.insert(head.end(), channels.begin(), channels.end());
+    head.push_back("mean U candidate (reference)");
+    d.cell_table(head, rows);
+  }
+  if (!r.recovery.empty()) {
+    std::vector<std::vector<report::Cell>> rec;
+    for (const auto& t : r.recovery) {
+      if (!t.bound) continue;
+      const double ratio = t.difference.max_abs / *t.bound;
+      rec.push_back(
+          {{t.difference.path},
+           {fmt::format("{} {}", g4(t.difference.max_abs), t.difference.unit)},
+           {fmt::format("{} {}", g4(*t.bound), t.difference.unit)},
+           {fmt::format(
+                "{:.0f} % {}", 100.0 * ratio,
+                std::string(static_cast<std::size_t>(std::clamp(ratio, 0.0, 1.5) * 20.0), '#')),
+            ratio > 1.0 ? "bad" : (ratio > 0.8 ? "near" : "good")}});
+    }
+    if (!rec.empty()) {
+      d.paragraph(
+          "Truth recovery: the largest error of each estimated table against the truth, "
+          "as a share of its bound (details under Truth recovery).");
+      d.cell_table({"table", "max |error|", "bound", "share of bound"}, rec);
+    }
+  }
+  if (!r.nasa.empty())
+    d.paragraph(fmt::format(
+        "Real NASA Twin Otter data: {} maneuvers fitted by output error (section Real NASA "
+        "Twin Otter maneuvers).",
+        r.nasa.size()));
+  d.contents();
+  d.heading("Campaign");
   d.paragraph(fmt::format("Campaign {} ({}): {}.{}", c.name, c.path.string(), c.description,
                           c.synthetic
                               ? " SYNTHETIC: every maneuver was flown by tailsim's simulator "
                                 "against a known truth database (docs/campaign.md); none "
                                 "is flight-test data."
                               : ""));
-  d.paragraph(fmt::format("Verdict: {}. {}",
-                          r.passed() ? "PASSED every acceptance limit" : "FAILED", publication));
-  std::vector<std::vector<std::string>> rows;
-  for (const auto& f : r.failures) rows.push_back({f});
-  d.table({"failed limit"}, rows);
+  std::vector<std::vector<std::string>> failed;
+  for (const auto& f : r.failures) failed.push_back({f});
+  d.table({"failed limit"}, failed);
 }
 
 void data_check(Document& d, const PipelineResult& r) {
@@ -248,12 +390,28 @@ void estimates(Document& d, const PipelineCampaign& c, const PipelineResult& r) 
   const bool add_thrust = r.estimation.totals.cx_includes_thrust && !truth.cx_includes_thrust;
   if (r.estimation.configurations.empty()) return;
   const auto flaps = database_builder::flap_settings(r.estimation.totals);
+  // One colour (and marker) per thrust coefficient, the same in every figure.
+  std::vector<double> cts;
+  for (const auto& ce : r.estimation.configurations)
+    if (std::none_of(cts.begin(), cts.end(),
+                     [&](double x) { return std::abs(x - ce.thrust_coefficient) < 1e-9; }))
+      cts.push_back(ce.thrust_coefficient);
+  std::sort(cts.begin(), cts.end());
+  const auto colour_of = [&](double ct) {
+    return static_cast<int>(
+        std::find_if(cts.begin(), cts.end(), [&](double x) { return std::abs(x - ct) < 1e-9; }) -
+        cts.begin());
+  };
   for (const ColumnFit& column : r.estimation.configurations.front().columns) {
     for (const double flap : flaps) {
       Figure f{fmt::format("{} per alpha bin, flap {:g} deg", column.column, flap / kDegree),
                "alpha (deg)",
                column.column + (column.term == "bias" ? " (1)" : " (per rad)"),
                {}};
+      std::vector<std::string> without_truth;
+      // The range the curves span (fits and truth): a bin far outside it is an outlier,
+      // drawn clipped at the edge and listed in the caption instead of stretching the axis.
+      double lo = INFINITY, hi = -INFINITY;
       for (std::size_t k = 0; k < r.estimation.configurations.size(); ++k) {
         const ConfigurationEstimation& ce = r.estimation.configurations[k];
         if (std::abs(ce.flap - flap) > 1e-9) continue;
@@ -264,24 +422,29 @@ void estimates(Document& d, const PipelineCampaign& c, const PipelineResult& r) 
             std::find_if(ce.equations.begin(), ce.equations.end(),
                          [&](const EquationBins& e) { return e.channel == col->channel; });
         const std::string ct = fmt::format("CT {:g}", ce.thrust_coefficient);
-        Series bins{ct + " bins", {}, {}, {}, SeriesStyle::error_bars};
+        const int colour = colour_of(ce.thrust_coefficient);
+        Series bins{ct + " bins", {}, {}, {}, SeriesStyle::error_bars, colour};
         for (const auto& b : estimation::term_series(eq->bins, col->term)) {
           bins.x.push_back(b.alpha / kDegree);
           bins.y.push_back(b.value);
           bins.y_error.push_back(b.sigma);
         }
-        Series fit{ct + " fit", {}, {}, {}, SeriesStyle::line};
+        Series fit{ct + " fit", {}, {}, {}, SeriesStyle::line, colour};
         for (std::size_t i = 0; i < col->fit.breakpoints.size(); ++i) {
           if (col->fit.extrapolated[i]) continue;
           fit.x.push_back(col->fit.breakpoints[i] / kDegree);
           fit.y.push_back(col->fit.values[i]);
+          lo = std::min(lo, col->fit.values[i]);
+          hi = std::max(hi, col->fit.values[i]);
         }
         f.series.push_back(std::move(bins));
         f.series.push_back(std::move(fit));
         const auto* tc = configuration_at(truth, ce.flap, ce.thrust_coefficient);
         const auto* est = configuration_at(r.estimation.totals, ce.flap, ce.thrust_coefficient);
+        if (c.truth == "reference" && columns().contains(column.column) && !(tc && est))
+          without_truth.push_back(ct);
         if (tc && est && columns().contains(column.column)) {
-          Series t{ct + " truth", {}, {}, {}, SeriesStyle::line};
+          Series t{ct + " truth", {}, {}, {}, SeriesStyle::truth, colour};
           for (const TotalsAtAlpha& p : tc->points) {
             if (p.alpha < est->alpha_min - 1e-12 || p.alpha > est->alpha_max + 1e-12) continue;
             // The estimate's reference elevator at this alpha (its breakpoints are the truth's
@@ -294,13 +457,53 @@ void estimates(Document& d, const PipelineCampaign& c, const PipelineResult& r) 
             t.x.push_back(p.alpha / kDegree);
             t.y.push_back(
                 truth_value(column.column, p, near->elevator, ce.thrust_coefficient, add_thrust));
+            lo = std::min(lo, t.y.back());
+            hi = std::max(hi, t.y.back());
           }
           f.series.push_back(std::move(t));
         }
       }
+      std::string outliers;
+      if (std::isfinite(lo) && std::isfinite(hi)) {
+        // Half the curves' span (at least a tenth of their magnitude) on either side.
+        const double margin = std::max(0.5 * (hi - lo), 0.1 * std::max(std::abs(lo), std::abs(hi)));
+        if (margin > 0.0) {
+          f.y_min = lo - margin;
+          f.y_max = hi + margin;
+          int count = 0;
+          std::string listed;
+          for (const Series& se : f.series) {
+            if (se.style != SeriesStyle::error_bars) continue;
+            for (std::size_t i = 0; i < se.y.size(); ++i)
+              if (se.y[i] < f.y_min || se.y[i] > f.y_max) {
+                ++count;
+                listed.append(listed.empty() ? "" : ", ")
+                    .append(fmt::format("{} at {:g} deg: {} +- {}",
+                                        se.label.substr(0, se.label.size() - 5), se.x[i],
+                                        g4(se.y[i]), g4(se.y_error[i])));
+              }
+          }
+          if (count > 0)
+            outliers = fmt::format(
+                " {} bin estimate{} outside the plotted range (clipped at the edge; usually a "
+                "top or bottom alpha bin with few samples or little excitation, which the curve "
+                "fit weights by its large sigma): {}.",
+                count, count == 1 ? "" : "s", listed);
+        }
+      }
+      const std::string truth_note =
+          without_truth.empty()
+              ? std::string()
+              : fmt::format(
+                    " No truth curve for {}: the truth totals have no configuration at "
+                    "flap {:g} deg with that CT (the truth is tabulated only at the "
+                    "reference model's own configurations).",
+                    fmt::join(without_truth, ", "), flap / kDegree);
       d.figure(std::move(f), slug(fmt::format("est_{}_f{:g}", column.column, flap / kDegree)),
-               fmt::format("{} ({} equation, term {}) at flap {:g} deg.", column.column,
-                           column.channel, column.term, flap / kDegree));
+               fmt::format("{} ({} equation, term {}) at flap {:g} deg: bins with one-sigma bars, "
+                           "fitted curve solid, truth dotted.{}{}",
+                           column.column, column.channel, column.term, flap / kDegree, truth_note,
+                           outliers));
     }
   }
 }
@@ -344,8 +547,6 @@ void candidate_tables(Document& d, const PipelineResult& r) {
   }
 }
 
-std::string u3(double u) { return std::isfinite(u) ? f3(u) : "-"; }
-
 void validation(Document& d, const PipelineCampaign& campaign, const PipelineResult& r) {
   d.heading("Replay validation");
   d.paragraph(fmt::format(
@@ -379,27 +580,55 @@ void validation(Document& d, const PipelineCampaign& campaign, const PipelineRes
   head.insert(head.end(), {"limit", ""});
   d.table(head, means);
 
-  std::vector<std::vector<std::string>> rows;
+  // Per channel: the judged ones (a limit, or a primary channel of a mean) in the table,
+  // every other compared channel behind a click (they are not judged: beta on a
+  // longitudinal maneuver barely moves, so its Theil U is near 1 and means nothing).
+  const auto judged_on = [](const ValidationReplay& v, const ChannelValidation& ch) {
+    if (ch.theil_u_max) return true;
+    for (const auto& m : v.means)
+      if (std::find(m.limit.channels.begin(), m.limit.channels.end(), ch.channel) !=
+          m.limit.channels.end())
+        return true;
+    return false;
+  };
+  std::vector<std::vector<report::Cell>> judged_rows, other_rows;
   for (const auto& v : r.validation)
     for (const auto& ch : v.channels) {
       const auto [k, unit] = display(ch.channel);
-      std::vector<std::string> row{v.plan.id, ch.channel, f3(ch.fit.theil_u),
-                                   u3(ch.theil_u_reference)};
-      if (tuned) row.push_back(u3(ch.theil_u_tuned));
-      row.insert(row.end(), {ch.theil_u_max ? fmt::format("{:.2f}", *ch.theil_u_max) : "",
-                             fmt::format("{} {}", g4(ch.fit.rms * k), unit), f3(ch.fit.correlation),
-                             g4(ch.fit.trim_error * k), g4(ch.fit.peak_value_error * k),
-                             fmt::format("{:.2f}", ch.fit.peak_time_shift),
-                             !ch.theil_u_max                     ? ""
-                             : ch.fit.theil_u <= *ch.theil_u_max ? "ok"
-                                                                 : "FAIL"});
-      rows.push_back(std::move(row));
+      const bool judged = judged_on(v, ch);
+      std::vector<report::Cell> row{
+          {v.plan.id},
+          {ch.channel},
+          {f3(ch.fit.theil_u), judged ? shade(ch.fit.theil_u, ch.theil_u_max) : "muted"},
+          {u3(ch.theil_u_reference)}};
+      if (tuned) row.push_back({u3(ch.theil_u_tuned)});
+      row.insert(row.end(), {{ch.theil_u_max ? fmt::format("{:.2f}", *ch.theil_u_max) : ""},
+                             {fmt::format("{} {}", g4(ch.fit.rms * k), unit)},
+                             {f3(ch.fit.correlation)},
+                             {fmt::format("{} {}", g4(ch.fit.trim_error * k), unit)},
+                             {fmt::format("{} {}", g4(ch.fit.peak_value_error * k), unit)},
+                             {fmt::format("{:.2f}", ch.fit.peak_time_shift)},
+                             {!ch.theil_u_max                     ? ""
+                              : ch.fit.theil_u <= *ch.theil_u_max ? "ok"
+                                                                  : "FAIL"}});
+      (judged ? judged_rows : other_rows).push_back(std::move(row));
     }
   head = {"maneuver", "channel", "Theil U", "U reference"};
   if (tuned) head.push_back("U tuned");
   head.insert(head.end(),
               {"limit", "RMS", "corr", "trim error", "peak value error", "peak shift (s)", ""});
-  d.table(head, rows);
+  d.paragraph(
+      "The judged channels of each maneuver (its limits and the primary channels of "
+      "its mean):");
+  d.cell_table(head, judged_rows);
+  if (!other_rows.empty()) {
+    d.begin_details(
+        fmt::format("The other {} compared channels (not judged; shown for "
+                    "information)",
+                    other_rows.size()));
+    d.cell_table(head, other_rows);
+    d.end_details();
+  }
 
   std::vector<std::vector<std::string>> windows;
   for (const auto& v : r.validation)
@@ -427,6 +656,20 @@ void validation(Document& d, const PipelineCampaign& campaign, const PipelineRes
     std::vector<std::string> judged;
     for (const auto& m : v.means)
       judged.insert(judged.end(), m.limit.channels.begin(), m.limit.channels.end());
+    {
+      // The inputs the replay was driven by, first in the maneuver's row of figures.
+      const auto& time = v.candidate.simulated.time;
+      Figure f{fmt::format("{}: inputs", v.plan.id), "time (s)", "surface deflection (deg)", {}};
+      for (const char* input : {"elevator", "aileron", "rudder"})
+        if (v.measured.has(input) && v.measured.values(input).size() == time.size())
+          f.series.push_back({input,
+                              time,
+                              scaled(v.measured.values(input), 1.0 / kDegree),
+                              {},
+                              SeriesStyle::line});
+      d.figure(std::move(f), slug(fmt::format("val_{}_inputs", v.plan.id)),
+               fmt::format("{}: the measured surfaces, the replay's inputs (deg).", v.plan.id));
+    }
     for (const auto& ch : v.channels) {
       // the channels the maneuver is judged on
       if (!ch.theil_u_max && std::find(judged.begin(), judged.end(), ch.channel) == judged.end())
@@ -437,25 +680,30 @@ void validation(Document& d, const PipelineCampaign& campaign, const PipelineRes
                fmt::format("{} ({})", ch.channel, unit),
                {}};
       const auto& time = v.candidate.simulated.time;
+      // Fixed colours in every time history: measured black, candidate orange, reference
+      // blue, tuned green.
       f.series.push_back(
-          {"measured", time, scaled(v.measured.values(ch.channel), k), {}, SeriesStyle::line});
+          {"measured", time, scaled(v.measured.values(ch.channel), k), {}, SeriesStyle::line, 0});
       f.series.push_back({"simulated (candidate)",
                           time,
                           scaled(*simulated_channel(ch.channel, v.candidate.simulated), k),
                           {},
-                          SeriesStyle::line});
+                          SeriesStyle::line,
+                          1});
       if (v.reference.ok())
         f.series.push_back({"simulated (reference)",
                             time,
                             scaled(*simulated_channel(ch.channel, v.reference.simulated), k),
                             {},
-                            SeriesStyle::line});
+                            SeriesStyle::line,
+                            2});
       if (v.tuned && v.tuned->ok())
         f.series.push_back({"simulated (tuned)",
                             time,
                             scaled(*simulated_channel(ch.channel, v.tuned->simulated), k),
                             {},
-                            SeriesStyle::line});
+                            SeriesStyle::line,
+                            3});
       d.figure(std::move(f), slug(fmt::format("val_{}_{}", v.plan.id, ch.channel)),
                fmt::format("{} {}: Theil U {:.3f} (reference {}{}).", v.plan.id, ch.channel,
                            ch.fit.theil_u, u3(ch.theil_u_reference),
@@ -527,17 +775,21 @@ void nasa(Document& d, const PipelineResult& r) {
   std::vector<std::vector<std::string>> rows;
   for (const auto& n : r.nasa)
     for (std::size_t j = 0; j < n.outputs.size(); ++j)
-      rows.push_back({n.file, n.model, n.outputs[j], f3(n.fits[j].theil_u), g4(n.fits[j].rms),
+      rows.push_back({n.file, n.model, n.outputs[j], f3(n.fits[j].theil_u),
+                      fmt::format("{} {}", g4(n.fits[j].rms * nasa_display(n.outputs[j]).first),
+                                  nasa_display(n.outputs[j]).second),
                       f3(n.fits[j].correlation)});
-  d.table({"file", "model", "output", "Theil U", "RMS (model units)", "corr"}, rows);
+  d.table({"file", "model", "output", "Theil U", "RMS", "corr"}, rows);
   for (const auto& n : r.nasa)
     for (std::size_t j = 0; j < n.outputs.size(); ++j) {
+      const auto [k, unit] = nasa_display(n.outputs[j]);
       Figure f{fmt::format("{}: {}", n.file, n.outputs[j]),
                "time (s)",
-               n.outputs[j] + " (model units)",
+               fmt::format("{} ({})", n.outputs[j], unit),
                {}};
-      f.series.push_back({"measured", n.time, n.measured[j], {}, SeriesStyle::line});
-      f.series.push_back({"output-error model", n.time, n.fitted[j], {}, SeriesStyle::line});
+      f.series.push_back({"measured", n.time, scaled(n.measured[j], k), {}, SeriesStyle::line, 0});
+      f.series.push_back(
+          {"output-error model", n.time, scaled(n.fitted[j], k), {}, SeriesStyle::line, 1});
       d.figure(std::move(f), slug(fmt::format("nasa_{}_{}", n.file, n.outputs[j])),
                fmt::format("{} {} ({}): Theil U {:.3f}.", n.file, n.outputs[j], n.model,
                            n.fits[j].theil_u));

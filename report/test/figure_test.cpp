@@ -1,5 +1,6 @@
 #include "report/figure.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
@@ -34,13 +35,47 @@ Figure sine_figure() {
 
 }  // namespace
 
-TEST_CASE("gnuplot script carries the data at full precision and escapes labels") {
+TEST_CASE("gnuplot script carries the data to 9 digits and escapes labels") {
   Figure f{.title = "t", .series = {{.label = "a\"b", .x = {0.1, 1.0 / 3.0}, .y = {2.0, -1e-300}}}};
   const std::string script = gnuplot_script(f, "out.svg");
-  CHECK(script.find("0.10000000000000001 2\n") != std::string::npos);
-  CHECK(script.find("0.33333333333333331 -1e-300\n") != std::string::npos);
+  CHECK(script.find("0.1 2\n") != std::string::npos);
+  CHECK(script.find("0.333333333 -1e-300\n") != std::string::npos);
   CHECK(script.find("title \"a\\\"b\"") != std::string::npos);
   CHECK(script.find("noenhanced") != std::string::npos);
+}
+
+TEST_CASE("a long line is thinned per pixel column, keeping its extremes and ends") {
+  // 100,000 samples of a slow sine with one spike: the spike, the first and the last sample
+  // must survive, and the data block holds at most 2 points per bucket (width / 4) + 2.
+  Series s{.label = "long"};
+  for (int k = 0; k < 100000; ++k) {
+    s.x.push_back(1e-3 * k);
+    s.y.push_back(std::sin(1e-4 * k));
+  }
+  s.y[54321] = 7.5;
+  const Figure f{.title = "t", .series = {s}, .width_px = 400};
+  const std::string script = gnuplot_script(f, "out.svg");
+  const auto lines = std::count(script.begin(), script.end(), '\n');
+  CHECK(lines < 2 * 100 + 2 + 20);  // + the script's own lines
+  CHECK(script.find("54.321 7.5\n") != std::string::npos);
+  CHECK(script.find("\n0 0\n") != std::string::npos);
+  CHECK(script.find("99.999 ") != std::string::npos);
+  // A short line is drawn as given.
+  const Figure short_line{.title = "t", .series = {{.label = "s", .x = {0, 1, 2}, .y = {3, 4, 5}}}};
+  const std::string two = gnuplot_script(short_line, "out.svg");
+  CHECK(two.find("0 3\n1 4\n2 5\n") != std::string::npos);
+}
+
+TEST_CASE("a series' colour index fixes its colour, marker and dash; the y range is honoured") {
+  Figure f{.title = "t",
+           .series = {{.label = "first", .x = {0, 1}, .y = {0, 1}},
+                      {.label = "CT 0.1", .x = {0, 1}, .y = {1, 2}, .colour = 2}}};
+  f.y_min = -1.0;
+  f.y_max = 3.0;
+  const std::string script = gnuplot_script(f, "out.svg");
+  CHECK(script.find("lc rgb '#000000' pt 7") != std::string::npos);       // by position: first
+  CHECK(script.find("dt 4 lc rgb '#0072b2' pt 9") != std::string::npos);  // fixed: index 2
+  CHECK(script.find("set yrange [-1:3]") != std::string::npos);
 }
 
 TEST_CASE("figures with mismatched or missing data are refused") {
