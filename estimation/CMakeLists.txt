@@ -11,6 +11,9 @@ add_library(tailsim_estimation STATIC
   force_moment_coefficients.cpp
   data_compatibility.cpp
   output_error.cpp
+  fourier_transform.cpp
+  frequency_domain_model.cpp
+  frequency_domain_estimation.cpp
   output_error_model.cpp
   oe_lateral_model.cpp
   oe_longitudinal_model.cpp

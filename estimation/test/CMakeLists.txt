@@ -18,3 +18,9 @@ tailsim_add_nasa_test(NAME estimation_output_error_nasa_test
 tailsim_add_test(NAME estimation_output_error_test
   SOURCES output_error_test.cpp
   LIBS tailsim_estimation)
+tailsim_add_nasa_test(NAME estimation_frequency_domain_nasa_test
+  SOURCES frequency_domain_nasa_test.cpp
+  LIBS tailsim_estimation)
+tailsim_add_test(NAME estimation_frequency_domain_test
+  SOURCES fourier_transform_test.cpp frequency_domain_test.cpp
+  LIBS tailsim_estimation)
