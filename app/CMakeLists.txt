@@ -13,6 +13,7 @@ add_library(tailsim_cli STATIC
   mass_properties_json.cpp
   estimate_command.cpp
   estimate_output_error.cpp
+  estimate_frequency_domain.cpp
   linear_command.cpp
   trim_command.cpp
   vn_command.cpp

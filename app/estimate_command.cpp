@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "app/estimate_frequency_domain.h"
 #include "app/estimate_output_error.h"
 #include "app/exit_code.h"
 #include "app/json_number.h"
@@ -46,6 +47,7 @@ struct Options {
   bool per_alpha_bin = false;
   std::string totals_out;
   std::string ice = "clean";
+  std::vector<double> band_hz;
 };
 
 std::string check_range(const std::string& text) {
@@ -135,6 +137,21 @@ void print_equation(const workflows::EquationResult& r, const std::string& metho
 }
 
 int run_estimate(const Options& o) {
+  if (!o.band_hz.empty() && o.method != "fdls" && o.method != "fdoe") {
+    throw InputError({.channel = "--band-hz"}, "--band-hz is for the frequency-domain methods",
+                     "use it with --method fdls|fdoe, or leave it out");
+  }
+  if (o.method == "fdls" || o.method == "fdoe") {
+    if (!o.predict.empty()) {
+      throw InputError({.channel = "--predict"},
+                       "--predict is not offered with --method " + o.method,
+                       "leave --predict out, or use --method ls|swr");
+    }
+    FrequencyBand band;
+    if (!o.band_hz.empty()) band = {o.band_hz[0], o.band_hz[1]};
+    return run_frequency_domain(read_files(o.files, o.range), o.files, o.model, o.method, band,
+                                o.json);
+  }
   if (o.method == "oe") {
     if (!o.predict.empty()) {
       throw InputError({.channel = "--predict"}, "--predict is not offered with --method oe",
@@ -288,12 +305,17 @@ void add_estimate_command(CLI::App& app, int& result) {
   auto* model = cmd->add_option(
       "--model", o->model,
       "lat, lon, or a model file (TOML) naming equations, terms and candidates; "
-      "with --method oe: sidpac-lat, sidpac-lon, lat or lon (required unless --per-alpha-bin)");
+      "with --method oe: sidpac-lat, sidpac-lon, lat or lon; with fdls|fdoe: sidpac-lat or "
+      "sidpac-lon (required unless --per-alpha-bin)");
   auto* method =
       cmd->add_option("--method", o->method,
-                      "ls: keep every model term; swr: stepwise selection; oe: output error")
-          ->check(CLI::IsMember({"ls", "swr", "oe"}))
+                      "ls: keep every model term; swr: stepwise selection; oe: output error; "
+                      "fdls, fdoe: equation or output error in the frequency domain")
+          ->check(CLI::IsMember({"ls", "swr", "oe", "fdls", "fdoe"}))
           ->capture_default_str();
+  cmd->add_option("--band-hz", o->band_hz,
+                  "With --method fdls|fdoe: the band LO HI in Hz (default 0.1 1.5, at 0.02 Hz)")
+      ->expected(2);
   cmd->add_option("--range", o->range, "Samples A..B of every file (0-based, B exclusive)")
       ->check(CLI::Validator(check_range, "A:B"));
   cmd->add_option("--predict", o->predict,

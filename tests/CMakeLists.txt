@@ -118,3 +118,9 @@ tailsim_add_test(NAME cli_envelope_test
   LIBS tailsim_workflows nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_envelope_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
 add_dependencies(cli_envelope_test tailsim)
+
+tailsim_add_nasa_test(NAME cli_estimate_fd_nasa_test
+  SOURCES cli_estimate_fd_nasa_test.cpp
+  LIBS tailsim_flight_data nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_estimate_fd_nasa_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
+add_dependencies(cli_estimate_fd_nasa_test tailsim)
