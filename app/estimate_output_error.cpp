@@ -34,6 +34,7 @@ Json parameter_json(const estimation::OeParameter& p) {
   j["crb"] = p.crb;
   j["stderr"] = p.crb;
   j["stderr_corrected"] = p.stderr_corrected;
+  j["stderr_corrected_sidpac"] = json_number(p.stderr_corrected_sidpac);
   j["bound_exceeds_value"] = p.bound_exceeds_value;
   return j;
 }
@@ -86,15 +87,15 @@ void print_result(const OeResult& r, const std::string& model) {
       "{:.6g})\n",
       model, estimation::to_string(r.status), r.relaxations, r.iterations, r.cost_initial,
       r.cost_final);
-  fmt::print("  {:<28} {:>13} {:>11} {:>11} {:>6}\n", "parameter", "value", "CRB", "corr.sigma",
-             "ratio");
+  fmt::print("  {:<28} {:>13} {:>11} {:>11} {:>6} {:>11}\n", "parameter", "value", "CRB",
+             "corr.sigma", "ratio", "SIDPAC form");
   for (const auto& p : r.parameters) {
     if (p.held) {
       fmt::print("  {:<28} {:>13.6g} {:>11}\n", p.name, p.value, "held");
       continue;
     }
-    fmt::print("  {:<28} {:>13.6g} {:>11.4g} {:>11.4g} {:>6.2f}{}\n", p.name, p.value, p.crb,
-               p.stderr_corrected, p.stderr_corrected / p.crb,
+    fmt::print("  {:<28} {:>13.6g} {:>11.4g} {:>11.4g} {:>6.2f} {:>11.4g}{}\n", p.name, p.value,
+               p.crb, p.stderr_corrected, p.stderr_corrected / p.crb, p.stderr_corrected_sidpac,
                p.bound_exceeds_value ? "  CRB > |value|" : "");
   }
   fmt::print("  outputs:\n");

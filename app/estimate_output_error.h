@@ -3,8 +3,9 @@
 /// output-error estimation (estimation/output_error.h, docs/output-error.md). sidpac-lat /
 /// sidpac-lon are SIDPAC's setups (../shared/docs/sidpac-oe-setup.md: x0 held); lat / lon the
 /// same models with each maneuver's initial state estimated. Progress per iteration goes to
-/// stderr; the result to stdout (table, or JSON per cli-contract.md with "crb" and
-/// "stderr_corrected" per term). A fit that is not ok is an InputError naming the reason.
+/// stderr; the result to stdout (table, or JSON per cli-contract.md with "crb",
+/// "stderr_corrected" and "stderr_corrected_sidpac" per term). A fit that is not ok is an
+/// InputError naming the reason.
 
 #include <string>
 #include <vector>

@@ -114,7 +114,7 @@ Eigen::MatrixXd coloured_information(const Eigen::MatrixXd& sensitivities,
 }
 
 std::vector<Eigen::MatrixXd> residual_cross_correlation(
-    const std::vector<Eigen::MatrixXd>& segment_residuals) {
+    const std::vector<Eigen::MatrixXd>& segment_residuals, LagNormalisation normalisation) {
   if (segment_residuals.empty()) throw std::invalid_argument("coloured residuals: no segments");
   const Eigen::Index ny = segment_residuals.front().cols();
   Eigen::Index longest = 0, total = 0;
@@ -143,16 +143,25 @@ std::vector<Eigen::MatrixXd> residual_cross_correlation(
         std::vector<double> lagged;
         fft.inv(lagged, prod);
         for (Eigen::Index k = 0; k < n; ++k)
-          r[static_cast<std::size_t>(k)](a, b) +=
-              lagged[static_cast<std::size_t>(k)] / static_cast<double>(total);
+          r[static_cast<std::size_t>(k)](a, b) += lagged[static_cast<std::size_t>(k)];
       }
     }
+  }
+  for (Eigen::Index k = 0; k < longest; ++k) {
+    double count = static_cast<double>(total);
+    if (normalisation == LagNormalisation::unbiased) {
+      count = 0.0;
+      for (const auto& v : segment_residuals)
+        count += static_cast<double>(std::max<Eigen::Index>(v.rows() - k, 0));
+    }
+    r[static_cast<std::size_t>(k)] /= count;
   }
   return r;
 }
 
 Eigen::MatrixXd coloured_information(const std::vector<Eigen::MatrixXd>& sensitivities,
-                                     const std::vector<Eigen::MatrixXd>& cross_correlation) {
+                                     const std::vector<Eigen::MatrixXd>& cross_correlation,
+                                     LagSymmetry symmetry) {
   if (sensitivities.empty()) throw std::invalid_argument("coloured residuals: no outputs");
   const Eigen::Index n = sensitivities.front().rows(), p = sensitivities.front().cols();
   const auto ny = static_cast<Eigen::Index>(sensitivities.size());
@@ -176,13 +185,15 @@ Eigen::MatrixXd coloured_information(const std::vector<Eigen::MatrixXd>& sensiti
   Eigen::MatrixXcd info = Eigen::MatrixXcd::Zero(p, p);
   for (Eigen::Index a = 0; a < ny; ++a) {
     for (Eigen::Index b = 0; b < ny; ++b) {
-      // c[m] = E[v_a(i) v_b(i − m)]: R_ba(m) for m ≥ 0, R_ab(−m) for m < 0, circular.
+      // c[m] = E[v_a(i) v_b(i − m)]: R_ba(m) for m ≥ 0, R_ab(−m) for m < 0 (SIDPAC:
+      // R_ba(−m)), circular.
       std::vector<double> c(static_cast<std::size_t>(length), 0.0);
       for (Eigen::Index m = 0; m < n; ++m) {
-        c[static_cast<std::size_t>(m)] = cross_correlation[static_cast<std::size_t>(m)](b, a);
+        const Eigen::MatrixXd& rm = cross_correlation[static_cast<std::size_t>(m)];
+        c[static_cast<std::size_t>(m)] = rm(b, a);
         if (m > 0)
           c[static_cast<std::size_t>(length - m)] =
-              cross_correlation[static_cast<std::size_t>(m)](a, b);
+              symmetry == LagSymmetry::sidpac ? rm(b, a) : rm(a, b);
       }
       const Spectrum cf = spectrum(fft, c.data(), length, length);
       const Eigen::Map<const Eigen::VectorXcd> w(cf.data(), length);

@@ -32,18 +32,32 @@ Eigen::MatrixXd coloured_information(const Eigen::MatrixXd& sensitivities,
                                      const Eigen::VectorXd& autocorrelation,
                                      const std::vector<Eigen::Index>& segments = {});
 
-/// Several outputs (output error): the biased cross-correlations
+/// How a correlation at lag k is normalised: biased 1/N (Morelli's choice for r_colores and
+/// this project's default), or unbiased 1/(N − k) as SIDPAC's m_colores takes it (pooled over
+/// segments: 1/Σ_segments max(n − k, 0)).
+enum class LagNormalisation { biased, unbiased };
+
+/// Several outputs (output error): the cross-correlations
 ///     R_ab(k) = (1/N) Σ_segments Σ_i v_a(i) v_b(i+k),  k = 0 .. (longest segment − 1),
-/// pooled over segments (one N × outputs matrix each; N the total sample count). Element k of
-/// the result is the outputs × outputs matrix R(k) (not symmetric; R_ab(−k) = R_ba(k)).
+/// pooled over segments (one N × outputs matrix each; N the total sample count, or N − k
+/// per segment when unbiased). Element k of the result is the outputs × outputs matrix R(k)
+/// (not symmetric; R_ab(−k) = R_ba(k)).
 std::vector<Eigen::MatrixXd> residual_cross_correlation(
-    const std::vector<Eigen::MatrixXd>& segment_residuals);
+    const std::vector<Eigen::MatrixXd>& segment_residuals,
+    LagNormalisation normalisation = LagNormalisation::biased);
+
+/// Which residual covariance E[v_a(i) v_b(j)] the middle factor below uses: `exact`
+/// R_ab(j − i) (R_ba(i − j) for i > j); `sidpac` R_ba(|i − j|) for both signs of i − j,
+/// as SIDPAC's m_colores assembles it (its lag matrices are not transposed for negative
+/// lags; with one output, or symmetric R(k), the two agree).
+enum class LagSymmetry { exact, sidpac };
 
 /// The middle factor Σ_i Σ_j Σ_a Σ_b s_a(i) E[v_a(i) v_b(j)] s_b(j)ᵀ of one segment (p×p),
 /// with `sensitivities[a]` the N × p rows s_a(i) of output a (output error: S_a/R_aa) and
 /// E[v_a(i) v_b(j)] = R_ab(j − i) from `cross_correlation` (as returned above, at least N
 /// lags). With one output it equals coloured_information(). Exact, by FFT.
 Eigen::MatrixXd coloured_information(const std::vector<Eigen::MatrixXd>& sensitivities,
-                                     const std::vector<Eigen::MatrixXd>& cross_correlation);
+                                     const std::vector<Eigen::MatrixXd>& cross_correlation,
+                                     LagSymmetry symmetry = LagSymmetry::exact);
 
 }  // namespace tailsim::estimation

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -358,11 +359,13 @@ void list_parameters(const OutputErrorModel& model, const std::vector<OeRecord>&
 struct ResidualCorrelation {
   std::vector<Eigen::VectorXd> autocorrelation;
   std::vector<Eigen::MatrixXd> cross;
+  std::vector<Eigen::MatrixXd> unbiased_cross;  // SIDPAC's form (m_colores)
 };
 
 ResidualCorrelation residual_correlation(const std::vector<OeRecord>& records, const Residuals& res,
                                          Eigen::Index ny, bool cross_correlated_outputs) {
   ResidualCorrelation out;
+  out.unbiased_cross = residual_cross_correlation(res.v, LagNormalisation::unbiased);
   if (cross_correlated_outputs) {
     out.cross = residual_cross_correlation(res.v);
     return out;
@@ -390,6 +393,7 @@ ResidualCorrelation residual_correlation(const std::vector<OeRecord>& records, c
 // cost function failed.
 struct InformationBlock {
   Eigen::MatrixXd mi, ci;
+  Eigen::MatrixXd ci_sidpac;  // empty when the outputs' rows did not fit one pass
   bool ok = false;
 };
 
@@ -429,7 +433,8 @@ constexpr double kPassBytes = 256.0 * 1024.0 * 1024.0;
 // kPassBytes, the Jacobian is streamed again for each group of outputs that fits, so a long
 // record holds one group and one output's spectra (coloured_information) at a time. The
 // values do not depend on the grouping (outputs are added in order). Cross-correlated
-// outputs need all outputs' rows together: one pass.
+// outputs need all outputs' rows together: one pass. SIDPAC's form (all outputs' unbiased
+// cross-correlations, m_colores) is computed when the outputs' rows fit one pass.
 InformationBlock maneuver_information(const OutputErrorModel& model, const OeRecord& record,
                                       const std::shared_ptr<Eigen::VectorXd>& weights,
                                       const Eigen::VectorXd& shared, const Eigen::VectorXd& local,
@@ -456,15 +461,25 @@ InformationBlock maneuver_information(const OutputErrorModel& model, const OeRec
     std::vector<Eigen::MatrixXd> s =
         output_jacobians(model, record, weights, shared, local, local_free, outputs);
     if (s.empty()) return b;
+    const bool all_outputs = static_cast<Eigen::Index>(outputs.size()) == ny;
     for (std::size_t o = 0; o < outputs.size(); ++o) {
       b.mi.selfadjointView<Eigen::Lower>().rankUpdate(s[o].transpose());
       s[o] *= (*weights)[outputs[o]];
-      if (cross_correlated_outputs) continue;
+      if (cross_correlated_outputs || all_outputs) continue;
       b.ci += coloured_information(
           s[o], correlation.autocorrelation[static_cast<std::size_t>(outputs[o])]);
       s[o] = Eigen::MatrixXd();  // done with: its spectra and the next output's need room
     }
-    if (cross_correlated_outputs) b.ci = coloured_information(s, correlation.cross);
+    if (all_outputs) {
+      b.ci_sidpac = coloured_information(s, correlation.unbiased_cross, LagSymmetry::sidpac);
+      if (cross_correlated_outputs) {
+        b.ci = coloured_information(s, correlation.cross);
+      } else {
+        for (std::size_t o = 0; o < outputs.size(); ++o)
+          b.ci += coloured_information(
+              s[o], correlation.autocorrelation[static_cast<std::size_t>(outputs[o])]);
+      }
+    }
   }
   b.mi = Eigen::MatrixXd(b.mi.selfadjointView<Eigen::Lower>());
   b.ok = true;
@@ -474,7 +489,8 @@ InformationBlock maneuver_information(const OutputErrorModel& model, const OeRec
 // Adds maneuver `i`'s block into the totals over all free parameters (the shared ones, then
 // each maneuver's nlf free locals in turn).
 void add_block(const InformationBlock& b, std::size_t i, Eigen::Index ns, Eigen::Index nlf,
-               Eigen::MatrixXd& information, Eigen::MatrixXd& middle) {
+               Eigen::MatrixXd& information, Eigen::MatrixXd& middle,
+               Eigen::MatrixXd& middle_sidpac) {
   std::vector<Eigen::Index> index;
   for (Eigen::Index c = 0; c < ns; ++c) index.push_back(c);
   for (Eigen::Index c = 0; c < nlf; ++c)
@@ -485,6 +501,9 @@ void add_block(const InformationBlock& b, std::size_t i, Eigen::Index ns, Eigen:
           b.mi(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(c));
       middle(index[a], index[c]) +=
           b.ci(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(c));
+      if (b.ci_sidpac.size() && middle_sidpac.size())
+        middle_sidpac(index[a], index[c]) +=
+            b.ci_sidpac(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(c));
     }
   }
 }
@@ -493,7 +512,7 @@ void add_block(const InformationBlock& b, std::size_t i, Eigen::Index ns, Eigen:
 // CRBs and corrected errors of the free parameters. False, with the status and message set,
 // when the information is singular.
 bool set_bounds(const Eigen::MatrixXd& information, const Eigen::MatrixXd& middle,
-                OeResult& result) {
+                const Eigen::MatrixXd& middle_sidpac, OeResult& result) {
   const auto nf = static_cast<Eigen::Index>(result.free_index.size());
   const Eigen::VectorXd d = information.diagonal().cwiseSqrt();
   if (!(d.array() > 0.0).all()) {
@@ -519,6 +538,9 @@ bool set_bounds(const Eigen::MatrixXd& information, const Eigen::MatrixXd& middl
   result.covariance =
       d.cwiseInverse().asDiagonal() * scaled_inverse * d.cwiseInverse().asDiagonal();
   const Eigen::MatrixXd corrected = result.covariance * middle * result.covariance;
+  const Eigen::MatrixXd corrected_sidpac =
+      middle_sidpac.size() ? Eigen::MatrixXd(result.covariance * middle_sidpac * result.covariance)
+                           : Eigen::MatrixXd();
   const Eigen::VectorXd sigma = result.covariance.diagonal().cwiseSqrt();
   result.correlation =
       sigma.cwiseInverse().asDiagonal() * result.covariance * sigma.cwiseInverse().asDiagonal();
@@ -527,6 +549,9 @@ bool set_bounds(const Eigen::MatrixXd& information, const Eigen::MatrixXd& middl
         result.parameters[static_cast<std::size_t>(result.free_index[static_cast<std::size_t>(f)])];
     p.crb = sigma[f];
     p.stderr_corrected = std::sqrt(std::max(corrected(f, f), 0.0));
+    p.stderr_corrected_sidpac = corrected_sidpac.size()
+                                    ? std::sqrt(std::max(corrected_sidpac(f, f), 0.0))
+                                    : std::numeric_limits<double>::quiet_NaN();
     p.bound_exceeds_value = p.crb > std::abs(p.value);
   }
   return true;
@@ -554,15 +579,19 @@ bool compute_bounds(const OutputErrorModel& model, const std::vector<OeRecord>& 
   });
   Eigen::MatrixXd information = Eigen::MatrixXd::Zero(nf, nf);
   Eigen::MatrixXd middle = Eigen::MatrixXd::Zero(nf, nf);
+  // SIDPAC's form only when every maneuver's outputs fitted one pass.
+  const bool sidpac = std::all_of(blocks.begin(), blocks.end(),
+                                  [](const InformationBlock& b) { return b.ci_sidpac.size() > 0; });
+  Eigen::MatrixXd middle_sidpac = sidpac ? Eigen::MatrixXd::Zero(nf, nf) : Eigen::MatrixXd();
   for (std::size_t i = 0; i < records.size(); ++i) {
     if (!blocks[i].ok) {
       result.status = OeStatus::solver_failure;
       result.message = "the cost function failed at the optimum of maneuver " + records[i].id;
       return false;
     }
-    add_block(blocks[i], i, ns, nlf, information, middle);
+    add_block(blocks[i], i, ns, nlf, information, middle, middle_sidpac);
   }
-  return set_bounds(information, middle, result);
+  return set_bounds(information, middle, middle_sidpac, result);
 }
 
 }  // namespace

@@ -11,7 +11,8 @@
 /// sensitivities), CRB = sqrt(diag M⁻¹); corrected errors M⁻¹ [Σ_i Σ_j S(i)ᵀ R⁻¹ R̂vv(i−j)
 /// R⁻¹ S(j)] M⁻¹ (Morelli & Klein 1997) with R̂vv the biased residual auto-correlation of
 /// each output (by default cross-correlations between outputs neglected; option), computed
-/// per maneuver by coloured_residuals.h; the correlation matrix of M⁻¹.
+/// per maneuver by coloured_residuals.h; beside it SIDPAC's form (unbiased correlations of
+/// all outputs, OeParameter::stderr_corrected_sidpac); the correlation matrix of M⁻¹.
 
 #include <Eigen/Core>
 
@@ -72,6 +73,10 @@ struct OeParameter {
   bool held = false;  ///< not estimated (crb and corrected error 0)
   double crb = 0.0;
   double stderr_corrected = 0.0;
+  /// SIDPAC's m_colores form: M⁻¹[Σᵢ Σⱼ Sᵢᵀ R⁻¹ R̂vv(|i−j|) R⁻¹ Sⱼ]M⁻¹ with the unbiased
+  /// auto- and cross-correlations of all outputs (coloured_residuals.h, LagSymmetry::sidpac);
+  /// NaN when a maneuver's output rows were too many for one pass (kPassBytes).
+  double stderr_corrected_sidpac = 0.0;
   bool bound_exceeds_value = false;  ///< crb > |value| (free parameters only)
 };
 

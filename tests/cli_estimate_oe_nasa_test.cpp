@@ -52,6 +52,7 @@ TEST_CASE("tailsim estimate --method oe --model sidpac-lat reproduces SIDPAC on 
     CHECK(std::abs(value - s.value) < 2.0 * s.sigma);
     CHECK(std::abs(crb / s.sigma - 1.0) < 0.10);
     CHECK(corrected > crb);  // coloured residuals: the corrected error is the larger
+    CHECK(t["stderr_corrected_sidpac"].get<double>() > crb);
   }
   CHECK(j["maneuvers"]["17"]["parameters"]["b_ay"]["crb"].get<double>() > 0.0);
   CHECK(j["maneuvers"]["17"]["parameters"]["beta0"]["held"] == true);

@@ -149,3 +149,52 @@ TEST_CASE("multi-output coloured information equals the literal double sum over 
   const Eigen::MatrixXd multi = tailsim::estimation::coloured_information({s[0]}, r1);
   CHECK((scalar - multi).cwiseAbs().maxCoeff() < 1e-10 * scalar.cwiseAbs().maxCoeff());
 }
+
+TEST_CASE("SIDPAC's m_colores form: unbiased correlations, lag matrices not transposed") {
+  using tailsim::estimation::LagNormalisation;
+  using tailsim::estimation::LagSymmetry;
+  std::mt19937 rng(11);
+  std::normal_distribution<double> n01;
+  const Eigen::Index n = 29, p = 2, ny = 2;
+  std::vector<Eigen::MatrixXd> v = {Eigen::MatrixXd(n, ny), Eigen::MatrixXd(12, ny)};
+  for (auto& seg : v) {
+    double e = 0.0;
+    for (Eigen::Index i = 0; i < seg.rows(); ++i) {
+      e = 0.7 * e + n01(rng);
+      seg(i, 0) = e;
+      seg(i, 1) = 0.4 * e + n01(rng);  // lagged cross-correlation: R_01(k) ≠ R_10(k)
+      if (i > 0) seg(i, 1) += 0.6 * seg(i - 1, 0);
+    }
+  }
+  const auto r = tailsim::estimation::residual_cross_correlation(v, LagNormalisation::unbiased);
+  for (Eigen::Index k : {0, 1, 4, 11, 12, 28}) {
+    // Pairs at lag k: (29 − k) + max(12 − k, 0).
+    const double pairs = static_cast<double>(n - k + std::max<Eigen::Index>(12 - k, 0));
+    for (Eigen::Index a = 0; a < ny; ++a)
+      for (Eigen::Index b = 0; b < ny; ++b) {
+        double sum = 0.0;
+        for (const auto& seg : v)
+          for (Eigen::Index i = 0; i + k < seg.rows(); ++i) sum += seg(i, a) * seg(i + k, b);
+        CHECK(r[static_cast<std::size_t>(k)](a, b) == Approx(sum / pairs).margin(1e-12));
+      }
+  }
+  std::vector<Eigen::MatrixXd> s = {Eigen::MatrixXd(n, p), Eigen::MatrixXd(n, p)};
+  for (auto& m : s)
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = 0; j < p; ++j) m(i, j) = n01(rng);
+  const Eigen::MatrixXd fast = tailsim::estimation::coloured_information(s, r, LagSymmetry::sidpac);
+  const Eigen::MatrixXd exact = tailsim::estimation::coloured_information(s, r);
+  Eigen::MatrixXd slow = Eigen::MatrixXd::Zero(p, p);
+  for (Eigen::Index a = 0; a < ny; ++a)
+    for (Eigen::Index b = 0; b < ny; ++b)
+      for (Eigen::Index i = 0; i < n; ++i)
+        for (Eigen::Index j = 0; j < n; ++j) {
+          // m_colores: E[v_a(i) v_b(j)] = Σ v_a(t+k) v_b(t)/(N−k) = R_ba(k), k = |i − j|.
+          const auto k = static_cast<std::size_t>(std::abs(i - j));
+          slow += s[static_cast<std::size_t>(a)].row(i).transpose() * r[k](b, a) *
+                  s[static_cast<std::size_t>(b)].row(j);
+        }
+  slow = 0.5 * (slow + slow.transpose()).eval();
+  CHECK((fast - slow).cwiseAbs().maxCoeff() < 1e-10 * slow.cwiseAbs().maxCoeff());
+  CHECK((fast - exact).cwiseAbs().maxCoeff() > 1e-3 * exact.cwiseAbs().maxCoeff());  // differ
+}

@@ -120,3 +120,43 @@ TEST_CASE("output error, longitudinal totter_demo_data reproduces SIDPAC's totte
     std::printf("%-8s %10.5g crb %8.3g corr %8.3g\n", n, p.value, p.crb, p.stderr_corrected);
   }
 }
+
+// Issue 25: SIDPAC's m_colores corrected errors (unbiased auto- and cross-correlations of all
+// outputs), as SIDPAC V2.0 printed them under GNU Octave for these two runs. Within 5 %.
+TEST_CASE("output error, SIDPAC-form corrected errors match m_colores") {
+  struct Corrected {
+    const char* name;
+    double sigma;
+  };
+  const auto check = [](const OeResult& result, const std::vector<Corrected>& sidpac) {
+    for (const auto& s : sidpac) {
+      const auto& p = result.parameter(s.name);
+      std::printf("%-12s sidpac-form %9.4g  m_colores %9.4g  ratio %.3f  (tailsim form %9.4g)\n",
+                  s.name, p.stderr_corrected_sidpac, s.sigma, p.stderr_corrected_sidpac / s.sigma,
+                  p.stderr_corrected);
+      CHECK(p.stderr_corrected_sidpac == Approx(s.sigma).epsilon(0.05));
+    }
+  };
+  const auto lat = run(*make_lateral_model(), load("totter_f1_017_data"));
+  REQUIRE(lat.ok());
+  check(lat, {{"CY.beta", 0.00896},
+              {"CY.rhat", 0.0601},
+              {"CY.rudder", 0.0315},
+              {"Cl.beta", 0.00226},
+              {"Cl.phat", 0.00982},
+              {"Cl.rhat", 0.0107},
+              {"Cl.aileron", 0.00363},
+              {"Cl.rudder", 0.00726},
+              {"Cn.beta", 0.00155},
+              {"Cn.phat", 0.00652},
+              {"Cn.rhat", 0.00419},
+              {"Cn.aileron", 0.00225},
+              {"Cn.rudder", 0.00196}});
+  const auto lon = run(*make_longitudinal_model(), load("totter_demo_data"));
+  REQUIRE(lon.ok());
+  check(lon, {{"CZ.alpha", 0.0801},
+              {"CZ.elevator", 0.0444},
+              {"Cm.alpha", 0.0177},
+              {"Cm.qhat", 0.909},
+              {"Cm.elevator", 0.0268}});
+}
