@@ -29,12 +29,15 @@ using flight_data::Maneuver;
 struct CheckOptions {
   std::vector<std::string> files;
   std::string scale_factors = "auto";
+  std::string setup = "tailsim";
   std::string corrected_out;
   bool json = false;
 };
 
 // "auto": the scale factors the maneuver excites (estimation::excited_scale_factors).
+// "sidpac": SIDPAC's dcmp setup (estimation::sidpac_setup); --scale-factors is tailsim's.
 CompatibilityOptions compatibility_options(const Maneuver& m, const CheckOptions& o) {
+  if (o.setup == "sidpac") return estimation::sidpac_setup(m);
   if (o.scale_factors == "all") return {};
   if (o.scale_factors == "none")
     return {.alpha_scale = false, .beta_scale = false, .phi_scale = false, .theta_scale = false};
@@ -105,6 +108,12 @@ void add_check_command(CLI::App& app, int& result) {
                   "(alpha, theta on a longitudinal maneuver, beta, phi on a lateral one), "
                   "all or none")
       ->check(CLI::IsMember({"auto", "all", "none"}))
+      ->capture_default_str();
+  cmd->add_option("--setup", o->setup,
+                  "tailsim: initial states estimated, every output fitted; sidpac: SIDPAC's "
+                  "dcmp (initial state held at the first sample, scale factors about it, "
+                  "V alpha theta or beta phi psi fitted; --scale-factors then ignored)")
+      ->check(CLI::IsMember({"tailsim", "sidpac"}))
       ->capture_default_str();
   cmd->add_option("--corrected", o->corrected_out,
                   "Write the corrected records (biases removed, scale factors undone) to this "

@@ -33,6 +33,10 @@ struct Record {
   std::array<std::vector<double>, 6> output;  // kOutputs; psi unwrapped
   bool has_psi = false;
   std::array<double, 6> sigma{};  // per output channel
+  std::vector<int> fitted;        // output channels fitted (kOutputs indices)
+  bool scale_about_first = false;
+  // SIDPAC's longitudinal setup: v, phi, psi taken from the measurements (empty: integrated).
+  std::array<std::vector<double>, 6> measured_state;
 };
 
 template <class T>
@@ -86,27 +90,42 @@ struct Reconstruction {
     for (int c = 0; c < 6; ++c) s[c] = x0[c];
     T* out = residual;
     const double h = rec.dt;
+    T first_alpha(0.0), first_beta(0.0), first_phi(0.0), first_theta(0.0);
     for (std::size_t k = first; k < first + samples; ++k) {
       if (k > first) {
         const Vec6<T> start = input_at(k - 1, 0.0), mid = input_at(k - 1, 0.5),
                       end = input_at(k, 0.0);
+        const auto measured = [&](Vec6<T> x, std::size_t at, double frac) {
+          for (int c = 0; c < 6; ++c) {
+            const auto& m = rec.measured_state[static_cast<std::size_t>(c)];
+            if (!m.empty()) x[c] = T(frac == 0.0 ? m[at] : m[at] + frac * (m[at + 1] - m[at]));
+          }
+          return x;
+        };
+        s = measured(s, k - 1, 0.0);
         const Vec6<T> k1 = kinematics(s, start);
-        const Vec6<T> k2 = kinematics(add(s, k1, h / 2), mid);
-        const Vec6<T> k3 = kinematics(add(s, k2, h / 2), mid);
-        const Vec6<T> k4 = kinematics(add(s, k3, h), end);
+        const Vec6<T> k2 = kinematics(measured(add(s, k1, h / 2), k - 1, 0.5), mid);
+        const Vec6<T> k3 = kinematics(measured(add(s, k2, h / 2), k - 1, 0.5), mid);
+        const Vec6<T> k4 = kinematics(measured(add(s, k3, h), k, 0.0), end);
         for (int c = 0; c < 6; ++c) s[c] += h / 6 * (k1[c] + 2.0 * k2[c] + 2.0 * k3[c] + k4[c]);
+        s = measured(s, k, 0.0);
       }
       const T airspeed = sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
-      const T model[6] = {airspeed,
-                          (1.0 + scale[0]) * atan2(s[2], s[0]) + offset[0],
-                          (1.0 + scale[1]) * asin(s[1] / airspeed) + offset[1],
-                          (1.0 + scale[2]) * s[3],
-                          (1.0 + scale[3]) * s[4],
-                          s[5]};
-      const int channels = rec.has_psi ? 6 : 5;
-      for (int c = 0; c < channels; ++c) {
-        *out++ = (T(rec.output[c][k]) - model[c]) / rec.sigma[c];
+      const T alpha = atan2(s[2], s[0]), beta = asin(s[1] / airspeed);
+      if (k == first && rec.scale_about_first) {
+        first_alpha = alpha;
+        first_beta = beta;
+        first_phi = s[3];
+        first_theta = s[4];
       }
+      // Scale factors about zero, or (SIDPAC) about the segment's first sample.
+      const T model[6] = {airspeed,
+                          (1.0 + scale[0]) * (alpha - first_alpha) + first_alpha + offset[0],
+                          (1.0 + scale[1]) * (beta - first_beta) + first_beta + offset[1],
+                          (1.0 + scale[2]) * (s[3] - first_phi) + first_phi,
+                          (1.0 + scale[3]) * (s[4] - first_theta) + first_theta,
+                          s[5]};
+      for (const int c : rec.fitted) *out++ = (T(rec.output[c][k]) - model[c]) / rec.sigma[c];
     }
     return true;
   }
@@ -189,10 +208,38 @@ CompatibilityOptions excited_scale_factors(const Maneuver& m) {
   return c;
 }
 
+CompatibilityOptions sidpac_setup(const Maneuver& m) {
+  CompatibilityOptions c = excited_scale_factors(m);
+  const bool longitudinal = c.alpha_scale;
+  c.hold_initial_state = true;
+  c.scale_about_first_sample = true;
+  c.measured_lateral_states = longitudinal;
+  c.biases = longitudinal ? std::array<bool, 6>{true, false, true, false, true, false}
+                          : std::array<bool, 6>{false, true, false, true, false, true};
+  c.outputs = longitudinal ? std::array<bool, 6>{true, true, false, false, true, false}
+                           : std::array<bool, 6>{false, false, true, true, false, true};
+  return c;
+}
+
 CompatibilityResult reconstruct_flight_path(const Maneuver& m,
                                             const CompatibilityOptions& options) {
   Record rec = make_record(m, options.use_psi);
-  const int channels = rec.has_psi ? 6 : 5;
+  rec.scale_about_first = options.scale_about_first_sample;
+  if (options.measured_lateral_states) {
+    auto& v = rec.measured_state[1];
+    for (std::size_t k = 0; k < rec.samples; ++k)
+      v.push_back(rec.output[0][k] * std::sin(rec.output[2][k]));
+    rec.measured_state[3] = rec.output[3];
+    if (rec.has_psi) rec.measured_state[5] = rec.output[5];  // unwrapped; else integrated
+  }
+  for (int c = 0; c < (rec.has_psi ? 6 : 5); ++c)
+    if (options.outputs[static_cast<std::size_t>(c)]) rec.fitted.push_back(c);
+  if (rec.fitted.empty()) {
+    throw InputError({.file = m.metadata().source_file},
+                     "flight-path reconstruction has no output to fit",
+                     "fit at least one of V, alpha, beta, phi, theta (psi needs the channel)");
+  }
+  const int channels = static_cast<int>(rec.fitted.size());
 
   // Segments of at most kSegmentSeconds, near-equal in length, each with its own initial
   // state; the biases, scale factors and offsets are the whole record's.
@@ -231,8 +278,18 @@ CompatibilityResult reconstruct_flight_path(const Maneuver& m,
   };
   ceres::Problem problem;
   add_reconstruction(problem);
-  if (!rec.has_psi) {
+  if (options.hold_initial_state) {
+    for (auto& x : x0) problem.SetParameterBlockConstant(x.data());
+  } else if (!rec.has_psi) {
     for (auto& x : x0) problem.SetManifold(x.data(), new ceres::SubsetManifold(kStates, {5}));
+  }
+  std::vector<int> held_biases;
+  for (int j = 0; j < kBiases; ++j)
+    if (!options.biases[static_cast<std::size_t>(j)]) held_biases.push_back(j);
+  if (held_biases.size() == kBiases) {
+    problem.SetParameterBlockConstant(bias.data());
+  } else if (!held_biases.empty()) {
+    problem.SetManifold(bias.data(), new ceres::SubsetManifold(kBiases, held_biases));
   }
   const std::array<bool, kScales> scaled = {options.alpha_scale, options.beta_scale,
                                             options.phi_scale, options.theta_scale};
@@ -269,10 +326,11 @@ CompatibilityResult reconstruct_flight_path(const Maneuver& m,
     std::vector<double> residuals;
     problem.Evaluate(ceres::Problem::EvaluateOptions(), nullptr, &residuals, nullptr, nullptr);
     settled = true;
-    for (int c = 0; c < channels; ++c) {
+    for (int f = 0; f < channels; ++f) {
+      const int c = rec.fitted[static_cast<std::size_t>(f)];
       double sum = 0.0;
       for (std::size_t k = 0; k < rec.samples; ++k) {
-        const double r = residuals[k * static_cast<std::size_t>(channels) + c] * rec.sigma[c];
+        const double r = residuals[k * static_cast<std::size_t>(channels) + f] * rec.sigma[c];
         sum += r * r;
       }
       rms[c] = std::sqrt(sum / static_cast<double>(rec.samples));
@@ -281,7 +339,7 @@ CompatibilityResult reconstruct_flight_path(const Maneuver& m,
       rec.sigma[c] = std::max(rms[c], 1e-12);
     }
   }
-  for (int c = 0; c < channels; ++c) result.residuals.push_back({kOutputs[c], rms[c]});
+  for (const int c : rec.fitted) result.residuals.push_back({kOutputs[c], rms[c]});
 
   // Information matrix of the free parameters at the final weights: a problem without
   // manifolds or constant blocks gives the Jacobian in all parameters (the first segment's
@@ -298,14 +356,16 @@ CompatibilityResult reconstruct_flight_path(const Maneuver& m,
   values.insert(values.end(), offset.begin(), offset.end());
   std::vector<int> keep;  // kept columns; the first `reported` are results
   for (int j = 0; j < kReported; ++j) {
-    const bool held = (j == 5 && !rec.has_psi) ||
+    const bool held = (j < kStates && options.hold_initial_state) || (j == 5 && !rec.has_psi) ||
+                      (j >= kStates && j < kStates + kBiases &&
+                       !options.biases[static_cast<std::size_t>(j - kStates)]) ||
                       (j >= kStates + kBiases && j < kStates + kBiases + kScales &&
                        !scaled[j - kStates - kBiases]) ||
                       (j >= kStates + kBiases + kScales && !options.vane_offsets);
     if (!held) keep.push_back(j);
   }
   const std::size_t reported = keep.size();
-  for (std::size_t i = 1; i < n_segments; ++i) {
+  for (std::size_t i = 1; i < n_segments && !options.hold_initial_state; ++i) {
     for (int j = 0; j < kStates; ++j) {
       if (j == 5 && !rec.has_psi) continue;
       keep.push_back(kReported + static_cast<int>(i - 1) * kStates + j);
@@ -363,8 +423,10 @@ CompatibilityResult reconstruct_flight_path(const Maneuver& m,
         for (double& v : ch.si) v -= bias[c];
       }
     }
+    // About zero, or (SIDPAC's setup) about the measured first sample.
     const auto invert = [&](double k, double b) {
-      for (double& v : ch.si) v = (v - b) / (1.0 + k);
+      const double first = options.scale_about_first_sample && !ch.si.empty() ? ch.si[0] : 0.0;
+      for (double& v : ch.si) v = (v - b - first) / (1.0 + k) + first;
     };
     if (ch.name == "alpha") invert(scale[0], offset[0]);
     if (ch.name == "beta") invert(scale[1], offset[1]);

@@ -14,7 +14,9 @@
 ///   alpha_m = (1 + k_alpha) alpha + b_alpha,  beta_m = (1 + k_beta) beta + b_beta,
 ///   phi_m = (1 + k_phi) phi,  theta_m = (1 + k_theta) theta,  V_m = V,  psi_m = psi.
 /// Unknowns: the six initial states, the six biases, optionally the four scale factors k
-/// and the two vane offsets b_alpha, b_beta. Integration is RK4 over the sample steps
+/// and the two vane offsets b_alpha, b_beta. SIDPAC's setup (sidpac_setup) instead holds
+/// the initial state, takes the scale factors about the first sample and fits a subset of
+/// the outputs with a subset of the biases. Integration is RK4 over the sample steps
 /// with the inputs linear between samples; the least-squares problem is solved with Ceres
 /// (automatic derivatives through the whole integration). Each channel's residual is
 /// divided by that channel's noise level, re-estimated as the residual RMS after each
@@ -30,6 +32,7 @@
 /// crawls (hundreds of iterations at 2,000 s); segments keep each integration short and the
 /// cost linear in the record's length. The initial states reported are the first segment's.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,7 +53,27 @@ struct CompatibilityOptions {
   bool vane_offsets = false;  ///< b_alpha, b_beta (weakly separable from w0, v0)
   bool use_psi = true;        ///< fit psi when the maneuver has it
   int max_reweightings = 20;  ///< solves with updated channel weights
+  /// Biases estimated, in the order ax ay az p q r (the others stay zero).
+  std::array<bool, 6> biases = {true, true, true, true, true, true};
+  /// Outputs fitted, in the order V alpha beta phi theta psi (psi also needs use_psi).
+  std::array<bool, 6> outputs = {true, true, true, true, true, true};
+  /// SIDPAC's dcmp: the initial state fixed at the measured first sample (not estimated).
+  bool hold_initial_state = false;
+  /// SIDPAC's dcmp: a scale factor multiplies the output's change from its first sample,
+  ///   y_m = (1 + k)(y − y(0)) + y(0)   (per segment), instead of the output itself.
+  bool scale_about_first_sample = false;
+  /// SIDPAC's longitudinal dcmp: v, phi, psi are the measured ones (v = V sin beta), not
+  /// integrated.
+  bool measured_lateral_states = false;
 };
+
+/// SIDPAC's data-compatibility setup (dcmp, Klein & Morelli §10.2): initial state held at
+/// the measured first sample, scale factors about the first sample; a longitudinal
+/// maneuver (pitch rate varying most) fits V, alpha, theta with the ax, az, q biases and
+/// k_alpha, k_theta, with v, phi, psi the measured ones; a lateral one fits beta, phi (psi
+/// when present) with the ay, p, r biases and k_beta, k_phi. Which setup recovers injected
+/// sensor errors: docs/conditioning.md (tailsim's; a held initial state biases them).
+CompatibilityOptions sidpac_setup(const flight_data::Maneuver& maneuver);
 
 enum class CompatibilityStatus {
   converged,       ///< Ceres converged and the channel weights settled

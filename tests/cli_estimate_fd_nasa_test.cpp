@@ -1,7 +1,8 @@
 // `tailsim estimate --method fdoe|fdls` on the real NASA Twin Otter data (issue 25 through
 // the CLI): fdoe with sidpac-lat on totter_f1_017 and sidpac-lon on totter_demo_data against
 // SIDPAC's fdoe estimates and Cramér–Rao bounds, in the JSON shape of --method oe; fdls;
-// the band option and its errors.
+// the band option and its errors; `tailsim check --setup sidpac` (SIDPAC's dcmp setup) in
+// the shape of check --json.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -108,4 +109,23 @@ TEST_CASE("tailsim estimate --band-hz is checked") {
       run_tailsim("estimate " + data("totter_f1_017_data") + " --method fdoe --model lat");
   CHECK(wrong_model.exit_code == 1);
   CHECK(wrong_model.err.find("sidpac-lat") != std::string::npos);
+}
+
+TEST_CASE("tailsim check --setup sidpac has the check --json shape, without initial states") {
+  const auto r = run_tailsim("check " + data("totter_demo_data") + " --setup sidpac --json");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& f = j["files"][0];
+  CHECK(f["status"] == "converged");
+  for (const char* name : {"ax_bias", "az_bias", "q_bias", "alpha_scale", "theta_scale"}) {
+    INFO(name);
+    CHECK(f["estimates"][name]["stderr"].get<double>() > 0.0);
+  }
+  CHECK_FALSE(f["estimates"].contains("u0"));
+  CHECK(f["residual_rms"].size() == 3);  // V, alpha, theta
+  const auto own = run_tailsim("check " + data("totter_demo_data") + " --setup tailsim --json");
+  REQUIRE(own.exit_code == 0);
+  CHECK(nlohmann::json::parse(own.out)["files"][0]["estimates"].contains("u0"));
+  CHECK(run_tailsim("check " + data("totter_demo_data") + " --setup other").exit_code != 0);
 }

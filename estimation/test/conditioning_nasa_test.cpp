@@ -10,6 +10,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -160,4 +161,33 @@ TEST_CASE("Flight-path reconstruction on the NASA maneuvers", "[nasa][compatibil
       if (f.channel != "V" && f.channel != "psi") CHECK(f.rms < 0.2 * units::kDegree);
     }
   }
+}
+
+// Issue 25: SIDPAC's dcmp setup on totter_demo_data against SIDPAC's own run (tailsim's
+// sign convention, true = measured − bias): az bias +0.0005 (±0.0017) m/s², k_theta
+// −0.0002 (±0.0048), q bias −1.6e-6 rad/s, k_alpha −0.0006. Measured: the scale factors
+// within 1σ, the q bias 1.1σ and the az bias 2.2σ away (tailsim's stderr), so the
+// remaining difference (integration, initial-state smoothing or output biases of SIDPAC's
+// run, not known here) is bounded at 3σ.
+TEST_CASE("SIDPAC's data-compatibility setup on totter_demo_data", "[nasa][compatibility]") {
+  const auto m = load("totter_demo_data");
+  const CompatibilityResult r = reconstruct_flight_path(m, sidpac_setup(m));
+  REQUIRE(r.status == CompatibilityStatus::converged);
+  struct Dcmp {
+    const char* name;
+    double value;
+  };
+  for (const Dcmp d : {Dcmp{"az_bias", 0.0005}, Dcmp{"theta_scale", -0.0002},
+                       Dcmp{"q_bias", -1.6e-6}, Dcmp{"alpha_scale", -0.0006}}) {
+    const auto e = std::find_if(r.estimates.begin(), r.estimates.end(),
+                                [&](const auto& x) { return x.name == d.name; });
+    REQUIRE(e != r.estimates.end());
+    const double z = (e->value - d.value) / e->std_error;
+    std::printf("dcmp %-12s tailsim --setup sidpac %10.3g (%8.2g)  SIDPAC %10.3g  z %5.2f\n",
+                d.name, e->value, e->std_error, d.value, z);
+    CHECK(std::abs(z) < (std::string(d.name).find("scale") != std::string::npos ? 1.0 : 3.0));
+  }
+  // Only V, alpha, theta fitted; the initial state is not an estimate.
+  CHECK(r.residuals.size() == 3);
+  for (const auto& e : r.estimates) CHECK(e.name.find('0') == std::string::npos);
 }

@@ -106,3 +106,115 @@ TEST_CASE("Flight-path reconstruction without excitation is unidentifiable", "[c
 TEST_CASE("Flight-path reconstruction refuses bad input", "[compatibility]") {
   CHECK_THROWS_AS(reconstruct_flight_path(analytic_flight_path(1, true, 9)), InputError);
 }
+
+// Issue 25: which setup recovers injected sensor errors: tailsim's (initial states
+// estimated, every output fitted) or SIDPAC's dcmp (initial state held at the measured
+// first sample, scale factors about it; longitudinal: V alpha theta fitted with the ax az q
+// biases and k_alpha k_theta; lateral: beta phi psi with the ay p r biases and k_beta
+// k_phi). Eight noise seeds of the analytic path (it excites both axes); the table
+// (rms of error / stderr over the seeds) is in docs/conditioning.md.
+namespace {
+
+CompatibilityOptions sidpac_axis(bool longitudinal) {
+  CompatibilityOptions c;
+  c.hold_initial_state = c.scale_about_first_sample = true;
+  c.alpha_scale = c.theta_scale = longitudinal;
+  c.beta_scale = c.phi_scale = !longitudinal;
+  c.measured_lateral_states = longitudinal;
+  c.biases = longitudinal ? std::array<bool, 6>{true, false, true, false, true, false}
+                          : std::array<bool, 6>{false, true, false, true, false, true};
+  c.outputs = longitudinal ? std::array<bool, 6>{true, true, false, false, true, false}
+                           : std::array<bool, 6>{false, false, true, true, false, true};
+  return c;
+}
+
+// The analytic path with the other axis's injected sensor errors taken out again (they are
+// additive biases and multiplicative scale factors), so each setup meets only errors its
+// model has.
+flight_data::Maneuver one_axis_errors(const flight_data::Maneuver& m, bool longitudinal) {
+  std::vector<flight_data::Channel> channels = m.channels();
+  const std::vector<std::string> off_biases = longitudinal
+                                                  ? std::vector<std::string>{"ay", "p", "r"}
+                                                  : std::vector<std::string>{"ax", "az", "q"};
+  const std::vector<std::string> off_scales = longitudinal
+                                                  ? std::vector<std::string>{"beta", "phi"}
+                                                  : std::vector<std::string>{"alpha", "theta"};
+  for (auto& ch : channels) {
+    for (const auto& b : off_biases)
+      if (ch.name == b)
+        for (double& v : ch.si) v -= kInjected.at(b + "_bias");
+    for (const auto& k : off_scales)
+      if (ch.name == k)
+        for (double& v : ch.si) v /= 1.0 + kInjected.at(k + "_scale");
+  }
+  return {m.metadata(), std::move(channels)};
+}
+
+// The record with its first sample of V alpha beta phi theta psi free of noise (the
+// sensor's scale factors kept), as if SIDPAC's held initial state were exact.
+flight_data::Maneuver exact_first_sample(const flight_data::Maneuver& m) {
+  const Truth x = truth(0.0, true);
+  const double airspeed = std::sqrt(x.u * x.u + x.v * x.v + x.w * x.w);
+  const std::map<std::string, double> first = {
+      {"V", airspeed},
+      {"alpha", (1 + kInjected.at("alpha_scale")) * std::atan2(x.w, x.u)},
+      {"beta", (1 + kInjected.at("beta_scale")) * std::asin(x.v / airspeed)},
+      {"phi", (1 + kInjected.at("phi_scale")) * x.phi},
+      {"theta", (1 + kInjected.at("theta_scale")) * x.theta},
+      {"psi", x.psi}};
+  std::vector<flight_data::Channel> channels = m.channels();
+  for (auto& ch : channels)
+    if (first.count(ch.name)) ch.si[0] = first.at(ch.name);
+  return {m.metadata(), std::move(channels)};
+}
+
+}  // namespace
+
+TEST_CASE("Injected sensor errors: tailsim's setup recovers them, SIDPAC's held x0 biases them",
+          "[compatibility]") {
+  const int seeds = 8;
+  for (const bool longitudinal : {true, false}) {
+    const std::vector<std::string> names =
+        longitudinal
+            ? std::vector<std::string>{"ax_bias", "az_bias", "q_bias", "alpha_scale", "theta_scale"}
+            : std::vector<std::string>{"ay_bias", "p_bias", "r_bias", "beta_scale", "phi_scale"};
+    std::map<std::string, double> sum_tailsim, sum_sidpac, sum_free, mean_sidpac;
+    for (unsigned seed = 1; seed <= static_cast<unsigned>(seeds); ++seed) {
+      const auto m = one_axis_errors(analytic_flight_path(seed, true), longitudinal);
+      const auto t = reconstruct_flight_path(m);  // every scale factor, as the test above
+      const auto s = reconstruct_flight_path(m, sidpac_axis(longitudinal));
+      // SIDPAC's setup on the same record with a noise-free first sample: isolates the
+      // initial state held at one noisy sample.
+      const auto f = reconstruct_flight_path(exact_first_sample(m), sidpac_axis(longitudinal));
+      REQUIRE(t.status == CompatibilityStatus::converged);
+      REQUIRE(s.status == CompatibilityStatus::converged);
+      REQUIRE(f.status == CompatibilityStatus::converged);
+      for (const auto& n : names) {
+        const auto find = [&](const CompatibilityResult& r) {
+          for (const auto& e : r.estimates)
+            if (e.name == n) return e;
+          FAIL("no estimate " << n);
+          return CompatibilityEstimate{};
+        };
+        const auto et = find(t), es = find(s), ef = find(f);
+        const double zt = (et.value - kInjected.at(n)) / et.std_error;
+        const double zs = (es.value - kInjected.at(n)) / es.std_error;
+        const double zf = (ef.value - kInjected.at(n)) / ef.std_error;
+        sum_tailsim[n] += zt * zt / seeds;
+        sum_sidpac[n] += zs * zs / seeds;
+        sum_free[n] += zf * zf / seeds;
+        mean_sidpac[n] += std::abs(es.value - kInjected.at(n)) / seeds;
+      }
+    }
+    for (const auto& n : names) {
+      const double rt = std::sqrt(sum_tailsim[n]), rs = std::sqrt(sum_sidpac[n]),
+                   rf = std::sqrt(sum_free[n]);
+      std::printf(
+          "%-12s injected %8.3g  rms (error/stderr): tailsim %6.2f  sidpac %6.2f  sidpac, exact "
+          "first sample %6.2f  (sidpac mean |error| %.3g)\n",
+          n.c_str(), kInjected.at(n), rt, rs, rf, mean_sidpac[n]);
+      CHECK(rt < 2.0);  // tailsim's setup: errors as its standard errors say
+      CHECK(rs > rt);   // holding x0 at a noisy first sample biases the estimates
+    }
+  }
+}
