@@ -124,3 +124,9 @@ tailsim_add_test(NAME report_browser_test
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(report_browser_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
 add_dependencies(report_browser_test tailsim)
+
+tailsim_add_nasa_test(NAME cli_estimate_fd_nasa_test
+  SOURCES cli_estimate_fd_nasa_test.cpp
+  LIBS tailsim_flight_data nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_estimate_fd_nasa_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
+add_dependencies(cli_estimate_fd_nasa_test tailsim)
