@@ -66,7 +66,7 @@ TEST_CASE("a long line is thinned per pixel column, keeping its extremes and end
   CHECK(two.find("0 3\n1 4\n2 5\n") != std::string::npos);
 }
 
-TEST_CASE("a series' colour index fixes its colour, marker and dash; the y range is honoured") {
+TEST_CASE("a series' colour index fixes its colour, marker and dash, and the y range is honoured") {
   Figure f{.title = "t",
            .series = {{.label = "first", .x = {0, 1}, .y = {0, 1}},
                       {.label = "CT 0.1", .x = {0, 1}, .y = {1, 2}, .colour = 2}}};

@@ -17,7 +17,7 @@ TEST_CASE("report text is escaped") {
   CHECK(page.find("<script>") == std::string::npos);
 }
 
-TEST_CASE("report tables need a cell per header column; cells may carry a class") {
+TEST_CASE("report tables need a cell per header column and cells may carry a class") {
   HtmlReport r("t");
   r.table({"channel", "theil_u"}, {{"alpha", "0.031"}});
   CHECK(r.html().find("<tr><td>alpha</td><td>0.031</td></tr>") != std::string::npos);
@@ -66,8 +66,8 @@ TEST_CASE("figures are images beside the page, by relative path, in one grid per
   r.write(dir.path() / "report.html");
   std::ifstream in(dir.path() / "report.html");
   const std::string page{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  CHECK(page.find("<img src=\"figures/plot.svg\" alt=\"alpha\" loading=\"lazy\" width=\"560\" height=\"320\">") !=
-        std::string::npos);
+  CHECK(page.find("<img src=\"figures/plot.svg\" alt=\"alpha\" loading=\"lazy\" width=\"560\" "
+                  "height=\"320\">") != std::string::npos);
   CHECK(page.find("<rect") == std::string::npos);  // not inlined
   const auto grids = [&] {
     std::size_t n = 0;
