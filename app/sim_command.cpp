@@ -251,6 +251,13 @@ void add_sim_command(CLI::App& app, int& result) {
       min_at = std::min(min_at, s.alpha_tail);
     }
     const SimulationOutputs<double>& last = h.outputs.back();
+    // The step actually taken: the output interval split into equal RK4 steps of at most
+    // the model's step (a 200-Hz output makes 0.005-s steps even where the model's is 0.02 s).
+    const double step_taken =
+        times.size() > 1
+            ? (times[1] - times[0]) /
+                  static_cast<double>(simulator::substeps(times[0], times[1], model.time_step()))
+            : model.time_step();
     if (o->json) {
       const Json j{{"converged", true},
                    {"trim",
@@ -264,7 +271,7 @@ void add_sim_command(CLI::App& app, int& result) {
                    {"samples", h.time.size()},
                    {"duration_s", h.time.back() - h.time.front()},
                    {"steps", h.steps},
-                   {"time_step_s", model.time_step()},
+                   {"time_step_s", step_taken},
                    {"out", o->out},
                    {"min_nz", min_nz},
                    {"max_nz", max_nz},
@@ -279,9 +286,9 @@ void add_sim_command(CLI::App& app, int& result) {
     } else {
       fmt::print(
           "{}: trim alpha {:.3f} deg, elevator {:.3f} deg, CT {:.4f}; {} samples over {:.2f} s "
-          "({} RK4 steps of <= {} s)\n",
+          "({} RK4 steps of {:.6g} s)\n",
           c.path, units::rad_to_deg(trim.alpha), units::rad_to_deg(trim.elevator),
-          trim.thrust_coefficient, h.time.size(), h.time.back(), h.steps, model.time_step());
+          trim.thrust_coefficient, h.time.size(), h.time.back(), h.steps, step_taken);
       fmt::print("  nz {:.3f} .. {:.3f} g, min alpha_tail {:.2f} deg{}\n", min_nz, max_nz,
                  units::rad_to_deg(min_at),
                  o->out.empty() ? "" : fmt::format("; wrote {}", o->out));

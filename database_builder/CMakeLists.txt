@@ -3,6 +3,7 @@
 add_library(tailsim_database_builder STATIC
   tail_3d_correction.cpp
   downwash.cpp
+  downwash_gradient.cpp
   estimated_totals.cpp
   tail_tables_from_sections.cpp
   tail_share.cpp
@@ -25,6 +26,7 @@ add_library(tailsim_database_builder STATIC
   lineage.cpp
   truth_recovery.cpp
   jsbsim_export.cpp
+  jsbsim_aircraft.cpp
   csv_export.cpp
   mat_export.cpp
 )

@@ -12,6 +12,7 @@
 
 #include "core/input_error.h"
 #include "database_builder/build_envelope.h"
+#include "database_builder/downwash_gradient.h"
 #include "database_builder/lift_extension.h"
 #include "database_builder/tail_share.h"
 #include "database_builder/tail_tables_from_sections.h"
@@ -292,6 +293,13 @@ Downwash wing_downwash(const BuildInputs& in, const BuildGrid& g, const TotalsBy
   for (const double ct : g.cts)
     dw_grid.thrust.push_back(ct * in.wing.area * v * v / (4 * n * n * std::pow(d, 4)));
   DownwashTables tables = build_downwash(wing_lift, in.downwash, in.power, dw_grid);
+  // d eps/d alpha from the eps table itself (downwash_gradient.h), so the lag and the
+  // steady downwash agree by construction; DATCOM's analytic gradient differs from the
+  // interpolated table's slope by up to ~5 % (flaps 20, alpha 0..2 deg).
+  tables.gradient = alpha_gradient(
+      tables.epsilon, "depsilon_dalpha",
+      "downwash gradient at the tail: d epsilon/d alpha of the epsilon table (its slope in "
+      "each alpha cell, passing to the next within 1e-3 of a cell of each breakpoint)");
   return Downwash{std::move(dw_alpha), std::move(dw_grid), std::move(tables), v};
 }
 
@@ -421,18 +429,16 @@ WingBodyTables separate_wing_body(const BuildInputs& in, const BuildGrid& g,
 // The downwash on the database's axes (speed-independent, see step 3).
 ::tailsim::DownwashTables database_downwash(const BuildGrid& g, const Downwash& dw,
                                             const DatabaseAxes& axes) {
-  std::vector<double> eps, grad;
+  std::vector<double> eps;
   for (const double a : dw.alpha)
     for (std::size_t j = 0; j < g.flaps.size(); ++j)
-      for (std::size_t k = 0; k < g.cts.size(); ++k) {
-        eps.push_back(dw.epsilon(a, g.flaps[j], k));
-        grad.push_back(dw.gradient(a, g.flaps[j], k));
-      }
+      for (std::size_t k = 0; k < g.cts.size(); ++k) eps.push_back(dw.epsilon(a, g.flaps[j], k));
   const std::vector<Axis> dw_axes{clamp_axis("alpha", "rad", dw.alpha), axes.flap, axes.ct,
                                   clamp_axis("airspeed", "m/s", {dw.speed})};
-  return ::tailsim::DownwashTables{
-      GriddedTable("epsilon", "rad", dw.tables.epsilon.description(), dw_axes, eps),
-      GriddedTable("depsilon_dalpha", "1", dw.tables.gradient.description(), dw_axes, grad)};
+  GriddedTable epsilon("epsilon", "rad", dw.tables.epsilon.description(), dw_axes, eps);
+  // The gradient of this very table (downwash_gradient.h): consistent by construction.
+  GriddedTable gradient = alpha_gradient(epsilon, "depsilon_dalpha", dw.tables.gradient.description());
+  return ::tailsim::DownwashTables{std::move(epsilon), std::move(gradient)};
 }
 
 // Lateral: the totals of the lowest CT, held outside the fitted range.

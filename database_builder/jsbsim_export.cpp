@@ -16,6 +16,7 @@ namespace {
 
 constexpr double kFt = units::kFoot;
 constexpr const char* kPrefix = "aero/tailsim/";
+constexpr std::string_view kXmlDeclaration = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
 
 // Concatenation without `"literal" + std::string` (g++ 12 false -Wrestrict, PR105329).
 std::string cat(std::initializer_list<std::string_view> parts) {
@@ -170,38 +171,39 @@ std::string jsbsim_property_for_axis(const std::string& axis_name) {
                    "extend jsbsim_property_for_axis (database_builder/jsbsim_export.cpp)");
 }
 
-std::string jsbsim_aerodynamics_xml(const AeroDatabase& db, const JsbsimExportLabel& label) {
+std::string jsbsim_aerodynamics_element(const AeroDatabase& db, const JsbsimExportLabel& label,
+                                       JsbsimInputs inputs) {
   const WingGeometry& w = db.wing();
   const TailGeometry& g = db.tail_geometry();
   const double s_ft2 = w.area / (kFt * kFt), b_ft = w.span / kFt, c_ft = w.chord / kFt;
   const double k = g.area / w.area;  // S_t / S
   std::string x;
-  x += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   x += fmt::format(
       "<!-- JSBSim aerodynamics exported by tailsim from database '{}' (version {}, sha256 {}).\n"
-      "     Equivalent to tailsim's build-up with quasi-steady downwash; see tailsim\n"
-      "     docs/jsbsim-export.md for what is exact and what is left out. Requirements:\n"
-      "     the aerodynamic reference point must be at the cg the database refers to;\n"
-      "     aero/tailsim/ice selects the tail (0 clean, 1 iced); thrust comes from the\n"
-      "     propulsion model (CT = forces/fbx-prop-lbs / (qbar S)).\n"
+      "     Equivalent to tailsim's build-up; see tailsim docs/jsbsim-export.md for what is\n"
+      "     exact and what is left out. Requirements: the aerodynamic reference point must be\n"
+      "     at the cg the database refers to; the <system> tailsim-downwash-lag (written with\n"
+      "     this file) must be loaded: it holds the lagged downwash\n"
+      "     aero/tailsim/downwash/epsilon-lagged-rad the tail sees. Inputs:\n"
+      "     aero/tailsim/ice (0 clean, 1 iced) and aero/tailsim/thrust-coefficient\n"
+      "     (CT = T / (qbar S)), both properties the user, a script or an FCS sets; this file\n"
+      "     reads no propulsion property.\n"
       "     Geometry: S = {} ft^2, b = {} ft, cbar = {} ft, S_t = {} ft^2, l_t = {} ft,\n"
       "     c_t = {} ft, i_t = {} rad, S_e = {} ft^2, c_e = {} ft. -->\n",
       db.identity().name, label.version, label.sha256, num(s_ft2), num(b_ft), num(c_ft),
       num(g.area / (kFt * kFt)), num(g.arm / kFt), num(g.chord / kFt), num(g.incidence),
       num(g.elevator_area / (kFt * kFt)), num(g.elevator_chord / kFt));
   x += "<aerodynamics>\n\n";
-  x += "  <property value=\"0\">aero/tailsim/ice</property>\n\n";
+  if (inputs == JsbsimInputs::declared_here) {
+    x += "  <property value=\"0\">aero/tailsim/ice</property>\n";
+    x += "  <property value=\"0\">aero/tailsim/thrust-coefficient</property>\n\n";
+  }
 
   // Flight condition in the database's terms (SI, radians).
   const std::string v_guard =
       op("max", {tailsim_prop("airspeed-mps"), value(0.1)});  // no division by zero at rest
   x += function("airspeed-mps", "true airspeed, m/s",
                 op("product", {prop("velocities/vt-fps"), value(kFt)}));
-  x += function(
-      "thrust-coefficient", "CT = T / (qbar S), T the propulsive body x force",
-      op("quotient",
-         {prop("forces/fbx-prop-lbs"),
-          op("max", {op("product", {prop("aero/qbar-psf"), value(s_ft2)}), value(1e-6)})}));
   const auto hat = [&](std::string_view rate, double length_m) {
     return op("quotient", {op("product", {prop(rate), value(0.5 * length_m)}), v_guard});
   };
@@ -223,11 +225,12 @@ std::string jsbsim_aerodynamics_xml(const AeroDatabase& db, const JsbsimExportLa
     x += table_function(db, "lateral", *t);
   x += "\n";
 
-  // The tail at its local flow angle (quasi-steady downwash).
+  // The tail at its local flow angle, with the lagged downwash of the <system>.
   x += function(
-      "flow-rad", "a_l = alpha - epsilon + q l_t / V, local flow angle at the tail",
+      "flow-rad", "a_l = alpha - epsilon_lag + q l_t / V, local flow angle at the tail",
       op("sum",
-         {prop("aero/alpha-rad"), op("product", {value(-1.0), tailsim_prop("downwash/epsilon")}),
+         {prop("aero/alpha-rad"),
+          op("product", {value(-1.0), tailsim_prop("downwash/epsilon-lagged-rad")}),
           op("quotient",
              {op("product", {prop("velocities/q-aero-rad_sec"), value(g.arm)}), v_guard})}));
   x += function("alpha-tail-rad", "alpha_t = a_l + i_t",
@@ -300,10 +303,82 @@ std::string jsbsim_aerodynamics_xml(const AeroDatabase& db, const JsbsimExportLa
   return x;
 }
 
-void write_jsbsim_aerodynamics(const std::filesystem::path& out, const AeroDatabase& db,
-                               const JsbsimExportLabel& label) {
-  const std::string text = jsbsim_aerodynamics_xml(db, label);
-  write_file_atomically(out, Publish::replace, [&text](const std::filesystem::path& temp) {
+std::string jsbsim_aerodynamics_xml(const AeroDatabase& db, const JsbsimExportLabel& label) {
+  return cat({kXmlDeclaration, jsbsim_aerodynamics_element(db, label, JsbsimInputs::declared_here)});
+}
+
+std::string jsbsim_downwash_lag_element(const AeroDatabase& db) {
+  const double l = db.tail_geometry().downwash_lag_length;
+  const std::string lagged = tailsim_prop("downwash/epsilon-lagged-rad");
+  const std::string eps = tailsim_prop("downwash/epsilon");
+  std::string x = fmt::format(
+      "<!-- tailsim's lagged downwash (simulator/downwash_lag.h), tau = l/V, l = {} m:\n"
+      "       d eps_lag/dt = (2/tau) (eps - eps_lag) - (d eps/d alpha) (d alpha/dt).\n"
+      "     JSBSim runs this system after Propagate and before Auxiliary and Aerodynamics, so\n"
+      "     every value it reads (alpha, V, u, w, their accelerations, eps and d eps/d alpha\n"
+      "     cached by the aerodynamics) is of the previous frame's state x[n-1]: the rate is\n"
+      "     d eps_lag/dt at x[n-1], and eps_lag[n] = eps_lag[n-1] + dt * rate (explicit Euler,\n"
+      "     in step with Propagate, which moved the rigid body to x[n] with the derivatives at\n"
+      "     x[n-1]); the aerodynamics of frame n then use eps_lag[n]. With integration\n"
+      "     suspended (simulation/dt = 0: RunIC, trim) eps_lag is set to the steady value\n"
+      "     eps, as tailsim starts a run. It reads aero/tailsim/downwash/* of the\n"
+      "     <aerodynamics>, which JSBSim loads after systems: late-bound (JSBSim 1.1 or later).\n"
+      "-->\n"
+      "<system name=\"tailsim-downwash-lag\">\n"
+      "  <property value=\"0\">aero/tailsim/downwash/epsilon-lagged-rad</property>\n"
+      "  <channel name=\"tailsim downwash lag\">\n",
+      num(l));
+  const auto fcs_function = [&](std::string_view name, std::string_view description,
+                                const std::string& body) {
+    x += fmt::format(
+        "    <fcs_function name=\"{}{}\">\n      <function>\n        <description>{}</description>\n"
+        "        {}\n      </function>\n    </fcs_function>\n",
+        kPrefix, name, description, body);
+  };
+  if (l > 0.0) {
+    const std::string u = prop("velocities/u-aero-fps"), w = prop("velocities/w-aero-fps");
+    fcs_function(
+        "downwash/alpha-rate-rad_sec",
+        "d alpha/dt = (u dw/dt - w du/dt) / (u^2 + w^2), body axes, of the previous frame",
+        op("quotient",
+           {op("difference", {op("product", {u, prop("accelerations/wdot-ft_sec2")}),
+                              op("product", {w, prop("accelerations/udot-ft_sec2")})}),
+            op("max", {op("sum", {op("product", {u, u}), op("product", {w, w})}), value(1e-6)})}));
+    fcs_function(
+        "downwash/lag-rate-rad_sec",
+        "d eps_lag/dt = 2 V/l (eps - eps_lag) - (d eps/d alpha) (d alpha/dt), previous frame",
+        op("sum", {op("product", {value(2.0 * kFt / l), prop("velocities/vt-fps"),
+                                  op("difference", {eps, lagged})}),
+                   op("product", {value(-1.0), tailsim_prop("downwash/depsilon_dalpha"),
+                                  tailsim_prop("downwash/alpha-rate-rad_sec")})}));
+    fcs_function("downwash/epsilon-lagged-rad",
+                 "eps_lag + dt d eps_lag/dt; eps (steady) while integration is suspended",
+                 op("ifthen", {op("gt", {prop("simulation/dt"), value(0.0)}),
+                               op("sum", {lagged, op("product", {prop("simulation/dt"),
+                                                                 tailsim_prop(
+                                                                     "downwash/lag-rate-rad_sec")})}),
+                               eps}));
+  } else {
+    fcs_function("downwash/epsilon-lagged-rad", "no lag length: the quasi-steady downwash", eps);
+  }
+  x += "  </channel>\n</system>\n";
+  return x;
+}
+
+std::string jsbsim_downwash_lag_xml(const AeroDatabase& db) {
+  return cat({kXmlDeclaration, jsbsim_downwash_lag_element(db)});
+}
+
+std::filesystem::path jsbsim_downwash_lag_path(const std::filesystem::path& aerodynamics_file) {
+  std::filesystem::path p = aerodynamics_file;
+  p.replace_filename(p.stem().string() + "-downwash-lag.xml");
+  return p;
+}
+
+namespace {
+void write_text_atomically(const std::filesystem::path& out, const std::string& text,
+                           Publish mode) {
+  write_file_atomically(out, mode, [&text](const std::filesystem::path& temp) {
     std::ofstream f(temp, std::ios::binary | std::ios::trunc);
     f << text;
     f.close();
@@ -314,6 +389,16 @@ void write_jsbsim_aerodynamics(const std::filesystem::path& out, const AeroDatab
                        "check the free disk space and the output folder");
     }
   });
+}
+}  // namespace
+
+void write_jsbsim_aerodynamics(const std::filesystem::path& out, const AeroDatabase& db,
+                               const JsbsimExportLabel& label) {
+  const std::string aero = jsbsim_aerodynamics_xml(db, label);
+  const std::string system = jsbsim_downwash_lag_xml(db);
+  // The system first: an aerodynamics file never appears without the lag it reads.
+  write_text_atomically(jsbsim_downwash_lag_path(out), system, Publish::replace);
+  write_text_atomically(out, aero, Publish::replace);
 }
 
 }  // namespace tailsim::database_builder

@@ -1,7 +1,8 @@
 #pragma once
 /// JSBSim <aerodynamics> XML equivalent to the simulator's build-up (simulator/
-/// aero_buildup.h) as far as JSBSim allows; docs/jsbsim-export.md says what is exact and
-/// what is left out (lagged downwash, trim bias, reversible elevator, extrapolation, ...).
+/// aero_buildup.h), with tailsim's lagged downwash as a JSBSim <system>;
+/// docs/jsbsim-export.md says what is exact and what is left out (trim bias, reversible
+/// elevator, extrapolation, ...).
 ///
 /// Every database table becomes one named function aero/tailsim/<group>/<table> (e.g.
 /// aero/tailsim/tail/iced/CL_t) holding a JSBSim <table> with the database's own SI
@@ -12,7 +13,9 @@
 /// JSBSim's body axes X, Y, Z (x forward, z down, as the database) and the moments ROLL,
 /// PITCH, YAW about the aerodynamic reference point, which must be the database's cg.
 /// Dimensional factors are in JSBSim's units: qbar in psf (aero/qbar-psf), S in ft^2,
-/// b and cbar in ft, so forces come out in lbf and moments in ft lbf.
+/// b and cbar in ft, so forces come out in lbf and moments in ft lbf. Thrust is not in the
+/// axes: CT is the input property aero/tailsim/thrust-coefficient (no propulsion property
+/// is read), and the complete aircraft (jsbsim_aircraft.h) applies T = CT qbar S itself.
 
 #include <filesystem>
 #include <string>
@@ -26,10 +29,33 @@ struct JsbsimExportLabel {
   std::string sha256;   ///< of that file
 };
 
-/// The XML document (UTF-8, ends with a newline). Deterministic: same input, same bytes.
+/// Where the inputs aero/tailsim/ice and aero/tailsim/thrust-coefficient are declared:
+/// in the <aerodynamics> (value 0, for a file to include in an aircraft of one's own), or
+/// elsewhere (the complete aircraft declares them with its trim values).
+enum class JsbsimInputs { declared_here, declared_elsewhere };
+
+/// The <aerodynamics> element with its header comment (no XML declaration).
+std::string jsbsim_aerodynamics_element(const AeroDatabase& db, const JsbsimExportLabel& label,
+                                        JsbsimInputs inputs);
+
+/// The XML document (UTF-8, ends with a newline) of the <aerodynamics> element with the
+/// inputs declared in it. Deterministic: same input, same bytes.
 std::string jsbsim_aerodynamics_xml(const AeroDatabase& db, const JsbsimExportLabel& label);
 
-/// Writes jsbsim_aerodynamics_xml atomically at `out` (replacing an existing file).
+/// The <system> "tailsim-downwash-lag" (with its comment, no XML declaration) holding the
+/// state aero/tailsim/downwash/epsilon-lagged-rad the aerodynamics' tail reads:
+/// simulator/downwash_lag.h's equation, integrated once per JSBSim frame (the comment in
+/// the file and docs/jsbsim-export.md give the evaluation order).
+std::string jsbsim_downwash_lag_element(const AeroDatabase& db);
+
+/// The same as a system file (XML declaration, then the element).
+std::string jsbsim_downwash_lag_xml(const AeroDatabase& db);
+
+/// The system file written beside an aerodynamics file: <stem>-downwash-lag.xml.
+std::filesystem::path jsbsim_downwash_lag_path(const std::filesystem::path& aerodynamics_file);
+
+/// Writes jsbsim_downwash_lag_xml at jsbsim_downwash_lag_path(out), then
+/// jsbsim_aerodynamics_xml at `out`, each atomically (replacing existing files).
 void write_jsbsim_aerodynamics(const std::filesystem::path& out, const AeroDatabase& db,
                                const JsbsimExportLabel& label);
 

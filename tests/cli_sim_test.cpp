@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "core/aero_database.h"
@@ -150,6 +151,23 @@ TEST_CASE("tailsim sim runs the stick-force and load-factor inputs", "[cli][sim]
   const auto jn = nlohmann::json::parse(nz.out);
   CHECK(jn["max_nz"].get<double>() > 1.1);
   CHECK(jn["max_nz"].get<double>() < 1.5);
+}
+
+TEST_CASE("tailsim sim --json reports the step it took", "[cli][sim]") {
+  // A prescribed elevator steps at most 0.02 s: at 50 Hz output that is the step, at
+  // 200 Hz every output interval is one step of 0.005 s.
+  const Fixture f;
+  for (const auto& [rate, step, steps] : {std::tuple{50.0, 0.02, 300}, {200.0, 0.005, 1200}}) {
+    INFO(rate << " Hz");
+    const auto r = run_tailsim(
+        f.args("rate.toml", "output_rate_hz = " + std::to_string(rate) + "\n" + kDoubletToml) +
+        " --json");
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["time_step_s"].get<double>() == Approx(step).epsilon(1e-12));
+    CHECK(j["steps"] == steps);  // 6 s in steps of that length
+  }
 }
 
 TEST_CASE("tailsim sim parses case files strictly", "[cli][sim]") {

@@ -5,7 +5,7 @@ tailsim_add_test(NAME database_builder_test
 
 # The build checked through the simulator's build-up and trim (tests may link simulator).
 tailsim_add_test(NAME database_build_test
-  SOURCES database_build_test.cpp estimated_totals_csv_test.cpp
+  SOURCES database_build_test.cpp estimated_totals_csv_test.cpp downwash_gradient_test.cpp
   LIBS tailsim_database_builder tailsim_simulator tailsim_synthetic)
 # Publishing: SHA-256, versions, published files, the registry. Candidate files come from
 # the simulator's linear database (tests may link the simulator; the library does not).
