@@ -11,9 +11,9 @@
 
 #include "app/exit_code.h"
 #include "core/aero_database.h"
-#include "database_builder/csv_export.h"
 #include "core/input_error.h"
 #include "core/units.h"
+#include "database_builder/csv_export.h"
 #include "database_builder/jsbsim_aircraft.h"
 #include "database_builder/jsbsim_export.h"
 #include "database_builder/mat_export.h"
@@ -90,7 +90,8 @@ int run_export(const ExportOptions& o) {
     throw CLI::ValidationError("db export",
                                "give VERSION then one of --csv DIR, --mat FILE, --jsbsim FILE.xml");
   if (old_form && !o.jsbsim_aircraft.empty())
-    throw CLI::ValidationError("db export", "give VERSION first: db export VERSION --jsbsim-aircraft DIR");
+    throw CLI::ValidationError("db export",
+                               "give VERSION first: db export VERSION --jsbsim-aircraft DIR");
   if (!old_form && !o.out.empty())
     throw CLI::ValidationError("db export",
                                "--out belongs to 'db export --jsbsim VERSION --out "
@@ -104,9 +105,9 @@ int run_export(const ExportOptions& o) {
   if (o.force && o.jsbsim_aircraft.empty())
     throw CLI::ValidationError("db export", "--force goes with --jsbsim-aircraft DIR only");
   const std::string version = old_form ? o.jsbsim : o.version;
-  const fs::path out = old_form         ? o.out
-                       : !o.csv.empty() ? o.csv
-                       : !o.mat.empty() ? o.mat
+  const fs::path out = old_form            ? o.out
+                       : !o.csv.empty()    ? o.csv
+                       : !o.mat.empty()    ? o.mat
                        : !o.jsbsim.empty() ? o.jsbsim
                                            : o.jsbsim_aircraft;
   db::refuse_output_in_registry(out);  // before any input is read
@@ -129,9 +130,9 @@ int run_export(const ExportOptions& o) {
   } else {
     const AeroDatabase database = read_aero_database(file);
     const db::JsbsimTrimPoint trim = aircraft_trim(database, o, file);
-    db::write_jsbsim_aircraft(out, database, {version, sha256}, trim,
-                              o.force ? db::ExistingAircraft::replace
-                                      : db::ExistingAircraft::refuse);
+    db::write_jsbsim_aircraft(
+        out, database, {version, sha256}, trim,
+        o.force ? db::ExistingAircraft::replace : db::ExistingAircraft::refuse);
     std::fprintf(stderr, "wrote the JSBSim aircraft of %s into %s (initialization reset00: %s)\n",
                  version.c_str(), out.string().c_str(), trim.description.c_str());
   }
@@ -143,7 +144,8 @@ int run_export(const ExportOptions& o) {
 void add_db_export_command(CLI::App& group, int& result) {
   const auto o = std::make_shared<ExportOptions>();
   auto* e = group.add_subcommand(
-      "export", "Write a version's tables as CSV, MATLAB structs, JSBSim aerodynamics or a JSBSim aircraft");
+      "export",
+      "Write a version's tables as CSV, MATLAB structs, JSBSim aerodynamics or a JSBSim aircraft");
   e->add_option("VERSION", o->version, "X.Y.Z in the registry, or a database .h5");
   e->add_option("--csv", o->csv, "New folder to write one CSV per table into");
   e->add_option("--mat", o->mat, "MAT-file (level 5) to write, one struct per table");

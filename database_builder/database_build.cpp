@@ -437,7 +437,8 @@ WingBodyTables separate_wing_body(const BuildInputs& in, const BuildGrid& g,
                                   clamp_axis("airspeed", "m/s", {dw.speed})};
   GriddedTable epsilon("epsilon", "rad", dw.tables.epsilon.description(), dw_axes, eps);
   // The gradient of this very table (downwash_gradient.h): consistent by construction.
-  GriddedTable gradient = alpha_gradient(epsilon, "depsilon_dalpha", dw.tables.gradient.description());
+  GriddedTable gradient =
+      alpha_gradient(epsilon, "depsilon_dalpha", dw.tables.gradient.description());
   return ::tailsim::DownwashTables{std::move(epsilon), std::move(gradient)};
 }
 

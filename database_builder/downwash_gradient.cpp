@@ -36,8 +36,7 @@ GriddedTable alpha_gradient(const GriddedTable& epsilon, std::string name,
       g[(2 * i + 1) * stride + k] = slope(i);                 // just after x_i
     }
   }
-  return GriddedTable(std::move(name), "1", std::move(description), std::move(axes),
-                      std::move(g));
+  return GriddedTable(std::move(name), "1", std::move(description), std::move(axes), std::move(g));
 }
 
 }  // namespace tailsim::database_builder

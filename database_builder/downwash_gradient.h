@@ -21,7 +21,6 @@
 namespace tailsim::database_builder {
 
 /// The gradient table (unit "1") of `epsilon` along its first axis, named `name`.
-GriddedTable alpha_gradient(const GriddedTable& epsilon, std::string name,
-                            std::string description);
+GriddedTable alpha_gradient(const GriddedTable& epsilon, std::string name, std::string description);
 
 }  // namespace tailsim::database_builder

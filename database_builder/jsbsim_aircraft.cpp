@@ -16,16 +16,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string num(double x) { return fmt::format("{:.17g}", x); }
+// Shortest text that reads back to the same double.
+std::string num(double x) { return fmt::format("{}", x); }
 
-[[noreturn]] void fail(const std::string& file, const std::string& problem, const std::string& fix) {
+[[noreturn]] void fail(const std::string& file, const std::string& problem,
+                       const std::string& fix) {
   InputLocation where;
   where.file = file;
   throw InputError(std::move(where), problem, fix);
 }
 
-std::string location(std::string_view name, double x, double y, double z,
-                     std::string_view indent) {
+std::string location(std::string_view name, double x, double y, double z, std::string_view indent) {
   const std::string attr = name.empty() ? std::string() : fmt::format(" name=\"{}\"", name);
   return fmt::format(
       "{0}<location{1} unit=\"M\">\n{0}  <x>{2}</x>\n{0}  <y>{3}</y>\n{0}  <z>{4}</z>\n"
@@ -84,7 +85,8 @@ std::string aircraft_xml(const AeroDatabase& db, const JsbsimExportLabel& label,
   x += fmt::format("    <htailarea unit=\"M2\">{}</htailarea>\n", num(t.area));
   x += fmt::format("    <htailarm unit=\"M\">{}</htailarm>\n", num(t.arm));
   x += "    <vtailarea unit=\"M2\">0</vtailarea>\n    <vtailarm unit=\"M\">0</vtailarm>\n";
-  for (const char* point : {"AERORP", "EYEPOINT", "VRP"}) x += location(point, x_cg, 0.0, z_cg, "    ");
+  for (const char* point : {"AERORP", "EYEPOINT", "VRP"})
+    x += location(point, x_cg, 0.0, z_cg, "    ");
   x += "  </metrics>\n\n";
 
   // JSBSim's default (negated) convention: <ixz> is -integral(x z dm); tailsim's ixz is
@@ -119,7 +121,8 @@ std::string aircraft_xml(const AeroDatabase& db, const JsbsimExportLabel& label,
       "      <function>\n        <product><property>aero/qbar-psf</property><value>{}</value>"
       "<property>aero/tailsim/thrust-coefficient</property></product>\n      </function>\n"
       "{}"
-      "      <direction>\n        <x>1</x>\n        <y>0</y>\n        <z>0</z>\n      </direction>\n"
+      "      <direction>\n        <x>1</x>\n        <y>0</y>\n        <z>0</z>\n      "
+      "</direction>\n"
       "    </force>\n  </external_reactions>\n\n",
       num(s_ft2), location("", x_cg, 0.0, z_cg, "      "));
 
@@ -185,8 +188,10 @@ void write_files(const fs::path& folder, const std::vector<JsbsimFile>& files) {
 
 }  // namespace
 
-std::vector<JsbsimFile> jsbsim_aircraft_files(const AeroDatabase& db, const JsbsimExportLabel& label,
-                                              const JsbsimTrimPoint& trim, const std::string& name) {
+std::vector<JsbsimFile> jsbsim_aircraft_files(const AeroDatabase& db,
+                                              const JsbsimExportLabel& label,
+                                              const JsbsimTrimPoint& trim,
+                                              const std::string& name) {
   if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos)
     fail(name, "not a name for a JSBSim aircraft folder",
          "give --jsbsim-aircraft a folder path whose last part names the aircraft");

@@ -46,7 +46,8 @@ struct JsbsimFile {
 
 /// The files of aircraft `name` (InputError when the database records no mass properties,
 /// or `name` is empty or not a plain file name).
-std::vector<JsbsimFile> jsbsim_aircraft_files(const AeroDatabase& db, const JsbsimExportLabel& label,
+std::vector<JsbsimFile> jsbsim_aircraft_files(const AeroDatabase& db,
+                                              const JsbsimExportLabel& label,
                                               const JsbsimTrimPoint& trim, const std::string& name);
 
 enum class ExistingAircraft { refuse, replace };

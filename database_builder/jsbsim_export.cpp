@@ -172,7 +172,7 @@ std::string jsbsim_property_for_axis(const std::string& axis_name) {
 }
 
 std::string jsbsim_aerodynamics_element(const AeroDatabase& db, const JsbsimExportLabel& label,
-                                       JsbsimInputs inputs) {
+                                        JsbsimInputs inputs) {
   const WingGeometry& w = db.wing();
   const TailGeometry& g = db.tail_geometry();
   const double s_ft2 = w.area / (kFt * kFt), b_ft = w.span / kFt, c_ft = w.chord / kFt;
@@ -228,11 +228,10 @@ std::string jsbsim_aerodynamics_element(const AeroDatabase& db, const JsbsimExpo
   // The tail at its local flow angle, with the lagged downwash of the <system>.
   x += function(
       "flow-rad", "a_l = alpha - epsilon_lag + q l_t / V, local flow angle at the tail",
-      op("sum",
-         {prop("aero/alpha-rad"),
-          op("product", {value(-1.0), tailsim_prop("downwash/epsilon-lagged-rad")}),
-          op("quotient",
-             {op("product", {prop("velocities/q-aero-rad_sec"), value(g.arm)}), v_guard})}));
+      op("sum", {prop("aero/alpha-rad"),
+                 op("product", {value(-1.0), tailsim_prop("downwash/epsilon-lagged-rad")}),
+                 op("quotient",
+                    {op("product", {prop("velocities/q-aero-rad_sec"), value(g.arm)}), v_guard})}));
   x += function("alpha-tail-rad", "alpha_t = a_l + i_t",
                 op("sum", {tailsim_prop("flow-rad"), value(g.incidence)}));
   // Tail tables after alpha_t: every function is defined before it is referenced.
@@ -304,7 +303,8 @@ std::string jsbsim_aerodynamics_element(const AeroDatabase& db, const JsbsimExpo
 }
 
 std::string jsbsim_aerodynamics_xml(const AeroDatabase& db, const JsbsimExportLabel& label) {
-  return cat({kXmlDeclaration, jsbsim_aerodynamics_element(db, label, JsbsimInputs::declared_here)});
+  return cat(
+      {kXmlDeclaration, jsbsim_aerodynamics_element(db, label, JsbsimInputs::declared_here)});
 }
 
 std::string jsbsim_downwash_lag_element(const AeroDatabase& db) {
@@ -331,7 +331,8 @@ std::string jsbsim_downwash_lag_element(const AeroDatabase& db) {
   const auto fcs_function = [&](std::string_view name, std::string_view description,
                                 const std::string& body) {
     x += fmt::format(
-        "    <fcs_function name=\"{}{}\">\n      <function>\n        <description>{}</description>\n"
+        "    <fcs_function name=\"{}{}\">\n      <function>\n        "
+        "<description>{}</description>\n"
         "        {}\n      </function>\n    </fcs_function>\n",
         kPrefix, name, description, body);
   };
@@ -351,13 +352,14 @@ std::string jsbsim_downwash_lag_element(const AeroDatabase& db) {
                                   op("difference", {eps, lagged})}),
                    op("product", {value(-1.0), tailsim_prop("downwash/depsilon_dalpha"),
                                   tailsim_prop("downwash/alpha-rate-rad_sec")})}));
-    fcs_function("downwash/epsilon-lagged-rad",
-                 "eps_lag + dt d eps_lag/dt; eps (steady) while integration is suspended",
-                 op("ifthen", {op("gt", {prop("simulation/dt"), value(0.0)}),
-                               op("sum", {lagged, op("product", {prop("simulation/dt"),
-                                                                 tailsim_prop(
-                                                                     "downwash/lag-rate-rad_sec")})}),
-                               eps}));
+    fcs_function(
+        "downwash/epsilon-lagged-rad",
+        "eps_lag + dt d eps_lag/dt; eps (steady) while integration is suspended",
+        op("ifthen",
+           {op("gt", {prop("simulation/dt"), value(0.0)}),
+            op("sum", {lagged, op("product", {prop("simulation/dt"),
+                                              tailsim_prop("downwash/lag-rate-rad_sec")})}),
+            eps}));
   } else {
     fcs_function("downwash/epsilon-lagged-rad", "no lag length: the quasi-steady downwash", eps);
   }

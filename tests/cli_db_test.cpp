@@ -794,6 +794,9 @@ TEST_CASE("db export VERSION --csv DIR | --mat FILE | --jsbsim FILE.xml") {
   REQUIRE(run_tailsim("db export --jsbsim 1.1.0 --out " + q(b) + at).exit_code == 0);
   CHECK(slurp(a) == slurp(b));
   CHECK(contains(slurp(a), "aerodynamics"));
+  // The lagged downwash the aerodynamics read, beside it.
+  CHECK(
+      contains(slurp(dir.path() / "a-downwash-lag.xml"), "<system name=\"tailsim-downwash-lag\">"));
   // Usage: no format, two formats, --out with VERSION first.
   for (const char* args : {"db export 1.1.0", "db export 1.1.0 --csv x --mat y.mat",
                            "db export 1.1.0 --jsbsim x.xml --out y.xml", "db export --csv x"}) {
@@ -802,4 +805,65 @@ TEST_CASE("db export VERSION --csv DIR | --mat FILE | --jsbsim FILE.xml") {
   }
   CHECK(run_tailsim("db export 9.9.9 --csv " + q(dir.path() / "none") + at).exit_code == 1);
   CHECK_FALSE(fs::exists(dir.path() / "none"));
+}
+
+TEST_CASE("db export VERSION --jsbsim-aircraft DIR writes a whole aircraft at a trim point") {
+  const TempDir dir;
+  const fs::path reg = published_registry(dir);  // the linear candidates record no mass
+  const fs::path none = dir.path() / "none";
+  const auto refused =
+      run_tailsim("db export 1.0.0 --jsbsim-aircraft " + q(none) + " --registry " + q(reg));
+  CHECK(refused.exit_code == 1);
+  CHECK(single_line(refused.err));
+  CHECK(contains(refused.err, "mass properties"));
+  CHECK_FALSE(fs::exists(none));
+
+  tailsim::simulator::LinearDatabaseInput in = tailsim::simulator::uiuc_twin_otter_linear();
+  in.identity.kind = tailsim::DatabaseKind::candidate;
+  const tailsim::AeroDatabase plain = tailsim::simulator::make_linear_database(in);
+  const tailsim::AircraftMassProperties mass{
+      4535.9237, 26189.0, 33459.0, 47918.0, 1490.0, tailsim::CgLocation{6.25, 0.5}, "weighed"};
+  const fs::path c = dir.path() / "weighed.h5";
+  tailsim::write_aero_database(
+      c,
+      tailsim::AeroDatabase(plain.identity(), plain.wing(), plain.tail_geometry(),
+                            plain.wing_body(), plain.tail(tailsim::IceState::clean),
+                            plain.tail(tailsim::IceState::iced), plain.downwash(), plain.lateral(),
+                            plain.envelope(), mass),
+      tailsim::Publish::replace);
+  const fs::path out = dir.path() / "otter";
+  const std::string args =
+      "db export " + q(c) + " --jsbsim-aircraft " + q(out) + " --alt-ft 5000 --flap-deg 0";
+  const auto r = run_tailsim(args + " --kcas 100");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string aircraft = slurp(out / "otter.xml");
+  CHECK(contains(aircraft, "<fdm_config name=\"otter\" version=\"2.0\""));
+  CHECK(contains(aircraft, "<emptywt unit=\"KG\">4535.9237</emptywt>"));
+  CHECK(contains(aircraft, "<ixz unit=\"KG*M2\">-1490</ixz>"));
+  CHECK(contains(aircraft, "<system name=\"tailsim-downwash-lag\">"));
+  CHECK(contains(aircraft, "<force name=\"tailsim-thrust\" frame=\"BODY\">"));
+  CHECK_FALSE(contains(aircraft, "fbx-prop"));
+  const std::string ic = slurp(out / "reset00.xml");
+  CHECK(contains(ic, "<initialize name=\"reset00\">"));
+  CHECK(contains(ic, "100 KCAS, 5000 ft, flaps 0 deg, clean tail"));
+  // The same trim as tailsim trim's at that point.
+  const auto trim = run_tailsim("trim --db " + q(c) + " --kcas 100 --alt-ft 5000 --flap-deg 0 " +
+                                "--weight-lb 10000 --json");
+  REQUIRE(trim.exit_code == 0);
+  const double elevator = nlohmann::json::parse(trim.out)["elevator_deg"].get<double>();
+  std::smatch m;
+  REQUIRE(std::regex_search(aircraft, m,
+                            std::regex("<property value=\"([^\"]+)\">tailsim/elevator-trim-rad<")));
+  CHECK(std::stod(m[1].str()) == Approx(elevator * M_PI / 180.0).epsilon(1e-9));
+  // An existing folder: refused, unchanged; replaced with --force.
+  const auto again = run_tailsim(args + " --kcas 90");
+  CHECK(again.exit_code == 1);
+  CHECK(single_line(again.err));
+  CHECK(slurp(out / "otter.xml") == aircraft);
+  REQUIRE(run_tailsim(args + " --kcas 90 --force").exit_code == 0);
+  CHECK(contains(slurp(out / "reset00.xml"), "90 KCAS"));
+  // --force only with --jsbsim-aircraft.
+  CHECK(run_tailsim("db export " + q(c) + " --csv " + q(dir.path() / "x") + " --force").exit_code ==
+        2);
 }

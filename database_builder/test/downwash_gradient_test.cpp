@@ -91,8 +91,7 @@ double integral(const GriddedTable& t, double lo, double hi, double f, double ct
   return sum;
 }
 
-TEST_CASE("the lag's input integrates to the eps table's change, DATCOM's did not",
-          "[downwash]") {
+TEST_CASE("the lag's input integrates to the eps table's change, DATCOM's did not", "[downwash]") {
   // DATCOM's downwash with power (the SEDPWR chart puts kinks in eps): from mid-cell to
   // mid-cell anywhere, the integral of the gradient is the change of eps.
   const DownwashTables t = datcom_downwash();
@@ -105,8 +104,8 @@ TEST_CASE("the lag's input integrates to the eps table's change, DATCOM's did no
         const double lo = 0.5 * (a[i] + a[i + 1]), hi = 0.5 * (a[i + 1] + a[i + 2]);
         const double change = t.epsilon(hi, f, ct, 50.0) - t.epsilon(lo, f, ct, 50.0);
         worst = std::max(worst, std::abs(integral(g, lo, hi, f, ct, 50.0) - change));
-        worst_datcom = std::max(
-            worst_datcom, std::abs(integral(t.gradient, lo, hi, f, ct, 50.0) / change - 1.0));
+        worst_datcom = std::max(worst_datcom,
+                                std::abs(integral(t.gradient, lo, hi, f, ct, 50.0) / change - 1.0));
       }
   CHECK(worst < 1e-15);
   // The analytic gradient this replaces misses a cell's change by several per cent.
@@ -135,8 +134,7 @@ TEST_CASE("through tailsim's lag, a ramp in alpha reaches the tail as the delaye
     const auto f = [&](double time, double lag) {
       const double a = alpha(time);
       return simulator::downwash_lag_derivative(lag, t.epsilon(a, flap, ct, v),
-                                                gradient(a, flap, ct, v) * alpha_rate(time),
-                                                tau);
+                                                gradient(a, flap, ct, v) * alpha_rate(time), tau);
     };
     Run r{t.epsilon(a0, flap, ct, v), 0.0, 0.0};
     double& lag = r.end;
@@ -156,8 +154,8 @@ TEST_CASE("through tailsim's lag, a ramp in alpha reaches the tail as the delaye
   const double change = t.epsilon(alpha(1.0), flap, ct, v) - t.epsilon(a0, flap, ct, v);
   const Run ours = run(g), datcom = run(t.gradient);
   INFO("integral of e over tau d eps: " << ours.integral / (tau * change) << " (DATCOM's "
-                                         << datcom.integral / (tau * change) << "); worst e "
-                                         << ours.worst / change << " of the change");
+                                        << datcom.integral / (tau * change) << "); worst e "
+                                        << ours.worst / change << " of the change");
   CHECK(ours.end == Approx(t.epsilon(alpha(1.0), flap, ct, v)).epsilon(1e-12));
   // Seen: 1.6e-5 (the 1e-4-s quadrature of e), DATCOM's analytic gradient -8.7e-3 (it
   // misses the change of eps along this path by 1.7 %).

@@ -12,15 +12,15 @@
 #include <libxml/parser.h>
 #include <libxml/tree.h>
 
-#include <algorithm>
 #include <unistd.h>
+#include <algorithm>
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <set>
@@ -371,8 +371,7 @@ TEST_CASE("the export is well-formed XML with the six JSBSim axes") {
       if (name_of(c) == "property" && n != system.root()) {
         const std::string p = text_of(c);
         INFO("system uses " << p);
-        if (p.starts_with("aero/tailsim/"))
-          CHECK((defined.contains(p) || from_system.contains(p)));
+        if (p.starts_with("aero/tailsim/")) CHECK((defined.contains(p) || from_system.contains(p)));
       }
       system_uses(c);
     }
@@ -478,7 +477,6 @@ TEST_CASE("forces and moments equal the simulator's build-up with the lagged dow
   }
 }
 
-
 // The components of a <system>, in document order, after its declarations went into `e`.
 std::vector<const xmlNode*> load_system(const xmlNode* system, Evaluator& e) {
   std::vector<const xmlNode*> components;
@@ -575,8 +573,8 @@ const AeroDatabase& flying() {
   static const AeroDatabase db = [] {
     const AeroDatabase l = simulator::make_linear_database(simulator::uiuc_twin_otter_linear());
     const simulator::MassProperties<double> m = simulator::twin_otter_mass(10000.0);
-    const AircraftMassProperties mp{m.mass, m.ixx, m.iyy,       m.izz, m.ixz,
-                                    CgLocation{5.2, 1.1}, "test: seed Table 3.1"};
+    const AircraftMassProperties mp{
+        m.mass, m.ixx, m.iyy, m.izz, m.ixz, CgLocation{5.2, 1.1}, "test: seed Table 3.1"};
     return AeroDatabase(l.identity(), l.wing(), l.tail_geometry(), l.wing_body(),
                         l.tail(IceState::clean), l.tail(IceState::iced), l.downwash(), l.lateral(),
                         l.envelope(), mp);
@@ -606,8 +604,14 @@ Flown trimmed(double kcas, double alt_ft, double flap, IceState ice) {
   const simulator::TrimResult t = simulator::trim(flying(), flying_setup(ice, flap), r);
   REQUIRE(t.trimmed());
   namespace rb = simulator::rigid_body;
-  JsbsimTrimPoint p{t.body[rb::kAltitude], t.body[rb::kU],     t.body[rb::kW], t.body[rb::kTheta],
-                    t.elevator,            t.thrust_coefficient, flap,          ice,
+  JsbsimTrimPoint p{t.body[rb::kAltitude],
+                    t.body[rb::kU],
+                    t.body[rb::kW],
+                    t.body[rb::kTheta],
+                    t.elevator,
+                    t.thrust_coefficient,
+                    flap,
+                    ice,
                     "test trim"};
   return {t, p};
 }
@@ -644,7 +648,8 @@ Histories fly_export(const Flown& f, double dt, double duration, int every, bool
   for (const xmlNode* n : elements(aircraft.root()))
     if (name_of(n) == "system")
       for (const xmlNode* c : load_system(n, e)) components.push_back(c);
-  const xmlNode* thrust = child(child(child(aircraft.root(), "external_reactions"), "force"), "function");
+  const xmlNode* thrust =
+      child(child(child(aircraft.root(), "external_reactions"), "force"), "function");
 
   double u = std::stod(text_of(child(ic.root(), "ubody")));  // M/SEC
   double w = std::stod(text_of(child(ic.root(), "wbody")));
@@ -683,7 +688,8 @@ Histories fly_export(const Flown& f, double dt, double duration, int every, bool
     auxiliary();
     if (!lag) {
       e.run_functions();
-      e.set("aero/tailsim/downwash/epsilon-lagged-rad", e.property("aero/tailsim/downwash/epsilon"));
+      e.set("aero/tailsim/downwash/epsilon-lagged-rad",
+            e.property("aero/tailsim/downwash/epsilon"));
     }
     e.run_functions();
     const double x_force = e.axis("X") * kLbf + e.function(thrust) * kLbf;
@@ -728,8 +734,8 @@ Histories fly_tailsim(const Flown& f, IceState ice, double flap, double duration
       simulator::time_table("thrust_coefficient", "1", {0.0}, {f.trim.thrust_coefficient})};
   const simulator::AircraftModel model(flying(), flying_setup(ice, flap), inputs);
   const simulator::AircraftState<double> x0 = model.steady_state(f.trim.body, f.trim.elevator);
-  const std::vector<double> times = simulator::regular_time_base(
-      0.0, out_dt, std::lround(duration / out_dt));
+  const std::vector<double> times =
+      simulator::regular_time_base(0.0, out_dt, std::lround(duration / out_dt));
   const simulator::SimulationHistory<double> h =
       simulator::simulate(model, x0, std::span<const double>(times), 0.005);
   Histories out;
@@ -764,11 +770,10 @@ TEST_CASE("the exported aircraft flies a doublet as tailsim sim does") {
     const Flown f = trimmed(p.kcas, 5000.0, flap, p.ice);
     const Histories ref = fly_tailsim(f, p.ice, flap, duration, out_dt);
     const auto errors = [&](const Histories& h) {
-      return std::vector<double>{rms_of_peak_to_peak(h.alpha, ref.alpha),
-                                 rms_of_peak_to_peak(h.q, ref.q),
-                                 rms_of_peak_to_peak(h.theta, ref.theta),
-                                 rms_of_peak_to_peak(h.nz, ref.nz),
-                                 rms_of_peak_to_peak(h.v, ref.v)};
+      return std::vector<double>{
+          rms_of_peak_to_peak(h.alpha, ref.alpha), rms_of_peak_to_peak(h.q, ref.q),
+          rms_of_peak_to_peak(h.theta, ref.theta), rms_of_peak_to_peak(h.nz, ref.nz),
+          rms_of_peak_to_peak(h.v, ref.v)};
     };
     const Histories h1 = fly_export(f, 0.001, duration, 10), h2 = fly_export(f, 0.002, duration, 5);
     const std::vector<double> at_1ms = errors(h1), at_2ms = errors(h2);
@@ -779,15 +784,13 @@ TEST_CASE("the exported aircraft flies a doublet as tailsim sim does") {
       for (std::size_t k = 0; k < a.size(); ++k) x.push_back(2.0 * a[k] - b[k]);
       return x;
     };
-    const std::vector<double> richardson =
-        errors({extrapolated(h1.alpha, h2.alpha), extrapolated(h1.q, h2.q),
-                extrapolated(h1.theta, h2.theta), extrapolated(h1.nz, h2.nz),
-                extrapolated(h1.v, h2.v)});
+    const std::vector<double> richardson = errors(
+        {extrapolated(h1.alpha, h2.alpha), extrapolated(h1.q, h2.q),
+         extrapolated(h1.theta, h2.theta), extrapolated(h1.nz, h2.nz), extrapolated(h1.v, h2.v)});
     const std::vector<double> steady = errors(fly_export(f, 0.001, duration, 10, false));
     for (std::size_t i = 0; i < at_1ms.size(); ++i) {
-      INFO("channel " << i << " (alpha q theta nz V): 1 ms " << at_1ms[i] << ", 2 ms "
-                      << at_2ms[i] << ", extrapolated " << richardson[i] << ", without the lag "
-                      << steady[i]);
+      INFO("channel " << i << " (alpha q theta nz V): 1 ms " << at_1ms[i] << ", 2 ms " << at_2ms[i]
+                      << ", extrapolated " << richardson[i] << ", without the lag " << steady[i]);
       // The issue's acceptance on real JSBSim: 0.05 % RMS of peak-to-peak at dt 1 ms (seen
       // here: 0.015-0.022 %, all of it the explicit Euler frames against tailsim's RK4).
       CHECK(at_1ms[i] < 5e-4);
@@ -855,8 +858,9 @@ TEST_CASE("the aircraft files: mass balance, thrust, inputs and initialization f
   CHECK(std::stod(text_of(child(ic.root(), "theta"))) == f.point.theta);
   CHECK(std::stod(text_of(child(ic.root(), "altitude"))) == f.point.altitude);
   // Deterministic.
-  CHECK(jsbsim_aircraft_files(flying(), {"1.2.3", std::string(64, 'a')}, f.point, "otter")[0]
-            .text == files[0].text);
+  CHECK(
+      jsbsim_aircraft_files(flying(), {"1.2.3", std::string(64, 'a')}, f.point, "otter")[0].text ==
+      files[0].text);
   // No mass properties, no aircraft.
   CHECK_THROWS_AS(jsbsim_aircraft_files(reference(), {"t", ""}, f.point, "x"), InputError);
 }
@@ -871,8 +875,9 @@ TEST_CASE("the aircraft folder is written whole and replaced only when asked") {
   write_jsbsim_aircraft(dir, flying(), {"1", ""}, f.point, ExistingAircraft::refuse);
   CHECK(std::filesystem::is_regular_file(dir / "otter.xml"));
   CHECK(std::filesystem::is_regular_file(dir / "reset00.xml"));
-  CHECK_THROWS_AS(write_jsbsim_aircraft(dir, flying(), {"2", ""}, f.point, ExistingAircraft::refuse),
-                  InputError);
+  CHECK_THROWS_AS(
+      write_jsbsim_aircraft(dir, flying(), {"2", ""}, f.point, ExistingAircraft::refuse),
+      InputError);
   write_jsbsim_aircraft(dir, flying(), {"2", ""}, f.point, ExistingAircraft::replace);
   std::ifstream in(dir / "otter.xml");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
