@@ -84,14 +84,13 @@ db::JsbsimTrimPoint aircraft_trim(const AeroDatabase& database, const ExportOpti
 }
 
 int run_export(const ExportOptions& o) {
-  // The old form names the version with --jsbsim and the file with --out.
+  // The old form names the version with --jsbsim (or --jsbsim-aircraft) and the output
+  // with --out.
   const bool old_form = o.version.empty();
-  if (old_form && (o.jsbsim.empty() || o.out.empty()))
+  if (old_form && (o.jsbsim.empty() == o.jsbsim_aircraft.empty() || o.out.empty()))
     throw CLI::ValidationError("db export",
-                               "give VERSION then one of --csv DIR, --mat FILE, --jsbsim FILE.xml");
-  if (old_form && !o.jsbsim_aircraft.empty())
-    throw CLI::ValidationError("db export",
-                               "give VERSION first: db export VERSION --jsbsim-aircraft DIR");
+                               "give VERSION then one of --csv DIR, --mat FILE, --jsbsim FILE.xml, "
+                               "--jsbsim-aircraft DIR");
   if (!old_form && !o.out.empty())
     throw CLI::ValidationError("db export",
                                "--out belongs to 'db export --jsbsim VERSION --out "
@@ -104,7 +103,9 @@ int run_export(const ExportOptions& o) {
                                "FILE.xml, --jsbsim-aircraft DIR");
   if (o.force && o.jsbsim_aircraft.empty())
     throw CLI::ValidationError("db export", "--force goes with --jsbsim-aircraft DIR only");
-  const std::string version = old_form ? o.jsbsim : o.version;
+  const std::string version = !old_form           ? o.version
+                              : !o.jsbsim.empty() ? o.jsbsim
+                                                  : o.jsbsim_aircraft;
   const fs::path out = old_form            ? o.out
                        : !o.csv.empty()    ? o.csv
                        : !o.mat.empty()    ? o.mat
@@ -153,7 +154,7 @@ void add_db_export_command(CLI::App& group, int& result) {
                 "JSBSim <aerodynamics> XML file to write (or, with --out, the VERSION)");
   e->add_option("--jsbsim-aircraft", o->jsbsim_aircraft,
                 "New folder to write a complete JSBSim aircraft into (DIR/<DIR name>.xml, "
-                "DIR/reset00.xml)");
+                "DIR/reset00.xml); or, with --out DIR, the VERSION");
   e->add_option("--kcas", o->kcas, "--jsbsim-aircraft: trim airspeed, kt CAS")
       ->capture_default_str();
   e->add_option("--alt-ft", o->alt_ft, "--jsbsim-aircraft: trim altitude (standard day), ft")
@@ -170,7 +171,9 @@ void add_db_export_command(CLI::App& group, int& result) {
       ->excludes(o->ct_option);
   e->add_flag("--force", o->force,
               "--jsbsim-aircraft: replace an earlier export in DIR (never another folder)");
-  e->add_option("--out", o->out, "XML file, in the form 'db export --jsbsim VERSION --out FILE'");
+  e->add_option("--out", o->out,
+                "XML file or aircraft folder, in the forms 'db export --jsbsim VERSION --out "
+                "FILE' and 'db export --jsbsim-aircraft VERSION --out DIR'");
   e->add_option("--registry", o->registry, "Registry folder (default ./tables)");
   e->callback([o, &result] { result = run_export(*o); });
 }

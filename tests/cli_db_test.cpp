@@ -863,6 +863,13 @@ TEST_CASE("db export VERSION --jsbsim-aircraft DIR writes a whole aircraft at a 
   CHECK(slurp(out / "otter.xml") == aircraft);
   REQUIRE(run_tailsim(args + " --kcas 90 --force").exit_code == 0);
   CHECK(contains(slurp(out / "reset00.xml"), "90 KCAS"));
+  // The issue's spelling, --jsbsim-aircraft VERSION --out DIR: the same files.
+  const fs::path otter = dir.path() / "old" / "otter";
+  fs::create_directories(otter.parent_path());
+  REQUIRE(run_tailsim("db export --jsbsim-aircraft " + q(c) + " --out " + q(otter) +
+                      " --alt-ft 5000 --flap-deg 0 --kcas 90")
+              .exit_code == 0);
+  CHECK(slurp(otter / "otter.xml") == slurp(out / "otter.xml"));
   // --force only with --jsbsim-aircraft.
   CHECK(run_tailsim("db export " + q(c) + " --csv " + q(dir.path() / "x") + " --force").exit_code ==
         2);
