@@ -19,6 +19,25 @@ namespace fs = std::filesystem;
 // Shortest text that reads back to the same double.
 std::string num(double x) { return fmt::format("{}", x); }
 
+// Text for an element or attribute value (&, <, >, " escaped).
+std::string escaped(std::string_view text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '&')
+      out += "&amp;";
+    else if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
+  }
+  return out;
+}
+std::string commented(std::string_view text) { return jsbsim_comment_text(text); }
+
 [[noreturn]] void fail(const std::string& file, const std::string& problem,
                        const std::string& fix) {
   InputLocation where;
@@ -69,14 +88,15 @@ std::string aircraft_xml(const AeroDatabase& db, const JsbsimExportLabel& label,
       "     Inputs: tailsim/elevator-delta-rad (added to the trim elevator),\n"
       "     aero/tailsim/thrust-coefficient, aero/tailsim/ice, tailsim/flap-rad,\n"
       "     fcs/left-aileron-pos-rad, fcs/rudder-pos-rad. -->\n",
-      name, db.identity().name, label.version, label.sha256, trim.description);
-  x += fmt::format("<fdm_config name=\"{}\" version=\"2.0\" release=\"BETA\">\n", name);
+      commented(name), commented(db.identity().name), commented(label.version), label.sha256,
+      commented(trim.description));
+  x += fmt::format("<fdm_config name=\"{}\" version=\"2.0\" release=\"BETA\">\n", escaped(name));
   x += fmt::format(
       "  <fileheader>\n    <author>tailsim db export</author>\n"
       "    <version>{}</version>\n"
       "    <description>tailsim database {} (sha256 {}); mass properties: {}</description>\n"
       "  </fileheader>\n\n",
-      label.version, db.identity().name, label.sha256, m.source);
+      escaped(label.version), escaped(db.identity().name), label.sha256, escaped(m.source));
 
   x += "  <metrics>\n";
   x += fmt::format("    <wingarea unit=\"M2\">{}</wingarea>\n", num(w.area));
@@ -171,7 +191,7 @@ std::string initialization_xml(const JsbsimTrimPoint& t) {
       "  <longitude unit=\"DEG\">0</longitude>\n"
       "  <altitude unit=\"M\">{}</altitude>\n"
       "</initialize>\n",
-      t.description, num(t.u), num(t.w), num(t.theta), num(t.altitude));
+      commented(t.description), num(t.u), num(t.w), num(t.theta), num(t.altitude));
 }
 
 void write_files(const fs::path& folder, const std::vector<JsbsimFile>& files) {

@@ -135,9 +135,8 @@ std::string table_function(const AeroDatabase& db, std::string_view group,
     if (c == '<' || c == '>' || c == '&') c = ' ';
   // The table's validity envelope as a comment ("--" may not appear in one).
   const TableEnvelope* e = find_envelope(db.envelope(), fmt::format("/{}/{}", group, table.name()));
-  std::string envelope = e ? envelope_summary(*e, table.grid()) : std::string("not recorded");
-  for (std::size_t at = envelope.find("--"); at != std::string::npos; at = envelope.find("--"))
-    envelope.replace(at, 2, "- ");
+  const std::string envelope =
+      jsbsim_comment_text(e ? envelope_summary(*e, table.grid()) : std::string("not recorded"));
   return fmt::format("  <!-- envelope of /{}/{}: {} -->\n", group, table.name(), envelope) +
          function(fmt::format("{}/{}", group, table.name()), description, table_xml(s));
 }
@@ -157,6 +156,13 @@ std::string axis(std::string_view name, std::string_view what, const std::string
 }
 
 }  // namespace
+
+std::string jsbsim_comment_text(std::string_view text) {
+  std::string out(text);
+  for (std::size_t at = out.find("--"); at != std::string::npos; at = out.find("--"))
+    out.replace(at, 2, "- ");
+  return out;
+}
 
 std::string jsbsim_property_for_axis(const std::string& axis_name) {
   if (axis_name == "alpha") return "aero/alpha-rad";
@@ -190,9 +196,10 @@ std::string jsbsim_aerodynamics_element(const AeroDatabase& db, const JsbsimExpo
       "     reads no propulsion property.\n"
       "     Geometry: S = {} ft^2, b = {} ft, cbar = {} ft, S_t = {} ft^2, l_t = {} ft,\n"
       "     c_t = {} ft, i_t = {} rad, S_e = {} ft^2, c_e = {} ft. -->\n",
-      db.identity().name, label.version, label.sha256, num(s_ft2), num(b_ft), num(c_ft),
-      num(g.area / (kFt * kFt)), num(g.arm / kFt), num(g.chord / kFt), num(g.incidence),
-      num(g.elevator_area / (kFt * kFt)), num(g.elevator_chord / kFt));
+      jsbsim_comment_text(db.identity().name), jsbsim_comment_text(label.version), label.sha256,
+      num(s_ft2), num(b_ft), num(c_ft), num(g.area / (kFt * kFt)), num(g.arm / kFt),
+      num(g.chord / kFt), num(g.incidence), num(g.elevator_area / (kFt * kFt)),
+      num(g.elevator_chord / kFt));
   x += "<aerodynamics>\n\n";
   if (inputs == JsbsimInputs::declared_here) {
     x += "  <property value=\"0\">aero/tailsim/ice</property>\n";

@@ -19,6 +19,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "core/aero_database.h"
 
@@ -58,6 +59,9 @@ std::filesystem::path jsbsim_downwash_lag_path(const std::filesystem::path& aero
 /// jsbsim_aerodynamics_xml at `out`, each atomically (replacing existing files).
 void write_jsbsim_aerodynamics(const std::filesystem::path& out, const AeroDatabase& db,
                                const JsbsimExportLabel& label);
+
+/// `text` made fit for an XML comment ("--" may not appear in one: "- " instead).
+std::string jsbsim_comment_text(std::string_view text);
 
 /// The JSBSim property an axis of the database is looked up by (InputError for an axis
 /// name the export does not know).

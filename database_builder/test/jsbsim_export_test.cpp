@@ -861,6 +861,10 @@ TEST_CASE("the aircraft files: mass balance, thrust, inputs and initialization f
   CHECK(
       jsbsim_aircraft_files(flying(), {"1.2.3", std::string(64, 'a')}, f.point, "otter")[0].text ==
       files[0].text);
+  // Labels that XML would refuse in a comment or element ("--", "<", "&"): still well-formed.
+  const Document odd(
+      jsbsim_aircraft_files(flying(), {"/tmp/a--b<&c.h5", ""}, f.point, "otter")[0].text);
+  CHECK(text_of(child(child(odd.root(), "fileheader"), "version")) == "/tmp/a--b<&c.h5");
   // No mass properties, no aircraft.
   CHECK_THROWS_AS(jsbsim_aircraft_files(reference(), {"t", ""}, f.point, "x"), InputError);
 }
