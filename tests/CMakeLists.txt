@@ -130,3 +130,8 @@ tailsim_add_nasa_test(NAME cli_estimate_fd_nasa_test
   LIBS tailsim_flight_data nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_estimate_fd_nasa_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
 add_dependencies(cli_estimate_fd_nasa_test tailsim)
+# docs/cli.md and the README against every command's --help.
+tailsim_add_test(NAME cli_reference_test
+  SOURCES cli_reference_test.cpp)
+target_compile_definitions(cli_reference_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
+add_dependencies(cli_reference_test tailsim)
