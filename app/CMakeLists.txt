@@ -20,6 +20,7 @@ add_library(tailsim_cli STATIC
   replay_command.cpp
   sim_command.cpp
   pushover_command.cpp
+  risk_command.cpp
   tune_command.cpp
   pipeline_command.cpp
   accept_command.cpp
@@ -29,6 +30,25 @@ tailsim_module(tailsim_cli app NO_INSTALL)
 target_link_libraries(tailsim_cli
   PUBLIC tailsim_workflows CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
   PRIVATE tailsim_version)
+# MPI (optional): with it, `mpirun -n K tailsim risk ...` splits the samples over the ranks
+# (process_group.h); without it tailsim risk runs on threads and refuses a multi-rank job.
+option(TAILSIM_WITH_MPI "Build tailsim risk's MPI mode when MPI is found" ON)
+if(TAILSIM_WITH_MPI)
+  find_package(MPI COMPONENTS C QUIET)
+endif()
+# Its own library, so that only process_group.cpp sees MPI's headers and flags.
+add_library(tailsim_process_group STATIC process_group.cpp)
+target_link_libraries(tailsim_process_group PRIVATE tailsim_core tailsim_options tailsim_cli)
+target_link_libraries(tailsim_cli PRIVATE tailsim_process_group)
+if(MPI_C_FOUND)
+  target_link_libraries(tailsim_process_group PRIVATE MPI::MPI_C)
+  # The C API only: no OpenMPI/MPICH C++ bindings (they need libmpi_cxx).
+  target_compile_definitions(tailsim_process_group
+    PRIVATE TAILSIM_HAVE_MPI OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+  message(STATUS "tailsim risk: MPI mode on (${MPI_C_LIBRARIES})")
+else()
+  message(STATUS "tailsim risk: MPI not found, threads only")
+endif()
 
 add_executable(tailsim main.cpp)
 target_link_libraries(tailsim PRIVATE tailsim_cli tailsim_options)

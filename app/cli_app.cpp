@@ -21,6 +21,7 @@
 #include "app/linear_command.h"
 #include "app/pipeline_command.h"
 #include "app/pushover_command.h"
+#include "app/risk_command.h"
 #include "app/replay_command.h"
 #include "app/sim_command.h"
 #include "app/trim_command.h"
@@ -50,6 +51,7 @@ int run(int argc, char** argv) {
   add_vn_command(app, result);
   add_sim_command(app, result);
   add_pushover_command(app, result);
+  add_risk_command(app, result);
   add_replay_command(app, result);
   add_tune_command(app, result);
   add_db_commands(app, result);

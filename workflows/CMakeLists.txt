@@ -28,6 +28,11 @@ add_library(tailsim_workflows STATIC
   records_mass_properties.cpp
   pipeline_run.cpp
   pipeline_report.cpp
+  uncertainty_model.cpp
+  database_realisation.cpp
+  binomial_interval.cpp
+  rank_correlation.cpp
+  risk_analysis.cpp
 )
 tailsim_module(tailsim_workflows workflows)
 target_link_libraries(tailsim_workflows
