@@ -35,8 +35,8 @@ ProcessGroup::ProcessGroup() {
 #else
   if (launched > 1)
     throw InputError({.channel = "mpirun"},
-                     "this tailsim was built without MPI: each of the " +
-                         std::to_string(launched) + " ranks would run the whole job",
+                     "this tailsim was built without MPI: each of the " + std::to_string(launched) +
+                         " ranks would run the whole job",
                      "install libopenmpi-dev and rebuild (CMake finds MPI), or run without mpirun "
                      "(--threads)");
 #endif

@@ -121,23 +121,24 @@ Json risk_json(const RiskOptions& o, const workflows::RiskRequest& request,
 }
 
 void print_text(const Json& j) {
-  fmt::print("risk: {} samples, seed {} (Wilson 95 % intervals; driver: rank correlation with "
-             "the tail-stall margin)\n",
-             j["samples"].get<std::size_t>(), j["seed"].get<std::uint64_t>());
+  fmt::print(
+      "risk: {} samples, seed {} (Wilson 95 % intervals; driver: rank correlation with "
+      "the tail-stall margin)\n",
+      j["samples"].get<std::size_t>(), j["seed"].get<std::uint64_t>());
   fmt::print("{:>5} {:>5} {:>5}  {:>6} {:>15}  {:>6} {:>6} {:>6}  {}\n", "flap", "KCAS", "ice",
              "P(TS)", "95 % CI", "P(HB)", "P(SL)", "P(DIV)", "top driver");
   for (const Json& p : j["points"]) {
     const Json& d = p["drivers"][0];
-    const std::string driver =
-        d["rank_correlation"].is_null()
-            ? std::string("-")
-            : fmt::format("{} {:+.2f}", d["input"].get<std::string>(),
-                          d["rank_correlation"].get<double>());
-    fmt::print("{:>5.0f} {:>5.0f} {:>5}  {:>6.3f} [{:.3f}, {:.3f}]  {:>6.3f} {:>6.3f} {:>6.3f}  {}\n",
-               p["flap_deg"].get<double>(), p["kcas"].get<double>(), p["ice"].get<std::string>(),
-               p["p_tail_stall"].get<double>(), p["p_tail_stall_ci"][0].get<double>(),
-               p["p_tail_stall_ci"][1].get<double>(), p["p_hinge_break"].get<double>(),
-               p["p_lightening"].get<double>(), p["p_divergence"].get<double>(), driver);
+    const std::string driver = d["rank_correlation"].is_null()
+                                   ? std::string("-")
+                                   : fmt::format("{} {:+.2f}", d["input"].get<std::string>(),
+                                                 d["rank_correlation"].get<double>());
+    fmt::print(
+        "{:>5.0f} {:>5.0f} {:>5}  {:>6.3f} [{:.3f}, {:.3f}]  {:>6.3f} {:>6.3f} {:>6.3f}  {}\n",
+        p["flap_deg"].get<double>(), p["kcas"].get<double>(), p["ice"].get<std::string>(),
+        p["p_tail_stall"].get<double>(), p["p_tail_stall_ci"][0].get<double>(),
+        p["p_tail_stall_ci"][1].get<double>(), p["p_hinge_break"].get<double>(),
+        p["p_lightening"].get<double>(), p["p_divergence"].get<double>(), driver);
   }
 }
 
@@ -150,8 +151,8 @@ int run_risk(RiskOptions o, const ProcessGroup& group) {
   if (group.rank() == 0)
     std::fprintf(stderr, "risk: %zu samples x %zu points on %d process(es)\n", o.samples,
                  request.points.size(), group.size());
-  const std::vector<workflows::SampleOutcome> local = workflows::run_risk_samples(
-      db, request, share.first, share.last - share.first, o.threads);
+  const std::vector<workflows::SampleOutcome> local =
+      workflows::run_risk_samples(db, request, share.first, share.last - share.first, o.threads);
   const std::size_t points = request.points.size();
   std::vector<double> packed;
   packed.reserve(local.size() * workflows::packed_size(points));
@@ -161,8 +162,8 @@ int run_risk(RiskOptions o, const ProcessGroup& group) {
   std::vector<workflows::SampleOutcome> outcomes;
   const std::size_t width = workflows::packed_size(points);
   for (std::size_t i = 0; i < o.samples; ++i)
-    outcomes.push_back(workflows::unpack(std::span<const double>(all).subspan(i * width, width),
-                                         points));
+    outcomes.push_back(
+        workflows::unpack(std::span<const double>(all).subspan(i * width, width), points));
   const Json j = risk_json(o, request, workflows::summarise_risk(outcomes, points));
   if (o.json)
     std::puts(j.dump(2).c_str());

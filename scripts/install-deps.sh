@@ -9,6 +9,7 @@ packages=(
   catch2 nlohmann-json3-dev libcli11-dev libfmt-dev libtomlplusplus-dev libmatio-dev
   libtbb-dev libbenchmark-dev libssl-dev libxml2-dev gnuplot-nox zlib1g-dev
   clang libclang-rt-14-dev
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

@@ -60,9 +60,9 @@ SampleOutcome run_risk_sample(const AeroDatabase& nominal, const RiskRequest& re
   return out;
 }
 
-std::vector<SampleOutcome> run_risk_samples(const AeroDatabase& nominal,
-                                            const RiskRequest& request, std::uint64_t first,
-                                            std::size_t count, unsigned threads) {
+std::vector<SampleOutcome> run_risk_samples(const AeroDatabase& nominal, const RiskRequest& request,
+                                            std::uint64_t first, std::size_t count,
+                                            unsigned threads) {
   return simulator::parallel_map(
       count, [&](std::size_t k) { return run_risk_sample(nominal, request, first + k); }, threads);
 }

@@ -51,9 +51,9 @@ SampleOutcome run_risk_sample(const AeroDatabase& nominal, const RiskRequest& re
                               std::uint64_t sample);
 
 /// Samples first .. first + count - 1, in order, on `threads` threads (0: all cores).
-std::vector<SampleOutcome> run_risk_samples(const AeroDatabase& nominal,
-                                            const RiskRequest& request, std::uint64_t first,
-                                            std::size_t count, unsigned threads = 0);
+std::vector<SampleOutcome> run_risk_samples(const AeroDatabase& nominal, const RiskRequest& request,
+                                            std::uint64_t first, std::size_t count,
+                                            unsigned threads = 0);
 
 /// Outcomes as doubles (for sending between processes) and back: packed_size(points)
 /// values per sample, exactly (every value is a double or a 0/1 flag).

@@ -98,7 +98,8 @@ std::array<double, kUncertainInputs * kUncertainInputs> correlation_factor(
     double d = c[j * n + j];
     for (std::size_t k = 0; k < j; ++k) d -= l[j * n + k] * l[j * n + k];
     if (!(d > 1e-12))
-      throw InputError({.channel = "correlation"}, "the correlation matrix is not positive definite",
+      throw InputError({.channel = "correlation"},
+                       "the correlation matrix is not positive definite",
                        "lower the correlations (some inputs are given as near copies)");
     l[j * n + j] = std::sqrt(d);
     for (std::size_t i = j + 1; i < n; ++i) {

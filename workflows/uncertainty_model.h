@@ -62,7 +62,8 @@ struct UncertaintyModel {
     return inputs[static_cast<std::size_t>(i)];
   }
   double correlation_of(UncertainInput a, UncertainInput b) const {
-    return correlation[static_cast<std::size_t>(a) * kUncertainInputs + static_cast<std::size_t>(b)];
+    return correlation[static_cast<std::size_t>(a) * kUncertainInputs +
+                       static_cast<std::size_t>(b)];
   }
 };
 

@@ -6,3 +6,8 @@ tailsim_add_test(NAME workflows_test
           pipeline_campaign_test.cpp equation_error_model_test.cpp
           records_mass_properties_test.cpp
   LIBS tailsim_workflows)
+
+# The Monte Carlo risk pieces (risk_analysis.h and what it uses).
+tailsim_add_test(NAME risk_test
+  SOURCES risk_test.cpp
+  LIBS tailsim_workflows)

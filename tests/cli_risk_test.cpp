@@ -1,0 +1,110 @@
+// `tailsim risk`: the contract's JSON keys, the physics the figures must show on the
+// reference database (iced above clean; rising as the speed falls at flaps 20; no
+// uncertainty gives the nominal pushover's flags as 0/1), bit-identical output for any
+// thread count, and bad input. Few samples: the suite stays fast.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/units.h"
+#include "simulator/pushover_assessment.h"
+#include "simulator/pushover_run.h"
+#include "synthetic/reference_twin_otter.h"
+#include "tests/run_command.h"
+
+using namespace tailsim;
+using tailsim::test::run_tailsim;
+using Json = nlohmann::json;
+
+namespace {
+
+Json risk(const std::string& args) {
+  const auto r = run_tailsim("risk --db reference --json " + args);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  return Json::parse(r.out);
+}
+
+}  // namespace
+
+TEST_CASE("tailsim risk --json has the contract's keys", "[cli]") {
+  const Json j = risk("--samples 3 --seed 5 --flaps 20 --kcas-list 80 --ice iced --threads 1");
+  CHECK(j["samples"] == 3);
+  CHECK(j["seed"] == 5);
+  REQUIRE(j["points"].size() == 1);
+  const Json& p = j["points"][0];
+  CHECK(p["flap_deg"].get<double>() == Approx(20.0));
+  CHECK(p["kcas"].get<double>() == Approx(80.0));
+  CHECK(p["ice"] == "iced");
+  CHECK(p["command"] == "pilot");
+  for (const char* k : {"p_tail_stall", "p_hinge_break", "p_lightening", "p_divergence"}) {
+    CHECK(p[k].get<double>() >= 0.0);
+    CHECK(p[k].get<double>() <= 1.0);
+  }
+  REQUIRE(p["p_tail_stall_ci"].size() == 2);
+  CHECK(p["p_tail_stall_ci"][0].get<double>() <= p["p_tail_stall"].get<double>());
+  CHECK(p["p_tail_stall_ci"][1].get<double>() >= p["p_tail_stall"].get<double>());
+  REQUIRE(p["drivers"].size() == 11);
+  CHECK(p["drivers"][0].contains("input"));
+  CHECK(p["drivers"][0].contains("rank_correlation"));
+}
+
+TEST_CASE("tailsim risk: iced above clean, and rising as the speed falls at flaps 20", "[cli]") {
+  // The held stick force of the clean-tail pilot run (the seed's icing scenario): the
+  // nominal iced tail stalls at 70 KCAS and not at 80 (tests/cli_pushover_test.cpp's runs).
+  const Json j = risk("--samples 16 --seed 2 --flaps 20 --kcas-list 70,80,100 --command stick");
+  REQUIRE(j["points"].size() == 6);  // (70 clean, 70 iced, 80 clean, ...)
+  const auto p = [&](std::size_t k) { return j["points"][k]["p_tail_stall"].get<double>(); };
+  for (std::size_t k = 0; k < 6; k += 2) {
+    INFO(j["points"][k]["kcas"]);
+    CHECK(j["points"][k]["ice"] == "clean");
+    CHECK(p(k + 1) > p(k));
+  }
+  CHECK(p(1) >= p(3));
+  CHECK(p(3) >= p(5));
+  CHECK(p(1) > p(5));
+}
+
+TEST_CASE("tailsim risk --uncertainty-scale 0 gives the nominal pushover's flags", "[cli]") {
+  const Json j = risk(
+      "--samples 2 --seed 9 --uncertainty-scale 0 --flaps 20 --kcas-list 70,80 --command stick");
+  const AeroDatabase db = synthetic::reference_twin_otter();
+  REQUIRE(j["points"].size() == 4);
+  std::size_t k = 0;
+  for (const double kcas : {70.0, 80.0})
+    for (const IceState ice : {IceState::clean, IceState::iced}) {
+      simulator::PushoverRequest q;
+      q.flap = 20.0 * units::kDegree;
+      q.ice = ice;
+      q.calibrated_airspeed = kcas * units::kKnot;
+      q.command = simulator::PushoverCommandMode::stick;
+      const simulator::PushoverAssessment a = simulator::assess_pushover(
+          db, simulator::run_pushover(db, q), simulator::tail_limit_schedule(db.tail(ice)));
+      const Json& p = j["points"][k++];
+      INFO(kcas << " kt " << p["ice"]);
+      CHECK(p["p_tail_stall"].get<double>() == (a.tail_stall ? 1.0 : 0.0));
+      CHECK(p["p_hinge_break"].get<double>() == (a.hinge_break ? 1.0 : 0.0));
+      CHECK(p["p_lightening"].get<double>() == (a.lightening ? 1.0 : 0.0));
+      CHECK(p["p_divergence"].get<double>() == (a.divergent ? 1.0 : 0.0));
+      CHECK(p["drivers"][0]["rank_correlation"].is_null());  // nothing varies
+    }
+}
+
+TEST_CASE("tailsim risk: the same JSON for 1 and 2 threads", "[cli]") {
+  const std::string args =
+      "risk --db reference --json --samples 5 --seed 4 --flaps 20 "
+      "--kcas-list 75 --command stick --threads ";
+  const auto one = run_tailsim(args + "1"), two = run_tailsim(args + "2");
+  REQUIRE(one.exit_code == 0);
+  CHECK(one.out == two.out);
+}
+
+TEST_CASE("tailsim risk: bad input exits 1 naming the option", "[cli]") {
+  const auto zero = run_tailsim("risk --db reference --samples 0 --flaps 20 --kcas-list 80");
+  CHECK(zero.exit_code == 1);
+  CHECK(zero.err.find("--samples") != std::string::npos);
+  const auto speed = run_tailsim("risk --db reference --samples 2 --kcas-list -5");
+  CHECK(speed.exit_code == 1);
+  const auto usage = run_tailsim("risk --db reference");
+  CHECK(usage.exit_code == 2);
+}
