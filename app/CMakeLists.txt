@@ -21,6 +21,7 @@ add_library(tailsim_cli STATIC
   sim_command.cpp
   pushover_command.cpp
   risk_command.cpp
+  db_uncertainty_command.cpp
   tune_command.cpp
   pipeline_command.cpp
   accept_command.cpp

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/db_export_command.h"
+#include "app/db_uncertainty_command.h"
 #include "app/envelope_json.h"
 #include "app/exit_code.h"
 #include "app/lineage_show.h"
@@ -350,6 +351,7 @@ void add_db_commands(CLI::App& app, int& result) {
   gc->callback([o, &result] { result = run_gc(*o); });
 
   add_db_export_command(*group, result);
+  add_db_uncertainty_command(*group, result);
 }
 
 }  // namespace tailsim::cli

@@ -6,8 +6,10 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,9 +19,12 @@
 #include "app/process_group.h"
 #include "core/input_error.h"
 #include "core/units.h"
+#include "database_builder/registry_path.h"
 #include "simulator/pushover_battery.h"
+#include "synthetic/reference_twin_otter.h"
 #include "workflows/database_source.h"
 #include "workflows/risk_analysis.h"
+#include "workflows/uncertainty_model_file.h"
 
 namespace tailsim::cli {
 namespace {
@@ -29,7 +34,7 @@ using simulator::PushoverCommandMode;
 using simulator::PushoverRequest;
 
 struct RiskOptions {
-  std::string db, registry = "tables", ice = "clean", command = "pilot";
+  std::string db, registry = "tables", ice = "clean", command = "pilot", uncertainty;
   std::size_t samples = 0;
   std::uint64_t seed = 0;
   unsigned threads = 0;
@@ -49,7 +54,8 @@ PushoverCommandMode command_mode(const std::string& s) {
   return PushoverCommandMode::pilot;
 }
 
-workflows::RiskRequest risk_request(const RiskOptions& o) {
+workflows::RiskRequest risk_request(const RiskOptions& o,
+                                    const workflows::UncertaintyModel& model) {
   if (o.samples == 0)
     throw InputError({.channel = "--samples"}, "at least one sample is needed",
                      "give e.g. --samples 200");
@@ -79,7 +85,7 @@ workflows::RiskRequest risk_request(const RiskOptions& o) {
   workflows::RiskRequest r;
   r.points = simulator::pushover_battery_requests(base, flaps, speeds, ices);
   r.criteria.lightening_fraction = o.lightening_fraction;
-  r.model = workflows::scaled(workflows::default_uncertainty_model(), o.uncertainty_scale);
+  r.model = workflows::scaled(model, o.uncertainty_scale);
   r.seed = o.seed;
   return r;
 }
@@ -89,7 +95,7 @@ Json probability_json(const workflows::Probability& p) {
 }
 
 Json risk_json(const RiskOptions& o, const workflows::RiskRequest& request,
-               const std::vector<workflows::PointRisk>& risks) {
+               const std::string& model_source, const std::vector<workflows::PointRisk>& risks) {
   Json points = Json::array();
   for (std::size_t k = 0; k < risks.size(); ++k) {
     const PushoverRequest& r = request.points[k];
@@ -116,15 +122,17 @@ Json risk_json(const RiskOptions& o, const workflows::RiskRequest& request,
   }
   return Json{{"samples", o.samples},
               {"seed", o.seed},
+              {"uncertainty_model", model_source},
               {"uncertainty_scale", o.uncertainty_scale},
               {"points", points}};
 }
 
 void print_text(const Json& j) {
   fmt::print(
-      "risk: {} samples, seed {} (Wilson 95 % intervals; driver: rank correlation with "
-      "the tail-stall margin)\n",
-      j["samples"].get<std::size_t>(), j["seed"].get<std::uint64_t>());
+      "risk: {} samples, seed {}, uncertainty model {} (Wilson 95 % intervals; driver: "
+      "rank correlation with the tail-stall margin)\n",
+      j["samples"].get<std::size_t>(), j["seed"].get<std::uint64_t>(),
+      j["uncertainty_model"].get<std::string>());
   fmt::print("{:>5} {:>5} {:>5}  {:>6} {:>15}  {:>6} {:>6} {:>6}  {}\n", "flap", "KCAS", "ice",
              "P(TS)", "95 % CI", "P(HB)", "P(SL)", "P(DIV)", "top driver");
   for (const Json& p : j["points"]) {
@@ -142,9 +150,30 @@ void print_text(const Json& j) {
   }
 }
 
+// The database and its uncertainty model: --uncertainty FILE.toml, else the file's own
+// /uncertainty, else the documented default.
+struct ModelledDatabase {
+  AeroDatabase db;
+  workflows::UncertaintyModel model;
+  std::string model_source;
+};
+
+ModelledDatabase modelled_database(const RiskOptions& o) {
+  std::optional<std::filesystem::path> file;
+  if (o.db != "reference") file = database_builder::resolve_database_spec(o.db, o.registry);
+  AeroDatabase db = file ? read_aero_database(*file) : synthetic::reference_twin_otter();
+  if (!o.uncertainty.empty())
+    return {std::move(db), workflows::read_uncertainty_toml(o.uncertainty), o.uncertainty};
+  if (file)
+    if (std::optional<workflows::UncertaintyModel> m = workflows::read_uncertainty_model(*file))
+      return {std::move(db), *m, file->string() + ":/uncertainty"};
+  return {std::move(db), workflows::default_uncertainty_model(), "default"};
+}
+
 int run_risk(RiskOptions o, const ProcessGroup& group) {
-  const AeroDatabase db = workflows::load_database(o.db, o.registry);
-  const workflows::RiskRequest request = risk_request(o);
+  const ModelledDatabase md = modelled_database(o);
+  const AeroDatabase& db = md.db;
+  const workflows::RiskRequest request = risk_request(o, md.model);
   // Under mpirun each rank is a process: one thread each unless --threads says otherwise.
   if (group.size() > 1 && o.threads_option->count() == 0) o.threads = 1;
   const SampleShare share = sample_share(o.samples, group.rank(), group.size());
@@ -164,7 +193,8 @@ int run_risk(RiskOptions o, const ProcessGroup& group) {
   for (std::size_t i = 0; i < o.samples; ++i)
     outcomes.push_back(
         workflows::unpack(std::span<const double>(all).subspan(i * width, width), points));
-  const Json j = risk_json(o, request, workflows::summarise_risk(outcomes, points));
+  const Json j =
+      risk_json(o, request, md.model_source, workflows::summarise_risk(outcomes, points));
   if (o.json)
     std::puts(j.dump(2).c_str());
   else
@@ -211,6 +241,9 @@ void add_risk_command(CLI::App& app, int& result) {
                   "Stick-force lightening: reduction of dFs/dn flagged, fraction")
       ->capture_default_str();
   cmd->add_flag("--alternate", o->alternate, "The seed's alternate pushover (§6.6)");
+  cmd->add_option("--uncertainty", o->uncertainty,
+                  "Uncertainty model file (TOML, docs/risk.md); default: the database's "
+                  "/uncertainty, else the documented default");
   cmd->add_option("--uncertainty-scale", o->uncertainty_scale,
                   "Every spread of the uncertainty model times this (0: the nominal database)")
       ->capture_default_str();

@@ -40,3 +40,8 @@ add_executable(tailsim_data_compatibility_bench data_compatibility_bench.cpp)
 target_link_libraries(tailsim_data_compatibility_bench PRIVATE tailsim_estimation
                                                               tailsim_test_helpers
                                                               benchmark::benchmark tailsim_options)
+# tailsim_risk_bench: Monte Carlo risk samples/s (40-point battery) on 1 and 2 threads, and
+# one database realisation; MPI ranks: scripts/risk_mpi_bench.sh.
+add_executable(tailsim_risk_bench risk_bench.cpp)
+target_link_libraries(tailsim_risk_bench PRIVATE tailsim_workflows benchmark::benchmark
+                                                 tailsim_options)

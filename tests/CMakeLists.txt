@@ -120,7 +120,7 @@ target_compile_definitions(cli_envelope_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:
 add_dependencies(cli_envelope_test tailsim)
 tailsim_add_test(NAME cli_risk_test
   SOURCES cli_risk_test.cpp
-  LIBS tailsim_simulator tailsim_synthetic nlohmann_json::nlohmann_json)
+  LIBS tailsim_workflows nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_risk_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
 add_dependencies(cli_risk_test tailsim)
 # tailsim risk under mpirun -n 1, 2, 3 against the threaded run, byte for byte.

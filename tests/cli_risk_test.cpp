@@ -3,6 +3,7 @@
 // uncertainty gives the nominal pushover's flags as 0/1), bit-identical output for any
 // thread count, and bad input. Few samples: the suite stays fast.
 #include <catch2/catch.hpp>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -11,6 +12,8 @@
 #include "simulator/pushover_run.h"
 #include "synthetic/reference_twin_otter.h"
 #include "tests/run_command.h"
+#include "tests/temp_dir.h"
+#include "workflows/derived_database.h"
 
 using namespace tailsim;
 using tailsim::test::run_tailsim;
@@ -18,11 +21,20 @@ using Json = nlohmann::json;
 
 namespace {
 
-Json risk(const std::string& args) {
-  const auto r = run_tailsim("risk --db reference --json " + args);
+Json risk(const std::string& args, const std::string& db = "--db reference") {
+  const auto r = run_tailsim("risk " + db + " --json " + args);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   return Json::parse(r.out);
+}
+
+// 'path' for the shell (appended piecewise: GCC 12 warns falsely on "'" + s + "'").
+std::string quoted(const std::filesystem::path& p) {
+  std::string s;
+  s += '\'';
+  s += p.string();
+  s += '\'';
+  return s;
 }
 
 }  // namespace
@@ -107,4 +119,53 @@ TEST_CASE("tailsim risk: bad input exits 1 naming the option", "[cli]") {
   CHECK(speed.exit_code == 1);
   const auto usage = run_tailsim("risk --db reference");
   CHECK(usage.exit_code == 2);
+}
+
+TEST_CASE("tailsim db uncertainty records a model that db publish releases and risk uses",
+          "[cli]") {
+  const tailsim::test::TempDir dir;
+  const auto candidate = dir.path() / "candidate.h5";
+  DatabaseIdentity id = synthetic::reference_twin_otter().identity();
+  id.kind = DatabaseKind::candidate;
+  write_aero_database(candidate,
+                      workflows::with_identity(synthetic::reference_twin_otter(), std::move(id)),
+                      Publish::replace);
+  {
+    std::ofstream m(dir.path() / "model.toml");
+    m << "[inputs]\ntail_stall_shift_iced = { distribution = \"normal\", spread = 0.02 }\n"
+         "cg_shift = { distribution = \"uniform\", spread = 0.04 }\n"
+         "[[correlation]]\ninputs = [\"cg_shift\", \"tail_stall_shift_iced\"]\nvalue = 0.2\n";
+  }
+  const std::string c = quoted(candidate);
+  const auto rec = run_tailsim("db uncertainty " + c + " --model " +
+                               quoted(dir.path() / "model.toml") + " --json");
+  INFO(rec.err);
+  REQUIRE(rec.exit_code == 0);
+  CHECK(Json::parse(rec.out)["correlations"][0]["value"].get<double>() == 0.2);
+  // A second model into the same candidate is refused; so is a bad key.
+  CHECK(run_tailsim("db uncertainty " + c + " --default").exit_code == 1);
+  {
+    std::ofstream m(dir.path() / "bad.toml");
+    m << "[inputs]\ncg_shift = { distribution = \"normal\", sigma = 0.1 }\n";
+  }
+  const auto bad = run_tailsim("risk --db reference --samples 1 --uncertainty " +
+                               quoted(dir.path() / "bad.toml"));
+  CHECK(bad.exit_code == 1);
+  CHECK(bad.err.find("sigma") != std::string::npos);
+
+  const std::string reg = quoted(dir.path() / "tables");
+  REQUIRE(run_tailsim("db publish " + c + " --version 1.0.0 --unaccepted --registry " + reg)
+              .exit_code == 0);
+  const Json j = risk("--samples 6 --seed 3 --flaps 20 --kcas-list 80 --ice iced --command stick",
+                      "--db 1.0.0 --registry " + reg);
+  CHECK(j["uncertainty_model"].get<std::string>().find(":/uncertainty") != std::string::npos);
+  // Only the two recorded inputs vary: every other driver is undefined.
+  const Json& d = j["points"][0]["drivers"];
+  std::size_t defined = 0;
+  for (const Json& e : d) {
+    if (e["rank_correlation"].is_null()) continue;
+    ++defined;
+    CHECK((e["input"] == "tail_stall_shift_iced" || e["input"] == "cg_shift"));
+  }
+  CHECK(defined == 2);
 }

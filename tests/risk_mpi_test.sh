@@ -7,7 +7,7 @@ exe=$1
 if ! command -v mpirun >/dev/null; then
   echo "risk_mpi_test: mpirun not found: skipped (install openmpi-bin)"; exit 77
 fi
-if ! ldd "$exe" | grep -q libmpi; then
+if ! ldd "$exe" | grep libmpi >/dev/null; then
   echo "risk_mpi_test: $exe was built without MPI: skipped"; exit 77
 fi
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1  # CI runs as root

@@ -33,6 +33,7 @@ add_library(tailsim_workflows STATIC
   binomial_interval.cpp
   rank_correlation.cpp
   risk_analysis.cpp
+  uncertainty_model_file.cpp
 )
 tailsim_module(tailsim_workflows workflows)
 target_link_libraries(tailsim_workflows
