@@ -79,11 +79,13 @@ TEST_CASE("draw_inputs keeps the model's spreads, bounds and correlations", "[ri
     sos += off[i] * slope[i];
     wmax = std::max(wmax, std::abs(weight[i]));
   }
+  // Tolerances: the sample sigma's relative standard error is 1/sqrt(2n) = 1.1 %, the
+  // sample correlation's (1 - r^2)/sqrt(n) = 0.010: 5 % and 0.05 are 4.5 and 5 of them.
   CHECK(std::sqrt(so / n) == Approx(0.005).epsilon(0.05));
   CHECK(std::sqrt(ss / n) == Approx(0.03).epsilon(0.05));
   CHECK(sos / std::sqrt(so * ss) == Approx(-0.6).margin(0.05));
   CHECK(wmax <= 0.05);  // uniform within its half-width
-  CHECK(wmax > 0.049);
+  CHECK(wmax > 0.049);  // all 4000 inside +-0.98 h has probability 0.98^4000 ~ 1e-35
   // Drawing sample 17 alone gives what it gave among the others.
   CHECK(draw_inputs(m, l, 11, 17)[idx(UncertainInput::cm_wb_offset)] == off[17]);
 }
