@@ -52,7 +52,13 @@ void BM_Realisation(benchmark::State& state) {
   }
 }
 
-BENCHMARK(BM_RiskSamples)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+// CPU: of the whole process (every thread), so CPU per sample is the work, whatever the load.
+BENCHMARK(BM_RiskSamples)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 BENCHMARK(BM_Realisation)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
