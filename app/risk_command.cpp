@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/db_commands.h"
@@ -20,6 +22,7 @@
 #include "core/input_error.h"
 #include "core/units.h"
 #include "database_builder/registry_path.h"
+#include "report/figure.h"
 #include "simulator/pushover_battery.h"
 #include "synthetic/reference_twin_otter.h"
 #include "workflows/database_source.h"
@@ -34,7 +37,7 @@ using simulator::PushoverCommandMode;
 using simulator::PushoverRequest;
 
 struct RiskOptions {
-  std::string db, registry = "tables", ice = "clean", command = "pilot", uncertainty;
+  std::string db, registry = "tables", ice = "clean", command = "pilot", uncertainty, plot;
   std::size_t samples = 0;
   std::uint64_t seed = 0;
   unsigned threads = 0;
@@ -127,6 +130,42 @@ Json risk_json(const RiskOptions& o, const workflows::RiskRequest& request,
               {"points", points}};
 }
 
+// P(tail stall) against KCAS, one line per (flap, ice), with each point's Wilson interval as
+// a bar from its lower to its upper end (drawn as centre +- half-width).
+report::Figure risk_figure(const workflows::RiskRequest& request,
+                           const std::vector<workflows::PointRisk>& risks, std::size_t samples) {
+  report::Figure f;
+  f.title = fmt::format("Probability of tail stall, {} samples (Wilson 95 % intervals)", samples);
+  f.x_label = "KCAS, kt";
+  f.y_label = "P(tail stall)";
+  f.height_px = 480;
+  std::vector<std::pair<double, IceState>> curves;
+  for (const PushoverRequest& r : request.points)
+    if (std::find(curves.begin(), curves.end(), std::pair{r.flap, r.ice}) == curves.end())
+      curves.emplace_back(r.flap, r.ice);
+  for (const auto& [flap, ice] : curves) {
+    const std::string name = fmt::format("flap {:g}, {}", units::rad_to_deg(flap),
+                                         ice == IceState::clean ? "clean" : "iced");
+    report::Series line{.label = name};
+    report::Series bars{.label = name + ", 95 % interval",
+                        .style = report::SeriesStyle::error_bars};
+    for (std::size_t k = 0; k < risks.size(); ++k) {
+      const PushoverRequest& r = request.points[k];
+      if (r.flap != flap || r.ice != ice) continue;
+      const double kcas = r.calibrated_airspeed / units::kKnot;
+      const workflows::ProportionInterval ci = risks[k].tail_stall.interval;
+      line.x.push_back(kcas);
+      line.y.push_back(risks[k].tail_stall.p);
+      bars.x.push_back(kcas);
+      bars.y.push_back(0.5 * (ci.lower + ci.upper));
+      bars.y_error.push_back(0.5 * (ci.upper - ci.lower));
+    }
+    f.series.push_back(std::move(line));
+    f.series.push_back(std::move(bars));
+  }
+  return f;
+}
+
 void print_text(const Json& j) {
   fmt::print(
       "risk: {} samples, seed {}, uncertainty model {} (Wilson 95 % intervals; driver: "
@@ -171,6 +210,7 @@ ModelledDatabase modelled_database(const RiskOptions& o) {
 }
 
 int run_risk(RiskOptions o, const ProcessGroup& group) {
+  if (!o.plot.empty()) database_builder::refuse_output_in_registry(o.plot);
   const ModelledDatabase md = modelled_database(o);
   const AeroDatabase& db = md.db;
   const workflows::RiskRequest request = risk_request(o, md.model);
@@ -193,8 +233,9 @@ int run_risk(RiskOptions o, const ProcessGroup& group) {
   for (std::size_t i = 0; i < o.samples; ++i)
     outcomes.push_back(
         workflows::unpack(std::span<const double>(all).subspan(i * width, width), points));
-  const Json j =
-      risk_json(o, request, md.model_source, workflows::summarise_risk(outcomes, points));
+  const std::vector<workflows::PointRisk> risks = workflows::summarise_risk(outcomes, points);
+  const Json j = risk_json(o, request, md.model_source, risks);
+  if (!o.plot.empty()) report::render_svg(risk_figure(request, risks, o.samples), o.plot);
   if (o.json)
     std::puts(j.dump(2).c_str());
   else
@@ -247,6 +288,7 @@ void add_risk_command(CLI::App& app, int& result) {
   cmd->add_option("--uncertainty-scale", o->uncertainty_scale,
                   "Every spread of the uncertainty model times this (0: the nominal database)")
       ->capture_default_str();
+  cmd->add_option("--plot", o->plot, "Write a P(tail stall)-vs-KCAS figure (SVG, gnuplot)");
   cmd->add_flag("--json", o->json, "Write one JSON document to stdout");
   cmd->callback([o, &result] {
     const ProcessGroup group;

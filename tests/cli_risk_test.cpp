@@ -111,6 +111,20 @@ TEST_CASE("tailsim risk: the same JSON for 1 and 2 threads", "[cli]") {
   CHECK(one.out == two.out);
 }
 
+TEST_CASE("tailsim risk --plot writes the P(tail stall) figure", "[cli]") {
+  const tailsim::test::TempDir dir;
+  const auto svg = dir.path() / "risk.svg";
+  const auto r = run_tailsim(
+      "risk --db reference --samples 2 --flaps 20 --kcas-list 80,90 "
+      "--ice iced --plot " +
+      quoted(svg));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string text = tailsim::test::slurp(svg);
+  CHECK(text.find("<svg") != std::string::npos);
+  CHECK(text.find("flap 20, iced") != std::string::npos);
+}
+
 TEST_CASE("tailsim risk: bad input exits 1 naming the option", "[cli]") {
   const auto zero = run_tailsim("risk --db reference --samples 0 --flaps 20 --kcas-list 80");
   CHECK(zero.exit_code == 1);
