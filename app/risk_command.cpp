@@ -121,6 +121,9 @@ Json risk_json(const RiskOptions& o, const workflows::RiskRequest& request,
                       {"p_lightening_ci", probability_json(p.lightening)},
                       {"p_divergence_ci", probability_json(p.divergence)},
                       {"assessed", p.assessed},
+                      {"p_vn_tail_stall", p.vn_tail_stall.p},
+                      {"p_vn_tail_stall_ci", probability_json(p.vn_tail_stall)},
+                      {"vn_assessed", p.vn_assessed},
                       {"drivers", drivers}});
   }
   return Json{{"samples", o.samples},
@@ -172,8 +175,8 @@ void print_text(const Json& j) {
       "rank correlation with the tail-stall margin)\n",
       j["samples"].get<std::size_t>(), j["seed"].get<std::uint64_t>(),
       j["uncertainty_model"].get<std::string>());
-  fmt::print("{:>5} {:>5} {:>5}  {:>6} {:>15}  {:>6} {:>6} {:>6}  {}\n", "flap", "KCAS", "ice",
-             "P(TS)", "95 % CI", "P(HB)", "P(SL)", "P(DIV)", "top driver");
+  fmt::print("{:>5} {:>5} {:>5}  {:>6} {:>15}  {:>6} {:>6} {:>6} {:>6}  {}\n", "flap", "KCAS",
+             "ice", "P(TS)", "95 % CI", "P(HB)", "P(SL)", "P(DIV)", "P(VN)", "top driver");
   for (const Json& p : j["points"]) {
     const Json& d = p["drivers"][0];
     const std::string driver = d["rank_correlation"].is_null()
@@ -181,11 +184,13 @@ void print_text(const Json& j) {
                                    : fmt::format("{} {:+.2f}", d["input"].get<std::string>(),
                                                  d["rank_correlation"].get<double>());
     fmt::print(
-        "{:>5.0f} {:>5.0f} {:>5}  {:>6.3f} [{:.3f}, {:.3f}]  {:>6.3f} {:>6.3f} {:>6.3f}  {}\n",
+        "{:>5.0f} {:>5.0f} {:>5}  {:>6.3f} [{:.3f}, {:.3f}]  {:>6.3f} {:>6.3f} {:>6.3f} {:>6.3f}  "
+        "{}\n",
         p["flap_deg"].get<double>(), p["kcas"].get<double>(), p["ice"].get<std::string>(),
         p["p_tail_stall"].get<double>(), p["p_tail_stall_ci"][0].get<double>(),
         p["p_tail_stall_ci"][1].get<double>(), p["p_hinge_break"].get<double>(),
-        p["p_lightening"].get<double>(), p["p_divergence"].get<double>(), driver);
+        p["p_lightening"].get<double>(), p["p_divergence"].get<double>(),
+        p["p_vn_tail_stall"].get<double>(), driver);
   }
 }
 

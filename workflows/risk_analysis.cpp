@@ -9,6 +9,8 @@
 #include "core/numerical_error.h"
 #include "simulator/batch.h"
 #include "simulator/tail_limits.h"
+#include "simulator/twin_otter_mass.h"
+#include "simulator/vn_diagram.h"
 #include "workflows/rank_correlation.h"
 
 namespace tailsim::workflows {
@@ -36,6 +38,27 @@ PointOutcome assessed_point(const AeroDatabase& db, const simulator::PushoverReq
   return o;
 }
 
+// The V-n's tail-stall limit at the request's condition, level flight (CT free).
+void add_vn(const AeroDatabase& db, const simulator::PushoverRequest& r, PointOutcome& o) {
+  using simulator::VnStatus;
+  simulator::VnOptions options;
+  options.altitude = r.altitude;
+  options.mass = simulator::twin_otter_mass(r.weight_lb);
+  options.ice = r.ice;
+  try {
+    simulator::VnCondition condition;  // thrust_coefficient unset: level flight, CT free
+    condition.flap = r.flap;
+    condition.calibrated_airspeed = r.calibrated_airspeed;
+    const simulator::VnPoint p = simulator::vn_point(db, condition, options);
+    const VnStatus s = p.stall.status;
+    if (s == VnStatus::no_trim || s == VnStatus::no_convergence) return;
+    o.vn_assessed = true;
+    o.vn_tail_stall =
+        (s == VnStatus::reached || s == VnStatus::at_trim) && p.stall.nz >= r.profile.target_nz;
+  } catch (const InputError&) {
+  } catch (const NumericalError&) {}
+}
+
 Probability probability(std::size_t events, std::size_t assessed) {
   return {events, assessed == 0 ? 0.0 : static_cast<double>(events) / static_cast<double>(assessed),
           wilson_interval(events, assessed)};
@@ -54,8 +77,10 @@ SampleOutcome run_risk_sample(const AeroDatabase& nominal, const RiskRequest& re
   out.points.reserve(request.points.size());
   for (simulator::PushoverRequest r : request.points) {
     r.weight_lb = realised_weight(r.weight_lb, out.inputs);
-    out.points.push_back(
-        assessed_point(db, r, r.ice == IceState::clean ? clean : iced, request.criteria));
+    PointOutcome o =
+        assessed_point(db, r, r.ice == IceState::clean ? clean : iced, request.criteria);
+    add_vn(db, r, o);
+    out.points.push_back(o);
   }
   return out;
 }
@@ -67,7 +92,7 @@ std::vector<SampleOutcome> run_risk_samples(const AeroDatabase& nominal, const R
       count, [&](std::size_t k) { return run_risk_sample(nominal, request, first + k); }, threads);
 }
 
-std::size_t packed_size(std::size_t points) { return kUncertainInputs + 6 * points; }
+std::size_t packed_size(std::size_t points) { return kUncertainInputs + 8 * points; }
 
 void pack(const SampleOutcome& o, std::vector<double>& out) {
   out.insert(out.end(), o.inputs.begin(), o.inputs.end());
@@ -79,6 +104,8 @@ void pack(const SampleOutcome& o, std::vector<double>& out) {
     out.push_back(flag(p.lightening));
     out.push_back(flag(p.divergent));
     out.push_back(p.stall_margin);
+    out.push_back(flag(p.vn_assessed));
+    out.push_back(flag(p.vn_tail_stall));
   }
 }
 
@@ -88,8 +115,9 @@ SampleOutcome unpack(std::span<const double> v, std::size_t points) {
   SampleOutcome o;
   std::copy_n(v.begin(), kUncertainInputs, o.inputs.begin());
   for (std::size_t k = 0; k < points; ++k) {
-    const double* p = v.data() + kUncertainInputs + 6 * k;
-    o.points.push_back({p[0] != 0.0, p[1] != 0.0, p[2] != 0.0, p[3] != 0.0, p[4] != 0.0, p[5]});
+    const double* p = v.data() + kUncertainInputs + 8 * k;
+    o.points.push_back({p[0] != 0.0, p[1] != 0.0, p[2] != 0.0, p[3] != 0.0, p[4] != 0.0, p[5],
+                        p[6] != 0.0, p[7] != 0.0});
   }
   return o;
 }
@@ -97,11 +125,13 @@ SampleOutcome unpack(std::span<const double> v, std::size_t points) {
 std::vector<PointRisk> summarise_risk(std::span<const SampleOutcome> outcomes, std::size_t points) {
   std::vector<PointRisk> out;
   for (std::size_t k = 0; k < points; ++k) {
-    std::size_t assessed = 0, stall = 0, hinge = 0, light = 0, diverge = 0;
+    std::size_t assessed = 0, stall = 0, hinge = 0, light = 0, diverge = 0, vn = 0, vn_stall = 0;
     std::vector<double> margin;
     std::array<std::vector<double>, kUncertainInputs> inputs;
     for (const SampleOutcome& s : outcomes) {
       const PointOutcome& p = s.points.at(k);
+      vn += p.vn_assessed ? 1 : 0;
+      vn_stall += p.vn_assessed && p.vn_tail_stall ? 1 : 0;
       if (!p.assessed) continue;
       ++assessed;
       stall += p.tail_stall ? 1 : 0;
@@ -117,6 +147,8 @@ std::vector<PointRisk> summarise_risk(std::span<const SampleOutcome> outcomes, s
     r.hinge_break = probability(hinge, assessed);
     r.lightening = probability(light, assessed);
     r.divergence = probability(diverge, assessed);
+    r.vn_assessed = vn;
+    r.vn_tail_stall = probability(vn_stall, vn);
     for (std::size_t i = 0; i < kUncertainInputs; ++i)
       r.drivers.push_back(
           {static_cast<UncertainInput>(i), workflows::rank_correlation(inputs[i], margin)});

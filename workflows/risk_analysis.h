@@ -10,7 +10,10 @@
 /// not leave the tables), each with its Wilson 95 % interval, and the drivers: Spearman
 /// rank correlations of each uncertain input with the tail-stall margin
 /// (min alpha_t - the stall alpha_t at that elevator, rad: negative = past the stall),
-/// largest magnitude first.
+/// largest magnitude first. And per point the tail-stall V-n (vn_diagram.h, level flight,
+/// CT free, the point's flap, speed, ice and weight): P(the steady push-over's tail-stall
+/// load factor is at or above the pushover's target nz), i.e. the tail stalls before a
+/// steady push reaches the target, over the samples whose 1-g trim and scan succeeded.
 
 #include <cstddef>
 #include <cstdint>
@@ -37,7 +40,9 @@ struct RiskRequest {
 struct PointOutcome {
   bool assessed = false;  ///< trimmed and inside the tables
   bool tail_stall = false, hinge_break = false, lightening = false, divergent = false;
-  double stall_margin = 0.0;  ///< rad
+  double stall_margin = 0.0;   ///< rad
+  bool vn_assessed = false;    ///< the V-n scan found the limit or a bound before it
+  bool vn_tail_stall = false;  ///< tail-stall nz >= the profile's target nz
 };
 
 struct SampleOutcome {
@@ -73,8 +78,9 @@ struct Driver {
 };
 
 struct PointRisk {
-  std::size_t assessed = 0;
+  std::size_t assessed = 0, vn_assessed = 0;
   Probability tail_stall, hinge_break, lightening, divergence;
+  Probability vn_tail_stall;    ///< over vn_assessed
   std::vector<Driver> drivers;  ///< every input, |correlation| descending, undefined last
 };
 

@@ -122,7 +122,7 @@ TEST_CASE("realised_database: zero inputs give the nominal tables, each input it
 TEST_CASE("pack and unpack round-trip a sample exactly", "[risk]") {
   SampleOutcome o;
   o.inputs[3] = 0.1234567890123;
-  o.points.push_back({true, true, false, true, false, -0.0123});
+  o.points.push_back({true, true, false, true, false, -0.0123, true, true});
   o.points.push_back({false, false, false, false, false, 0.0});
   std::vector<double> v;
   pack(o, v);
@@ -133,4 +133,6 @@ TEST_CASE("pack and unpack round-trip a sample exactly", "[risk]") {
   CHECK_FALSE(back.points[0].hinge_break);
   CHECK(back.points[0].stall_margin == -0.0123);
   CHECK_FALSE(back.points[1].assessed);
+  CHECK(back.points[0].vn_tail_stall);
+  CHECK_FALSE(back.points[1].vn_assessed);
 }
