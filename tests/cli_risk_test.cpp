@@ -10,6 +10,8 @@
 #include "core/units.h"
 #include "simulator/pushover_assessment.h"
 #include "simulator/pushover_run.h"
+#include "simulator/twin_otter_mass.h"
+#include "simulator/vn_diagram.h"
 #include "synthetic/reference_twin_otter.h"
 #include "tests/run_command.h"
 #include "tests/temp_dir.h"
@@ -99,6 +101,19 @@ TEST_CASE("tailsim risk --uncertainty-scale 0 gives the nominal pushover's flags
       CHECK(p["p_lightening"].get<double>() == (a.lightening ? 1.0 : 0.0));
       CHECK(p["p_divergence"].get<double>() == (a.divergent ? 1.0 : 0.0));
       CHECK(p["drivers"][0]["rank_correlation"].is_null());  // nothing varies
+      // The V-n of the nominal database: level flight, CT free, the default 10,000 lb.
+      simulator::VnOptions vo;
+      vo.altitude = 7000.0 * units::kFoot;
+      vo.mass = simulator::twin_otter_mass(10000.0);
+      vo.ice = ice;
+      simulator::VnCondition vc;
+      vc.flap = q.flap;
+      vc.calibrated_airspeed = q.calibrated_airspeed;
+      const simulator::VnPoint v = simulator::vn_point(db, vc, vo);
+      const bool vn_stall = (v.stall.status == simulator::VnStatus::reached ||
+                             v.stall.status == simulator::VnStatus::at_trim) &&
+                            v.stall.nz >= 0.0;
+      CHECK(p["p_vn_tail_stall"].get<double>() == (vn_stall ? 1.0 : 0.0));
     }
 }
 
