@@ -106,7 +106,8 @@ void add_db_uncertainty_command(CLI::App& db, int& result) {
   auto s = std::make_shared<UncertaintyOptions>();
   auto* show = db.add_subcommand("uncertainty-show",
                                  "Print the uncertainty model a database records (or the default)");
-  show->add_option("VERSION", s->candidate, "reference, a version X.Y.Z or a database .h5")->required();
+  show->add_option("VERSION", s->candidate, "reference, a version X.Y.Z or a database .h5")
+      ->required();
   add_registry_option(*show, s->registry);
   show->add_flag("--json", s->json, "Write one JSON document to stdout");
   show->callback([s, &result] { result = run_show(*s); });
