@@ -10,6 +10,7 @@ packages=(
   libtbb-dev libbenchmark-dev libssl-dev libxml2-dev gnuplot-nox zlib1g-dev
   clang libclang-rt-14-dev
   chromium
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()
