@@ -19,6 +19,7 @@
 #include "core/numerical_error.h"
 #include "flight_data/read_maneuver.h"
 #include "simulator/replay.h"
+#include "workflows/channel_display.h"
 #include "workflows/database_source.h"
 #include "workflows/envelope_check.h"
 #include "workflows/maneuver_replay.h"
@@ -104,12 +105,14 @@ void add_replay_command(CLI::App& app, int& result) {
                 "CZ {:+.5f} Cl {:+.6f} Cm {:+.6f} Cn {:+.6f}\n",
                 window->duration, window->samples, window->bias.cx, window->bias.cy,
                 window->bias.cz, window->bias.cl, window->bias.cm, window->bias.cn);
-          fmt::print("  {:<8} {:>12} {:>9} {:>9} {:>12} {:>9}\n", "channel", "rms (SI)", "theil_u",
-                     "corr", "peak error", "at (s)");
-          for (const workflows::ChannelFit& f : fits)
-            fmt::print("  {:<8} {:>12.4g} {:>9.4f} {:>9.4f} {:>12.4g} {:>9.3f}\n", f.channel,
-                       f.fit.rms, f.fit.theil_u, f.fit.correlation, f.fit.peak_error,
-                       f.fit.peak_error_time);
+          fmt::print("  {:<8} {:<6} {:>10} {:>9} {:>9} {:>11} {:>9}\n", "channel", "unit", "rms",
+                     "theil_u", "corr", "peak error", "at (s)");
+          for (const workflows::ChannelFit& f : fits) {
+            const auto [k, unit] = workflows::display_unit(f.channel);
+            fmt::print("  {:<8} {:<6} {:>10.4g} {:>9.4f} {:>9.4f} {:>11.4g} {:>9.3f}\n", f.channel,
+                       std::string(unit), f.fit.rms * k, f.fit.theil_u, f.fit.correlation,
+                       f.fit.peak_error * k, f.fit.peak_error_time);
+          }
         }
       }
     }

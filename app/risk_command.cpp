@@ -286,7 +286,8 @@ void add_risk_command(CLI::App& app, int& result) {
   cmd->add_option("--lightening-fraction", o->lightening_fraction,
                   "Stick-force lightening: reduction of dFs/dn flagged, fraction")
       ->capture_default_str();
-  cmd->add_flag("--alternate", o->alternate, "The seed's alternate pushover (§6.6)");
+  cmd->add_flag("--alternate", o->alternate,
+                "Hiltner's alternate pushover (1998, §6.6): direct push to 0.3 g");
   cmd->add_option("--uncertainty", o->uncertainty,
                   "Uncertainty model file (TOML, docs/risk.md); default: the database's "
                   "/uncertainty, else the documented default");

@@ -13,13 +13,13 @@
 #include "app/db_commands.h"
 #include "app/exit_code.h"
 #include "core/input_error.h"
-#include "core/units.h"
 #include "database_builder/lineage.h"
 #include "database_builder/registry_path.h"
 #include "database_builder/sha256.h"
 #include "estimation/output_error.h"
 #include "flight_data/read_maneuver.h"
 #include "tailsim_version.h"
+#include "workflows/channel_display.h"
 #include "workflows/database_source.h"
 #include "workflows/database_tuning.h"
 #include "workflows/derived_database.h"
@@ -62,23 +62,17 @@ void print_fits(const std::vector<workflows::FitChange>& changes) {
   fmt::print("fit of each maneuver, nonlinear replay with the database before -> after:\n");
   fmt::print("    {:<6} {:<6} {:>9} {:>7}    {:>9} {:>7}\n", "output", "unit", "RMS", "Theil U",
              "RMS", "Theil U");
-  const auto angle = [](const std::string& c) {
-    return c == "alpha" || c == "beta" || c == "theta" || c == "phi" || c == "psi";
-  };
-  const auto rate = [](const std::string& c) { return c == "p" || c == "q" || c == "r"; };
   std::string maneuver;
   for (const auto& c : changes) {
     if (c.maneuver != maneuver) fmt::print("  {}\n", maneuver = c.maneuver);
-    const double k = angle(c.channel) || rate(c.channel) ? 1.0 / units::kDegree : 1.0;
-    const std::string unit = angle(c.channel)   ? "deg"
-                             : rate(c.channel)  ? "deg/s"
-                             : c.channel == "V" ? "m/s"
-                                                : "m/s^2";
+    const workflows::DisplayUnit shown = workflows::display_unit(c.channel);
+    const double k = shown.scale;  // not a structured binding: clang 14 cannot capture one
     const auto cell = [&](const std::optional<simulator::FitMetrics>& f) {
       return f ? fmt::format("{:>9.4g} {:>7.3f}", f->rms * k, f->theil_u)
                : fmt::format("{:>17}", "(replay failed)");
     };
-    fmt::print("    {:<6} {:<6} {} -> {}\n", c.channel, unit, cell(c.before), cell(c.after));
+    fmt::print("    {:<6} {:<6} {} -> {}\n", c.channel, std::string(shown.unit), cell(c.before),
+               cell(c.after));
   }
 }
 

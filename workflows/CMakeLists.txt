@@ -22,6 +22,7 @@ add_library(tailsim_workflows STATIC
   tuning_model.cpp
   database_tuning.cpp
   fit_change.cpp
+  channel_display.cpp
   pipeline_campaign.cpp
   validation_replay.cpp
   derived_database.cpp

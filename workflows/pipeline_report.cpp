@@ -14,6 +14,7 @@
 #include "report/html_report.h"
 #include "simulator/batch.h"
 #include "synthetic/reference_twin_otter.h"
+#include "workflows/channel_display.h"
 #include "workflows/maneuver_replay.h"
 
 namespace tailsim::workflows {
@@ -100,20 +101,8 @@ std::string slug(const std::string& text) {
 
 // Display scale and unit of a maneuver channel (SI inside).
 std::pair<double, const char*> display(const std::string& channel) {
-  if (channel == "alpha" || channel == "beta" || channel == "phi" || channel == "theta" ||
-      channel == "psi")
-    return {1.0 / kDegree, "deg"};
-  if (channel == "p" || channel == "q" || channel == "r") return {1.0 / kDegree, "deg/s"};
-  if (channel == "ax" || channel == "ay" || channel == "az")
-    return {1.0 / units::kStandardGravity, "g"};
-  if (channel == "V") return {1.0, "m/s"};
-  if (channel == "elevator" || channel == "aileron" || channel == "rudder")
-    return {1.0 / kDegree, "deg"};
-  if (channel == "alt") return {1.0, "m"};
-  if (channel.starts_with("thrust")) return {1.0, "N"};
-  if (channel == "qbar") return {1.0, "Pa"};
-  if (channel == "rho") return {1.0, "kg/m^3"};
-  return {1.0, "SI"};
+  const DisplayUnit d = display_unit(channel);
+  return {d.scale, d.unit};
 }
 
 // The NASA output-error models' outputs: angles in rad, rates in rad/s, accelerations in g.
