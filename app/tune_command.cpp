@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -18,6 +19,7 @@
 #include "database_builder/sha256.h"
 #include "estimation/output_error.h"
 #include "flight_data/read_maneuver.h"
+#include "report/figure.h"
 #include "tailsim_version.h"
 #include "workflows/channel_display.h"
 #include "workflows/database_source.h"
@@ -29,6 +31,7 @@ namespace tailsim::cli {
 namespace {
 
 using Json = nlohmann::ordered_json;
+namespace fs = std::filesystem;
 
 struct TuneOptions {
   std::string db;
@@ -38,6 +41,7 @@ struct TuneOptions {
   std::string out = "tuned.h5";
   int threads = 2;
   double start_window = 0.0;  ///< s; 0: replays from the measured first sample
+  std::string plot;           ///< folder for the before/after overlay figures; empty: none
   bool json = false;
 };
 
@@ -76,8 +80,49 @@ void print_fits(const std::vector<workflows::FitChange>& changes) {
   }
 }
 
+// One overlay per maneuver and output: measured, replay before, replay after, in the
+// display unit. Files <maneuver>_<output>.svg in `folder` (made if absent).
+void plot_fits(const std::vector<workflows::FitChange>& changes, const fs::path& folder) {
+  fs::create_directories(folder);
+  for (const auto& c : changes) {
+    const workflows::DisplayUnit shown = workflows::display_unit(c.channel);
+    const auto scaled = [&](const std::vector<double>& v) {
+      std::vector<double> out(v);
+      for (double& x : out) x *= shown.scale;
+      return out;
+    };
+    report::Figure f{fmt::format("{}: {} before and after tuning", c.maneuver, c.channel),
+                     "time (s)",
+                     fmt::format("{} ({})", c.channel, shown.unit),
+                     {}};
+    f.series.push_back({"measured", c.time, scaled(c.measured), {}, report::SeriesStyle::line, 0});
+    const auto label = [](const char* when, const std::optional<simulator::FitMetrics>& fit) {
+      return fit ? fmt::format("{} (Theil U {:.3f})", when, fit->theil_u) : std::string(when);
+    };
+    if (c.simulated_before.size() == c.time.size())
+      f.series.push_back({label("before", c.before),
+                          c.time,
+                          scaled(c.simulated_before),
+                          {},
+                          report::SeriesStyle::line,
+                          2});
+    if (c.simulated_after.size() == c.time.size())
+      f.series.push_back({label("after", c.after),
+                          c.time,
+                          scaled(c.simulated_after),
+                          {},
+                          report::SeriesStyle::line,
+                          1});
+    std::string name = c.maneuver + "_" + c.channel;
+    for (char& ch : name)
+      if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-') ch = '_';
+    report::render_svg(f, folder / (name + ".svg"));
+  }
+}
+
 int run_tune(const TuneOptions& o) {
   database_builder::refuse_output_in_registry(o.out);  // never over a published version
+  if (!o.plot.empty()) database_builder::refuse_output_in_registry(o.plot);
   const workflows::ParentDatabase parent = workflows::load_parent_database(o.db, o.registry);
   const AeroDatabase& db = parent.database;
   std::vector<flight_data::Maneuver> maneuvers;
@@ -179,6 +224,7 @@ int run_tune(const TuneOptions& o) {
   for (const auto& f : r.outputs) channels.push_back(f.name);
   const std::vector<workflows::FitChange> changes =
       workflows::fit_change(db, tuned, maneuvers, replay_start, channels);
+  if (!o.plot.empty()) plot_fits(changes, o.plot);
 
   if (o.json) {
     const Json j = {{"params", pj},
@@ -233,6 +279,8 @@ void add_tune_command(CLI::App& app, int& result) {
                   "Hold the trim biases estimated over the first SECONDS at most of each "
                   "maneuver, before its first input (docs/pipeline.md \"How a replay starts\")")
       ->check(CLI::Range(0.3, 60.0));
+  cmd->add_option("--plot", o->plot,
+                  "Folder for before/after overlay figures, one SVG per maneuver and output");
   cmd->add_flag("--json", o->json, "Write one JSON document to stdout");
   cmd->callback([o, &result] { result = run_tune(*o); });
 }

@@ -46,8 +46,8 @@ TEST_CASE("tailsim tune recovers scale factors and writes a candidate with prove
   std::mt19937_64 rng(5);
   std::vector<fs::path> files;
   std::string args = "tune --db reference --params Cmq_wb,CL_t --json --out ";
-  const fs::path out = dir.path() / "tuned.h5";
-  args.append(quoted(out)).append(" --maneuvers");
+  const fs::path out = dir.path() / "tuned.h5", plots = dir.path() / "plots";
+  args.append(quoted(out)).append(" --plot ").append(quoted(plots)).append(" --maneuvers");
   for (const auto& d : test::doublet_campaign(4, 5.0)) {
     files.push_back(dir.path() / (d.id + ".csv"));
     test::write_maneuver_csv(files.back().string(), test::synthetic_doublet(truth_db, d, {}, rng));
@@ -82,6 +82,14 @@ TEST_CASE("tailsim tune recovers scale factors and writes a candidate with prove
     if (c == "q" || c == "alpha")
       CHECK(f["after"]["rms"].get<double>() < f["before"]["rms"].get<double>());
     CHECK(f["after"]["theil_u"].get<double>() < 0.10);
+    // --plot: the overlay of this maneuver and output, with the three histories.
+    const fs::path svg =
+        plots / (f["maneuver"].get<std::string>() + "_" + f["channel"].get<std::string>() + ".svg");
+    REQUIRE(fs::is_regular_file(svg));
+    const std::string text = test::slurp(svg);
+    CHECK(text.find("measured") != std::string::npos);
+    CHECK(text.find("before (Theil U") != std::string::npos);
+    CHECK(text.find("after (Theil U") != std::string::npos);
   }
   // The candidate is the starting database with the estimated changes, nothing else.
   const AeroDatabase tuned = read_aero_database(out);

@@ -6,24 +6,36 @@
 namespace tailsim::workflows {
 namespace {
 
-// The replay's fits by channel, or nothing when the replay could not run to the end.
-std::optional<std::vector<ChannelFit>> fits(const AeroDatabase& db, const flight_data::Maneuver& m,
-                                            const ReplayStart& start) {
+// A replay's simulated history and fits, or nothing when it could not run to the end.
+struct Replayed {
+  simulator::SimulationHistory<double> history;
+  std::vector<ChannelFit> fits;
+};
+
+std::optional<Replayed> replayed(const AeroDatabase& db, const flight_data::Maneuver& m,
+                                 const ReplayStart& start) {
   try {
     const ManeuverReplay r = replay_record(m, db, start);
-    return replay_fit(m, run_replay(db, r));
+    auto history = run_replay(db, r);
+    auto fits = replay_fit(m, history);
+    return Replayed{std::move(history), std::move(fits)};
   } catch (const std::out_of_range&) {
     return std::nullopt;
   }
 }
 
-std::optional<simulator::FitMetrics> of(const std::optional<std::vector<ChannelFit>>& fits,
-                                        const std::string& channel) {
-  if (!fits) return std::nullopt;
-  const auto it = std::find_if(fits->begin(), fits->end(),
+std::optional<simulator::FitMetrics> fit_of(const std::optional<Replayed>& r,
+                                            const std::string& channel) {
+  if (!r) return std::nullopt;
+  const auto it = std::find_if(r->fits.begin(), r->fits.end(),
                                [&](const ChannelFit& f) { return f.channel == channel; });
-  if (it == fits->end()) return std::nullopt;
+  if (it == r->fits.end()) return std::nullopt;
   return it->fit;
+}
+
+std::vector<double> history_of(const std::optional<Replayed>& r, const std::string& channel) {
+  if (!r) return {};
+  return simulated_channel(channel, r->history).value_or(std::vector<double>{});
 }
 
 }  // namespace
@@ -34,10 +46,21 @@ std::vector<FitChange> fit_change(const AeroDatabase& before, const AeroDatabase
                                   const std::vector<std::string>& channels) {
   std::vector<FitChange> out;
   for (const flight_data::Maneuver& m : maneuvers) {
-    const auto b = fits(before, m, start), a = fits(after, m, start);
+    const auto b = replayed(before, m, start), a = replayed(after, m, start);
+    const auto t = m.time();
     for (const std::string& c : channels) {
       if (!m.has(c)) continue;
-      out.push_back({m.metadata().maneuver_id, c, of(b, c), of(a, c)});
+      const auto z = m.values(c);
+      FitChange f;
+      f.maneuver = m.metadata().maneuver_id;
+      f.channel = c;
+      f.before = fit_of(b, c);
+      f.after = fit_of(a, c);
+      f.time.assign(t.begin(), t.end());
+      f.measured.assign(z.begin(), z.end());
+      f.simulated_before = history_of(b, c);
+      f.simulated_after = history_of(a, c);
+      out.push_back(std::move(f));
     }
   }
   return out;

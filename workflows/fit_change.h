@@ -21,6 +21,9 @@ struct FitChange {
   std::string channel;
   /// Absent when that replay failed (it left the atmosphere or the tables' range).
   std::optional<simulator::FitMetrics> before, after;
+  /// The histories compared, SI (ax, ay, az as specific forces): the record's time (s) and
+  /// measured channel, and each replay's channel (empty when that replay failed).
+  std::vector<double> time, measured, simulated_before, simulated_after;
 };
 
 /// For every maneuver and every one of `channels` it records, in that order. The start
