@@ -3,6 +3,7 @@
 #   core <- flight_data <- estimation
 #   core <- windtunnel_data <- database_builder
 #   core <- simulator
+#   database_builder, simulator <- aircraft (one aircraft's definition)
 #   core <- report (figures and HTML reports)
 #   synthetic (tailsim's own data) uses the domain modules above;
 #   workflows (the user's jobs) uses all of them; app (the command line) uses workflows.
@@ -48,6 +49,7 @@ add_subdirectory(estimation)
 add_subdirectory(windtunnel_data)
 add_subdirectory(database_builder)
 add_subdirectory(simulator)
+add_subdirectory(aircraft)
 add_subdirectory(report)
 add_subdirectory(synthetic)
 add_subdirectory(workflows)
@@ -67,6 +69,7 @@ if(TAILSIM_BUILD_TESTS)
   add_subdirectory(flight_data/test)
   add_subdirectory(estimation/test)
   add_subdirectory(simulator/test)
+  add_subdirectory(aircraft/test)
   add_subdirectory(windtunnel_data/test)
   add_subdirectory(database_builder/test)
   add_subdirectory(report/test)

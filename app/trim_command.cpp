@@ -12,7 +12,7 @@
 #include "app/exit_code.h"
 #include "core/input_error.h"
 #include "core/units.h"
-#include "simulator/twin_otter_mass.h"
+#include "aircraft/twin_otter.h"
 #include "workflows/database_source.h"
 
 namespace tailsim::cli {
@@ -116,7 +116,7 @@ simulator::AircraftSetup aircraft_setup(const TrimPointOptions& o) {
   simulator::AircraftSetup s;
   s.flap = units::deg_to_rad(o.flap_deg);
   s.ice = o.ice == "iced" ? IceState::iced : IceState::clean;
-  s.mass = simulator::twin_otter_mass(o.weight_lb);
+  s.mass = aircraft::twin_otter().mass_at(o.weight_lb);
   return s;
 }
 

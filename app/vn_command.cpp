@@ -15,7 +15,7 @@
 #include "core/input_error.h"
 #include "core/units.h"
 #include "report/figure.h"
-#include "simulator/twin_otter_mass.h"
+#include "aircraft/twin_otter.h"
 #include "simulator/vn_diagram.h"
 #include "workflows/database_source.h"
 
@@ -148,7 +148,7 @@ int run_vn(const VnCommandOptions& o) {
   const AeroDatabase db = workflows::load_database(o.db, o.registry);
   simulator::VnOptions options;
   options.altitude = o.alt_ft * units::kFoot;
-  options.mass = simulator::twin_otter_mass(o.weight_lb);
+  options.mass = aircraft::twin_otter().mass_at(o.weight_lb);
   options.ice = o.ice == "iced" ? IceState::iced : IceState::clean;
   simulator::VnGrid grid;
   for (double f : o.flap_deg) grid.flaps.push_back(units::deg_to_rad(f));

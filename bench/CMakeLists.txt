@@ -14,7 +14,7 @@ target_link_libraries(tailsim_database_build_bench PRIVATE tailsim_workflows ben
                                                           tailsim_options)
 # tailsim_simulator_bench: RK4 steps/s of the full build-up, a 20-s replay, a 1,000-run batch.
 add_executable(tailsim_simulator_bench simulator_bench.cpp)
-target_link_libraries(tailsim_simulator_bench PRIVATE tailsim_simulator tailsim_synthetic
+target_link_libraries(tailsim_simulator_bench PRIVATE tailsim_simulator tailsim_synthetic tailsim_aircraft
                                                       benchmark::benchmark
                                                       tailsim_options)
 # tailsim_output_error_bench: output error, 1 .. 100 maneuvers × 20 s at 50 Hz.
@@ -23,11 +23,11 @@ target_link_libraries(tailsim_output_error_bench PRIVATE tailsim_estimation benc
                                                          tailsim_options)
 # tailsim_pushover_bench: a 40-run pushover battery on the reference database (goal < 1 s).
 add_executable(tailsim_pushover_bench pushover_bench.cpp)
-target_link_libraries(tailsim_pushover_bench PRIVATE tailsim_simulator tailsim_synthetic
+target_link_libraries(tailsim_pushover_bench PRIVATE tailsim_simulator tailsim_synthetic tailsim_aircraft
                                                      benchmark::benchmark tailsim_options)
 # tailsim_vn_diagram_bench: the full V-n diagram, 5 flaps x 3 CT x 30 speeds (goal < 1 s).
 add_executable(tailsim_vn_diagram_bench vn_diagram_bench.cpp)
-target_link_libraries(tailsim_vn_diagram_bench PRIVATE tailsim_simulator tailsim_synthetic
+target_link_libraries(tailsim_vn_diagram_bench PRIVATE tailsim_simulator tailsim_synthetic tailsim_aircraft
                                                        benchmark::benchmark tailsim_options)
 # tailsim_tuning_bench: output-error tuning through the nonlinear simulator, 1 .. 100
 # maneuvers x 20 s at 50 Hz, 20 shared + 6 per maneuver (goal: 100 in < 60 s on 2 cores).

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "aircraft/twin_otter.h"
 #include "core/units.h"
 #include "simulator/pushover_battery.h"
 #include "synthetic/reference_twin_otter.h"
@@ -16,6 +17,8 @@ using namespace tailsim::simulator;
 
 std::vector<PushoverRequest> battery(PushoverCommandMode mode) {
   PushoverRequest base;
+  base.weight_lb = 10000.0;
+  base.loadings = aircraft::twin_otter().loadings;
   base.command = mode;
   std::vector<double> flaps, speeds;
   for (double f : {0.0, 10.0, 20.0, 30.0, 40.0}) flaps.push_back(f * units::kDegree);

@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "aircraft/twin_otter.h"
 #include "core/units.h"
 #include "simulator/pushover_battery.h"
 #include "synthetic/reference_twin_otter.h"
@@ -17,6 +18,8 @@ using namespace tailsim;
 
 workflows::RiskRequest request() {
   simulator::PushoverRequest base;
+  base.weight_lb = 10000.0;
+  base.loadings = aircraft::twin_otter().loadings;
   std::vector<double> flaps, speeds;
   for (double f : {0.0, 10.0, 20.0, 30.0, 40.0}) flaps.push_back(f * units::kDegree);
   for (double v : {70.0, 80.0, 90.0, 100.0}) speeds.push_back(v * units::kKnot);

@@ -5,7 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "core/units.h"
-#include "simulator/twin_otter_mass.h"
+#include "aircraft/twin_otter.h"
 #include "simulator/vn_diagram.h"
 #include "synthetic/reference_twin_otter.h"
 
@@ -21,7 +21,7 @@ const AeroDatabase& database() {
 
 VnOptions options() {
   VnOptions o;
-  o.mass = twin_otter_mass(10000.0);
+  o.mass = aircraft::twin_otter().mass_at(10000.0);
   o.ice = IceState::iced;
   return o;
 }

@@ -13,7 +13,7 @@ add_library(tailsim_simulator STATIC
   aircraft_model.cpp
   aircraft_model_jets.cpp
   trim.cpp
-  twin_otter_mass.cpp
+  loading_table.cpp
   linearization.cpp
   flight_modes.cpp
   simulation.cpp

@@ -8,7 +8,6 @@
 #include "core/units.h"
 #include "simulator/pilot_gain.h"
 #include "simulator/rk4.h"
-#include "simulator/twin_otter_mass.h"
 
 namespace tailsim::simulator {
 namespace {
@@ -20,7 +19,9 @@ AircraftSetup setup_of(const PushoverRequest& r, IceState ice) {
   AircraftSetup s;
   s.flap = r.flap;
   s.ice = ice;
-  s.mass = twin_otter_mass(r.weight_lb);
+  s.mass = r.loadings.at(r.weight_lb);
+  s.circuit = r.circuit;
+  s.pilot = r.pilot;
   return s;
 }
 

@@ -19,6 +19,7 @@
 #include <string>
 
 #include "core/aero_database.h"
+#include "simulator/loading_table.h"
 #include "simulator/pushover_profile.h"
 #include "simulator/simulation.h"
 #include "simulator/trim.h"
@@ -32,7 +33,10 @@ struct PushoverRequest {
   IceState ice = IceState::clean;
   double calibrated_airspeed = 0.0;   ///< m/s
   double altitude = 7000.0 * 0.3048;  ///< m (the seed's 7,000 ft)
-  double weight_lb = 10000.0;
+  double weight_lb = 0.0;             ///< lbf, looked up in `loadings`
+  LoadingTable loadings;              ///< the aircraft's (aircraft/aircraft_definition.h)
+  ElevatorCircuitParams circuit{};
+  PilotModelParams pilot{};
   PushoverCommandMode command = PushoverCommandMode::pilot;
   PushoverProfile profile{};
   double output_rate_hz = 50.0;

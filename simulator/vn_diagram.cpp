@@ -27,6 +27,7 @@ class Scan {
     setup_.flap = c.flap;
     setup_.ice = o.ice;
     setup_.mass = o.mass;
+    setup_.circuit = o.circuit;
   }
 
   Sample at(double q) {

@@ -39,6 +39,7 @@ struct VnCondition {
 struct VnOptions {
   double altitude = 2133.6;  ///< m (7,000 ft), standard day
   MassProperties<double> mass;
+  ElevatorCircuitParams circuit{};  ///< the aircraft's (its stops bound the trims)
   IceState ice = IceState::iced;
   TailLimitOptions limits;
   double load_factor_step = 0.5;        ///< scan step in n, g

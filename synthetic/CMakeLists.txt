@@ -11,7 +11,7 @@ add_library(tailsim_synthetic STATIC
 tailsim_module(tailsim_synthetic synthetic)
 target_link_libraries(tailsim_synthetic
   PUBLIC tailsim_core tailsim_flight_data tailsim_windtunnel_data tailsim_database_builder
-         tailsim_simulator
+         tailsim_simulator tailsim_aircraft
   PRIVATE tailsim_estimation fmt::fmt)
 
 # Regenerates data/windtunnel/osu_twin_otter_synthetic.csv (see data/windtunnel/README.md).

@@ -20,7 +20,7 @@
 #include "simulator/batch.h"
 #include "simulator/simulation.h"
 #include "simulator/trim.h"
-#include "simulator/twin_otter_mass.h"
+#include "aircraft/twin_otter.h"
 #include "synthetic/reference_twin_otter.h"
 
 namespace tailsim::synthetic {
@@ -491,7 +491,7 @@ Maneuver generate_maneuver(const AeroDatabase& truth, const ManeuverPlan& plan, 
   sim::AircraftSetup setup;
   setup.flap = plan.flap_deg * units::kDegree;
   setup.ice = plan.ice;
-  setup.mass = sim::twin_otter_mass();
+  setup.mass = aircraft::twin_otter().analysis_mass();
   const sim::TrimResult trim = trim_for(truth, setup, plan, options);
 
   const double dt = 1.0 / options.sample_rate_hz;

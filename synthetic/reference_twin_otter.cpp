@@ -7,7 +7,7 @@
 
 #include "core/units.h"
 #include "database_builder/tail_tables_from_sections.h"
-#include "simulator/twin_otter_mass.h"
+#include "aircraft/twin_otter.h"
 #include "synthetic/section_data.h"
 
 namespace tailsim::synthetic {
@@ -119,9 +119,9 @@ SectionCoverage synthetic_runs(const windtunnel_data::SectionDataSet& sections, 
   return c;
 }
 
-// The analyses' 10,000 lb (simulator/twin_otter_mass.h); the seed gives no c.g. position.
+// The analyses' 10,000 lb (aircraft/twin_otter.h); the seed gives no c.g. position.
 AircraftMassProperties reference_mass_properties() {
-  const simulator::MassProperties<double> m = simulator::twin_otter_mass();
+  const simulator::MassProperties<double> m = aircraft::twin_otter().analysis_mass();
   return {m.mass,
           m.ixx,
           m.iyy,

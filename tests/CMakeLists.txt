@@ -30,7 +30,7 @@ add_test(NAME module_dependencies
 
 tailsim_add_test(NAME cli_build_test
   SOURCES cli_build_test.cpp
-  LIBS tailsim_database_builder tailsim_simulator nlohmann_json::nlohmann_json)
+  LIBS tailsim_database_builder tailsim_simulator tailsim_aircraft nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_build_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
 add_dependencies(cli_build_test tailsim)
 tailsim_add_test(NAME cli_pipeline_test
@@ -40,7 +40,7 @@ target_compile_definitions(cli_pipeline_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:
 add_dependencies(cli_pipeline_test tailsim)
 tailsim_add_test(NAME cli_trim_test
   SOURCES cli_trim_test.cpp
-  LIBS tailsim_simulator nlohmann_json::nlohmann_json)
+  LIBS tailsim_simulator tailsim_aircraft nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_trim_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
 add_dependencies(cli_trim_test tailsim)
 tailsim_add_test(NAME cli_sim_test
@@ -51,7 +51,7 @@ add_dependencies(cli_sim_test tailsim)
 find_package(LibXml2 REQUIRED)
 tailsim_add_test(NAME cli_db_test
   SOURCES cli_db_test.cpp
-  LIBS tailsim_simulator nlohmann_json::nlohmann_json LibXml2::LibXml2)
+  LIBS tailsim_simulator tailsim_aircraft nlohmann_json::nlohmann_json LibXml2::LibXml2)
 target_compile_definitions(cli_db_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
 add_dependencies(cli_db_test tailsim)
 tailsim_add_nasa_test(NAME cli_estimate_oe_nasa_test
@@ -61,7 +61,7 @@ target_compile_definitions(cli_estimate_oe_nasa_test PRIVATE TAILSIM_EXE="$<TARG
 add_dependencies(cli_estimate_oe_nasa_test tailsim)
 tailsim_add_test(NAME cli_pushover_test
   SOURCES cli_pushover_test.cpp
-  LIBS tailsim_simulator tailsim_synthetic nlohmann_json::nlohmann_json)
+  LIBS tailsim_simulator tailsim_aircraft tailsim_synthetic nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_pushover_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
 add_dependencies(cli_pushover_test tailsim)
 
@@ -82,7 +82,7 @@ target_compile_definitions(campaign_generator_test PRIVATE TAILSIM_EXE="$<TARGET
 add_dependencies(campaign_generator_test tailsim)
 tailsim_add_test(NAME cli_vn_test
   SOURCES cli_vn_test.cpp
-  LIBS tailsim_simulator tailsim_synthetic nlohmann_json::nlohmann_json)
+  LIBS tailsim_simulator tailsim_aircraft tailsim_synthetic nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_vn_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
 add_dependencies(cli_vn_test tailsim)
 tailsim_add_test(NAME tune_test
@@ -104,7 +104,7 @@ add_dependencies(cli_nasa_pipeline_test tailsim)
 
 tailsim_add_test(NAME cli_disk_full_test
   SOURCES cli_disk_full_test.cpp
-  LIBS tailsim_simulator tailsim_synthetic)
+  LIBS tailsim_simulator tailsim_aircraft tailsim_synthetic)
 target_compile_definitions(cli_disk_full_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>"
   TAILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_disk_full_test tailsim)

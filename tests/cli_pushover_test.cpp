@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "aircraft/twin_otter.h"
 #include "core/units.h"
 #include "simulator/pushover_assessment.h"
 #include "simulator/pushover_run.h"
@@ -28,6 +29,8 @@ TEST_CASE("tailsim pushover --json has the contract's keys and the library's val
   for (const char* k : {"hinge_break", "tail_stall", "lightening", "divergent", "departure"})
     CHECK(j["flags"][k].is_boolean());
   simulator::PushoverRequest q;
+  q.weight_lb = 10000.0;
+  q.loadings = aircraft::twin_otter().loadings;
   q.flap = 20.0 * units::kDegree;
   q.ice = IceState::iced;
   q.calibrated_airspeed = 100.0 * units::kKnot;

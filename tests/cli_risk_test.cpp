@@ -10,7 +10,7 @@
 #include "core/units.h"
 #include "simulator/pushover_assessment.h"
 #include "simulator/pushover_run.h"
-#include "simulator/twin_otter_mass.h"
+#include "aircraft/twin_otter.h"
 #include "simulator/vn_diagram.h"
 #include "synthetic/reference_twin_otter.h"
 #include "tests/run_command.h"
@@ -88,6 +88,8 @@ TEST_CASE("tailsim risk --uncertainty-scale 0 gives the nominal pushover's flags
   for (const double kcas : {70.0, 80.0})
     for (const IceState ice : {IceState::clean, IceState::iced}) {
       simulator::PushoverRequest q;
+      q.weight_lb = 10000.0;
+      q.loadings = aircraft::twin_otter().loadings;
       q.flap = 20.0 * units::kDegree;
       q.ice = ice;
       q.calibrated_airspeed = kcas * units::kKnot;
@@ -104,7 +106,7 @@ TEST_CASE("tailsim risk --uncertainty-scale 0 gives the nominal pushover's flags
       // The V-n of the nominal database: level flight, CT free, the default 10,000 lb.
       simulator::VnOptions vo;
       vo.altitude = 7000.0 * units::kFoot;
-      vo.mass = simulator::twin_otter_mass(10000.0);
+      vo.mass = aircraft::twin_otter().mass_at(10000.0);
       vo.ice = ice;
       simulator::VnCondition vc;
       vc.flap = q.flap;

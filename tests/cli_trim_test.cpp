@@ -13,7 +13,7 @@
 #include "simulator/linear_database.h"
 #include "simulator/linearization.h"
 #include "simulator/trim.h"
-#include "simulator/twin_otter_mass.h"
+#include "aircraft/twin_otter.h"
 #include "tests/run_command.h"
 #include "tests/temp_dir.h"
 
@@ -36,7 +36,7 @@ std::string database_file(const TempDir& dir, AeroDatabase* db = nullptr) {
 simulator::TrimResult library_trim(const AeroDatabase& db, double kcas, double alt_ft,
                                    double bank_deg = 0.0) {
   simulator::AircraftSetup s;
-  s.mass = simulator::twin_otter_mass(10000.0);
+  s.mass = aircraft::twin_otter().mass_at(10000.0);
   simulator::TrimRequest r;
   r.airspeed = kcas * units::kKnot;
   r.calibrated = true;

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "core/units.h"
-#include "simulator/twin_otter_mass.h"
+#include "aircraft/twin_otter.h"
 #include "simulator/vn_diagram.h"
 #include "synthetic/reference_twin_otter.h"
 #include "tests/run_command.h"
@@ -32,7 +32,7 @@ TEST_CASE("tailsim vn --json: contract keys, values equal the library's", "[cli_
   REQUIRE(j["points"].size() == 3);
   CHECK(std::filesystem::file_size(svg) > 1000);
   simulator::VnOptions o;
-  o.mass = simulator::twin_otter_mass(10000.0);
+  o.mass = aircraft::twin_otter().mass_at(10000.0);
   o.ice = IceState::iced;
   o.altitude = 7000.0 * units::kFoot;
   const AeroDatabase db = synthetic::reference_twin_otter();

@@ -20,7 +20,7 @@
 #include "simulator/simulation.h"
 #include "simulator/test/short_period_reference.h"
 #include "simulator/trim.h"
-#include "simulator/twin_otter_mass.h"
+#include "aircraft/twin_otter.h"
 #include "tests/temp_dir.h"
 
 using namespace tailsim;
@@ -137,7 +137,7 @@ TEST_CASE("a replay takes the record's inertia: doubled Iyy, the analytic short 
   double omega[2] = {0.0, 0.0};
   for (const int factor : {1, 2}) {
     AircraftSetup setup;
-    setup.mass = twin_otter_mass();
+    setup.mass = aircraft::twin_otter().analysis_mass();
     setup.mass.iyy *= factor;
     const TrimResult t = level_trim(db, setup);
     const std::vector<double> time = time_base(6.0);
@@ -178,7 +178,7 @@ TEST_CASE("the start window recovers trim biases a record was flown with", "[rep
   // the replay from the window must follow the record where the measured start drifts.
   const AeroDatabase db = make_linear_database(uiuc_twin_otter_linear());
   AircraftSetup flown_setup;
-  flown_setup.mass = twin_otter_mass();
+  flown_setup.mass = aircraft::twin_otter().analysis_mass();
   flown_setup.corrections.cz = 0.02;
   flown_setup.corrections.cm = -0.004;
   flown_setup.corrections.cx = 0.003;
@@ -228,7 +228,7 @@ TEST_CASE("a replay flies in the day's air: the record's density over the standa
           "[replay]") {
   const AeroDatabase db = make_linear_database(uiuc_twin_otter_linear());
   AircraftSetup setup;
-  setup.mass = twin_otter_mass();
+  setup.mass = aircraft::twin_otter().analysis_mass();
   const TrimResult t = level_trim(db, setup);
   const std::vector<double> time = time_base(2.0);
   const double rho = standard_atmosphere(kAltitude).density_kg_m3 * 1.04;

@@ -40,5 +40,5 @@ add_library(tailsim_workflows STATIC
 tailsim_module(tailsim_workflows workflows)
 target_link_libraries(tailsim_workflows
   PUBLIC tailsim_core tailsim_flight_data tailsim_estimation tailsim_windtunnel_data
-         tailsim_database_builder tailsim_simulator tailsim_report tailsim_synthetic
+         tailsim_database_builder tailsim_simulator tailsim_aircraft tailsim_report tailsim_synthetic
   PRIVATE $<BUILD_INTERFACE:tailsim_version> tomlplusplus::tomlplusplus fmt::fmt Ceres::ceres)

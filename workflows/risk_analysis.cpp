@@ -9,7 +9,7 @@
 #include "core/numerical_error.h"
 #include "simulator/batch.h"
 #include "simulator/tail_limits.h"
-#include "simulator/twin_otter_mass.h"
+#include "aircraft/twin_otter.h"
 #include "simulator/vn_diagram.h"
 #include "workflows/rank_correlation.h"
 
@@ -43,7 +43,7 @@ void add_vn(const AeroDatabase& db, const simulator::PushoverRequest& r, PointOu
   using simulator::VnStatus;
   simulator::VnOptions options;
   options.altitude = r.altitude;
-  options.mass = simulator::twin_otter_mass(r.weight_lb);
+  options.mass = aircraft::twin_otter().mass_at(r.weight_lb);
   options.ice = r.ice;
   try {
     simulator::VnCondition condition;  // thrust_coefficient unset: level flight, CT free

@@ -35,9 +35,9 @@
 #include "simulator/aero_buildup.h"
 #include "simulator/aircraft_model.h"
 #include "simulator/linear_database.h"
+#include "simulator/loading_table.h"
 #include "simulator/simulation.h"
 #include "simulator/trim.h"
-#include "simulator/twin_otter_mass.h"
 
 namespace {
 
@@ -572,7 +572,11 @@ TEST_CASE("the downwash-lag system steps tailsim's lag equation from the previou
 const AeroDatabase& flying() {
   static const AeroDatabase db = [] {
     const AeroDatabase l = simulator::make_linear_database(simulator::uiuc_twin_otter_linear());
-    const simulator::MassProperties<double> m = simulator::twin_otter_mass(10000.0);
+    // Seed Table 3.1 at 10,000 lb (its two loadings, data/aircraft/dhc6_twin_otter.toml).
+    const simulator::MassProperties<double> m = simulator::LoadingTable{
+        {{9943.0, 26189.0, 33459.0, 47918.0, 1490.0},
+         {10957.0, 26659.0, 34649.0, 51648.0,
+          1560.0}}}.at(10000.0);
     const AircraftMassProperties mp{
         m.mass, m.ixx, m.iyy, m.izz, m.ixz, CgLocation{5.2, 1.1}, "test: seed Table 3.1"};
     return AeroDatabase(l.identity(), l.wing(), l.tail_geometry(), l.wing_body(),

@@ -14,7 +14,7 @@
 #include "simulator/linear_database.h"
 #include "simulator/test/short_period_reference.h"
 #include "simulator/trim.h"
-#include "simulator/twin_otter_mass.h"
+#include "aircraft/twin_otter.h"
 
 using namespace tailsim;
 using namespace tailsim::simulator;
@@ -100,7 +100,7 @@ TEST_CASE(
     "[flight_modes]") {
   const AeroDatabase db = make_linear_database(uiuc_twin_otter_linear());
   AircraftSetup setup;
-  setup.mass = twin_otter_mass();
+  setup.mass = aircraft::twin_otter().analysis_mass();
   const double speed = 55.0;
   const TrimResult t = simulator::test::level_trim(db, setup, speed, 7000.0 * units::kFoot);
   const LinearModel lin = linearize(db, setup, t);

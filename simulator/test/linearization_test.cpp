@@ -16,7 +16,7 @@
 #include "simulator/rk4.h"
 #include "simulator/test/short_period_reference.h"
 #include "simulator/trim.h"
-#include "simulator/twin_otter_mass.h"
+#include "aircraft/twin_otter.h"
 
 using namespace tailsim;
 using namespace tailsim::simulator;
@@ -29,7 +29,7 @@ constexpr double kAltitude = 7000.0 * units::kFoot;
 
 AircraftSetup twin_otter() {
   AircraftSetup s;
-  s.mass = twin_otter_mass();
+  s.mass = aircraft::twin_otter().analysis_mass();
   return s;
 }
 

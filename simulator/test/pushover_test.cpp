@@ -12,7 +12,7 @@
 #include "simulator/pushover_run.h"
 #include "simulator/simulation.h"
 #include "simulator/trim.h"
-#include "simulator/twin_otter_mass.h"
+#include "aircraft/twin_otter.h"
 #include "synthetic/reference_twin_otter.h"
 
 namespace tailsim::simulator {
@@ -28,6 +28,8 @@ const AeroDatabase& reference() {
 PushoverAssessment fly(double flap_deg, double kcas, IceState ice, PushoverCommandMode mode,
                        PushoverProfile profile = zero_g_pushover_profile()) {
   PushoverRequest r;
+  r.weight_lb = 10000.0;
+  r.loadings = aircraft::twin_otter().loadings;
   r.flap = flap_deg * kDeg;
   r.ice = ice;
   r.calibrated_airspeed = kcas * units::kKnot;
@@ -40,6 +42,8 @@ PushoverAssessment fly(double flap_deg, double kcas, IceState ice, PushoverComma
 PushoverRun run(double flap_deg, double kcas, IceState ice, PushoverCommandMode mode,
                 PushoverProfile profile = zero_g_pushover_profile()) {
   PushoverRequest r;
+  r.weight_lb = 10000.0;
+  r.loadings = aircraft::twin_otter().loadings;
   r.flap = flap_deg * kDeg;
   r.ice = ice;
   r.calibrated_airspeed = kcas * units::kKnot;
@@ -208,6 +212,8 @@ namespace {
 TEST_CASE("a pushover battery equals the serial runs, for any thread count",
           "[pushover][battery]") {
   PushoverRequest base;
+  base.weight_lb = 10000.0;
+  base.loadings = aircraft::twin_otter().loadings;
   base.command = PushoverCommandMode::stick;
   const std::vector<double> flaps{0.0, 20.0 * units::kDegree};
   const std::vector<double> speeds{100.0 * units::kKnot};
@@ -254,7 +260,7 @@ std::vector<double> doublet_nz(double flap_deg, double kcas, IceState ice, doubl
                                double duration) {
   AircraftSetup clean;
   clean.flap = flap_deg * kDeg;
-  clean.mass = twin_otter_mass(10000.0);
+  clean.mass = aircraft::twin_otter().mass_at(10000.0);
   AircraftSetup s = clean;
   s.ice = ice;
   TrimRequest q;

@@ -12,7 +12,7 @@
 #include "core/units.h"
 #include "simulator/linear_database.h"
 #include "simulator/rk4.h"
-#include "simulator/twin_otter_mass.h"
+#include "aircraft/twin_otter.h"
 
 using namespace tailsim;
 using namespace tailsim::simulator;
@@ -26,7 +26,7 @@ constexpr double kAltitude = 7000.0 * units::kFoot;  // the seed's analysis alti
 
 AircraftSetup twin_otter() {
   AircraftSetup s;
-  s.mass = twin_otter_mass();
+  s.mass = aircraft::twin_otter().analysis_mass();
   return s;
 }
 
@@ -288,12 +288,12 @@ TEST_CASE("trim: no trim is a status with the reason", "[trim]") {
 }
 
 TEST_CASE("twin otter mass properties follow seed Table 3.1", "[trim]") {
-  const MassProperties<double> low = twin_otter_mass(9943.0), high = twin_otter_mass(10957.0);
+  const MassProperties<double> low = aircraft::twin_otter().mass_at(9943.0), high = aircraft::twin_otter().mass_at(10957.0);
   CHECK(low.mass == Approx(9943.0 * 0.45359237).epsilon(1e-15));
   CHECK(low.iyy == 33459.0);
   CHECK(high.izz == 51648.0);
-  const MassProperties<double> mid = twin_otter_mass(0.5 * (9943.0 + 10957.0));
+  const MassProperties<double> mid = aircraft::twin_otter().mass_at(0.5 * (9943.0 + 10957.0));
   CHECK(mid.ixx == Approx(0.5 * (26189.0 + 26659.0)));
-  CHECK(twin_otter_mass(8000.0).ixz == 1490.0);  // held outside the table
-  CHECK_THROWS(twin_otter_mass(0.0));
+  CHECK(aircraft::twin_otter().mass_at(8000.0).ixz == 1490.0);  // held outside the table
+  CHECK_THROWS(aircraft::twin_otter().mass_at(0.0));
 }

@@ -9,7 +9,7 @@
 #include "core/units.h"
 #include "simulator/linear_database.h"
 #include "simulator/trim.h"
-#include "simulator/twin_otter_mass.h"
+#include "aircraft/twin_otter.h"
 #include "synthetic/reference_twin_otter.h"
 
 namespace {
@@ -56,7 +56,7 @@ struct ClosedForm {
 
 VnOptions options(IceState ice) {
   VnOptions o;
-  o.mass = twin_otter_mass(10000.0);
+  o.mass = aircraft::twin_otter().mass_at(10000.0);
   o.ice = ice;
   return o;
 }
@@ -121,7 +121,7 @@ TEST_CASE("a push-over trim past the reference tail's elevator stop is an elevat
   // the elevator limit (the V-n diagram's elevator_limit), not a failure to converge.
   const AeroDatabase db = synthetic::reference_twin_otter();
   AircraftSetup setup;
-  setup.mass = twin_otter_mass();
+  setup.mass = aircraft::twin_otter().analysis_mass();
   TrimRequest r;
   r.airspeed = 100.0 * kKt;
   r.calibrated = true;
