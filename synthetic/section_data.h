@@ -35,4 +35,13 @@ struct SyntheticOptions {
 /// Every run of the synthetic OSU Twin Otter section-1 data set, provenance synthetic.
 windtunnel_data::SectionDataSet synthetic_osu_twin_otter(const SyntheticOptions& options = {});
 
+/// The SYNTHETIC trainer's tailplane (synthetic/reference_trainer.h; not a real aircraft),
+/// the same model with its own published-like parameter set (model 2): a thinner
+/// symmetric section (Cl = 0 and Cm = 0 at alpha = 0, de = 0), a 38 % chord elevator at
+/// -25, -15, -5, 0, +10, +20 deg, clean stall -14 deg at Clmax -1.15, glaze horn ice (stall
+/// -6 deg, Cl -0.48, abrupt hinge rise 0.03, Ch excess over clean 0.06 at alpha = -15 deg
+/// and de = +20), ice `clean` and `glaze`, 90 kt (Re 2.2e6) and 55 kt (Re 1.35e6, the clean
+/// section stalls 1.5 deg higher), restoring hinge moments at every deflection.
+windtunnel_data::SectionDataSet synthetic_trainer_tail(const SyntheticOptions& options = {});
+
 }  // namespace tailsim::synthetic

@@ -1,7 +1,10 @@
-// tailsim_generate_section_data: writes the SYNTHETIC OSU Twin Otter tailplane section data
-// set (synthetic/section_data.h) as CSV or HDF5, chosen by the extension.
-//   tailsim_generate_section_data [--seed N] [--no-noise] OUTPUT.csv|OUTPUT.h5
-// The shipped data/windtunnel/osu_twin_otter_synthetic.csv is this with the defaults.
+// tailsim_generate_section_data: writes a SYNTHETIC tailplane section data set
+// (synthetic/section_data.h) as CSV or HDF5, chosen by the extension: the OSU-like Twin
+// Otter's (the default) or the SYNTHETIC trainer's.
+//   tailsim_generate_section_data [--aircraft twin-otter|trainer] [--seed N] [--no-noise]
+//                                 OUTPUT.csv|OUTPUT.h5
+// The shipped data/windtunnel/osu_twin_otter_synthetic.csv is this with the defaults,
+// data/windtunnel/trainer_tail_synthetic.csv with --aircraft trainer.
 
 #include <cstdint>
 #include <cstdio>
@@ -19,12 +22,19 @@ int main(int argc, char** argv) {
   using namespace tailsim::windtunnel_data;
   using namespace tailsim::synthetic;
   SyntheticOptions options;
+  std::string aircraft = "twin-otter";
   std::filesystem::path output;
   CLI::App app{
-      "Writes the SYNTHETIC OSU Twin Otter tailplane section data set (docs/windtunnel-data.md) "
-      "as CSV or HDF5, chosen by the extension. The shipped "
-      "data/windtunnel/osu_twin_otter_synthetic.csv is this with the defaults.",
+      "Writes a SYNTHETIC tailplane section data set (docs/windtunnel-data.md) as CSV or HDF5, "
+      "chosen by the extension. The shipped data/windtunnel/osu_twin_otter_synthetic.csv is "
+      "this with the defaults, data/windtunnel/trainer_tail_synthetic.csv with --aircraft "
+      "trainer.",
       "tailsim_generate_section_data"};
+  app.add_option("--aircraft", aircraft,
+                 "twin-otter: the OSU-like Twin Otter tailplane; trainer: the SYNTHETIC "
+                 "trainer's (not a real aircraft)")
+      ->check(CLI::IsMember({"twin-otter", "trainer"}))
+      ->capture_default_str();
   app.add_option("--seed", options.seed, "Random seed of the measurement scatter")
       ->capture_default_str();
   app.add_flag_callback(
@@ -32,7 +42,8 @@ int main(int argc, char** argv) {
   app.add_option("OUTPUT", output, "OUTPUT.csv, OUTPUT.h5 or OUTPUT.hdf5")->required();
   if (const auto stop = tailsim::synthetic::parse_command_line(app, argc, argv)) return *stop;
   try {
-    const SectionDataSet data = synthetic_osu_twin_otter(options);
+    const SectionDataSet data =
+        aircraft == "trainer" ? synthetic_trainer_tail(options) : synthetic_osu_twin_otter(options);
     const std::string ext = output.extension().string();
     if (ext == ".csv") {
       write_section_csv(output, data);
