@@ -15,8 +15,8 @@
 ///      a CDmin increment, Cm extrapolated linearly in flap.
 ///   3. downwash: DATCOM (downwash.h) from the wing's lift = aircraft CL (lowest CT) minus
 ///      the fuselage and propeller normal force; the power effect at the propeller thrust
-///      coefficient CT_prop = CT S V^2/(4 n^2 D^4) (two engines), which makes it
-///      speed-independent; clamped past +-16 deg.
+///      coefficient CT_prop = CT S V^2/(2 N n^2 D^4) for N engines of equal thrust
+///      (BuildInputs::engines), which makes it speed-independent; clamped past +-16 deg.
 ///   4. eta_t(flap, CT) from Cmde matching: the 1/sigma^2-weighted mean over the fitted
 ///      breakpoints of Cmde / (dCm_tail/dde at eta = 1, +- 5 deg about the reference
 ///      elevator); iced = iced_eta_factor x clean.
@@ -70,6 +70,9 @@ struct BuildInputs {
   DataCoverage coverage{};  ///< for the tables' envelopes (build_envelope.h)
   /// Recorded in the database as they are (nothing: not recorded).
   std::optional<AircraftMassProperties> mass_properties;
+  /// N, the propellers sharing the thrust equally (aircraft::Propulsion::engines); 2: the
+  /// Twin Otter's.
+  int engines = 2;
 };
 
 struct ConfigurationReport {
@@ -90,8 +93,8 @@ struct BuildResult {
   BuildReport report;
 };
 
-/// Throws InputError for invalid totals (estimated_totals.h), a flap without a CLmax, an
-/// extra flap below the lowest tested one, or a failing step (naming it).
+/// Throws InputError for invalid totals (estimated_totals.h), fewer than one engine, a flap
+/// without a CLmax, an extra flap below the lowest tested one, or a failing step (naming it).
 BuildResult build_database(const BuildInputs& inputs);
 
 }  // namespace tailsim::database_builder
