@@ -1,11 +1,14 @@
 # tailsim_synthetic: the SYNTHETIC data tailsim makes for itself, kept apart from the
 # modules that judge data: OSU-like tailplane section data (section_data.h), the reference
-# Twin Otter model built from them (reference_twin_otter.h) and the flight-test campaign
-# flown on it (campaign_generator.h). Uses every domain module; only workflows, the
+# Twin Otter model built from them (reference_twin_otter.h), the SYNTHETIC trainer
+# (reference_trainer.h), both by name (builtin_reference.h), and the flight-test campaigns
+# flown on them (campaign_generator.h). Uses every domain module; only workflows, the
 # command line, tests and benchmarks use it.
 add_library(tailsim_synthetic STATIC
   section_data.cpp
   reference_twin_otter.cpp
+  reference_trainer.cpp
+  builtin_reference.cpp
   campaign_generator.cpp
 )
 tailsim_module(tailsim_synthetic synthetic)

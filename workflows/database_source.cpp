@@ -1,17 +1,21 @@
 #include "workflows/database_source.h"
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "core/input_error.h"
 #include "database_builder/registry.h"
 #include "database_builder/registry_path.h"
 #include "database_builder/semantic_version.h"
-#include "synthetic/reference_twin_otter.h"
+#include "synthetic/builtin_reference.h"
 
 namespace tailsim::workflows {
 
 AeroDatabase load_database(std::string_view spec, const std::filesystem::path& registry) {
-  if (spec == "reference") return synthetic::reference_twin_otter();
+  const std::vector<std::string> builtin = synthetic::builtin_reference_specs();
+  if (std::find(builtin.begin(), builtin.end(), spec) != builtin.end())
+    return synthetic::builtin_reference(spec);
   if (database_builder::parse_semantic_version(spec))
     return read_aero_database(database_builder::Registry(registry).resolve(spec));
   return read_aero_database(

@@ -1,6 +1,7 @@
 #pragma once
 /// What a `--db` option names (cli-contract "Additions for the second wave"): `reference`
-/// (the built-in reference Twin Otter model), a published version `X.Y.Z` of the registry
+/// (the built-in reference Twin Otter model), `reference-trainer` (the SYNTHETIC trainer's
+/// built-in truth, synthetic/builtin_reference.h), a published version `X.Y.Z` of the registry
 /// `--registry DIR` (default ./tables; its SHA-256 is checked against the index), or the
 /// path of a database HDF5 file (candidate or published). A path that lies inside a
 /// registry folder is checked against that registry's index too
