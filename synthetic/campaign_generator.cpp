@@ -11,6 +11,7 @@
 #include <string>
 #include <utility>
 
+#include "aircraft/twin_otter.h"
 #include "core/atmosphere.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
@@ -20,11 +21,13 @@
 #include "simulator/batch.h"
 #include "simulator/simulation.h"
 #include "simulator/trim.h"
-#include "aircraft/twin_otter.h"
+#include "synthetic/reference_trainer.h"
 #include "synthetic/reference_twin_otter.h"
 
 namespace tailsim::synthetic {
 namespace {
+
+constexpr const char* kTwinOtterLabel = "DHC-6 Twin Otter (SYNTHETIC)";
 
 using flight_data::Channel;
 using flight_data::Maneuver;
@@ -144,6 +147,21 @@ constexpr double kTail = 3.0;
 
 std::string number(double v) { return fmt::format("{:.17g}", v); }
 
+// "f10_ct007_clean_cmb_e3211_a211_rdbl_90kt": configuration, axis, inputs, speed.
+std::string maneuver_id(const ManeuverPlan& m) {
+  const std::string config =
+      fmt::format("f{:02.0f}_ct{:03.0f}_{}", m.flap_deg, m.thrust_coefficient * 100.0,
+                  m.ice == IceState::clean ? "clean" : "iced");
+  std::string inputs;
+  if (m.elevator) inputs.append("_e").append(shape_tag(*m.elevator));
+  if (m.aileron) inputs.append("_a").append(shape_tag(*m.aileron));
+  if (m.rudder) inputs.append("_r").append(shape_tag(*m.rudder));
+  const char* axis = m.axis == ManeuverAxis::longitudinal ? "lon"
+                     : m.axis == ManeuverAxis::lateral    ? "lat"
+                                                          : "cmb";
+  return fmt::format("{}_{}{}_{:.0f}kt", config, axis, inputs, m.kcas_kt);
+}
+
 Channel make_channel(const char* name, const char* unit, std::vector<double> si) {
   return Channel{name, units::parse(unit), std::move(si)};
 }
@@ -230,17 +248,7 @@ std::vector<ManeuverPlan> reference_campaign_plan() {
       base.flap_deg = fs.flap;
       base.thrust_coefficient = ct;
       const auto add = [&](ManeuverPlan m) {
-        const std::string config =
-            fmt::format("f{:02.0f}_ct{:03.0f}_{}", m.flap_deg, m.thrust_coefficient * 100.0,
-                        m.ice == IceState::clean ? "clean" : "iced");
-        std::string inputs;
-        if (m.elevator) inputs.append("_e").append(shape_tag(*m.elevator));
-        if (m.aileron) inputs.append("_a").append(shape_tag(*m.aileron));
-        if (m.rudder) inputs.append("_r").append(shape_tag(*m.rudder));
-        const char* axis = m.axis == ManeuverAxis::longitudinal ? "lon"
-                           : m.axis == ManeuverAxis::lateral    ? "lat"
-                                                                : "cmb";
-        m.id = fmt::format("{}_{}{}_{:.0f}kt", config, axis, inputs, m.kcas_kt);
+        m.id = maneuver_id(m);
         plan.push_back(std::move(m));
       };
       // Clean, estimation: one combined maneuver per speed, shapes rotating so that
@@ -286,6 +294,71 @@ std::vector<ManeuverPlan> reference_campaign_plan() {
           m.axis = ManeuverAxis::longitudinal;
           m.elevator = shape(f + c / 2 + 1);
         }
+        add(m);
+      }
+      ++c;
+    }
+    ++f;
+  }
+  return plan;
+}
+
+std::vector<ManeuverPlan> trainer_campaign_plan() {
+  constexpr std::array<InputShape, 3> shapes{InputShape::doublet, InputShape::two_one_one,
+                                             InputShape::three_two_one_one};
+  const auto shape = [&](std::size_t k) { return shapes[k % 3]; };
+  struct FlapSpeeds {
+    double flap;
+    std::array<double, 5> estimation;  // KCAS, cruise down to about 1.25 Vs
+    double validation, iced;
+  };
+  // Vs (CLmax 1.45 / 1.85, 2,200 lb, 5,000 ft) = 51 / 45 KCAS. As in the Twin Otter's plan,
+  // each estimation speed puts the trim alpha near the centre of a standard 2-deg alpha bin
+  // (about -1, 0, 2, 4, 6.5 deg; docs/campaign.md) and the lowest trims above 6 deg;
+  // validation speeds trim near 2 deg, iced ones a little faster.
+  const std::array<FlapSpeeds, 2> flaps{{{0.0, {123.0, 107.0, 88.0, 76.0, 64.0}, 95.0, 100.0},
+                                         {20.0, {80.0, 75.0, 68.0, 62.0, 57.0}, 70.0, 72.0}}};
+  std::vector<ManeuverPlan> plan;
+  const auto add = [&](ManeuverPlan m) {
+    m.id = maneuver_id(m);
+    plan.push_back(std::move(m));
+  };
+  std::size_t f = 0;
+  for (const FlapSpeeds& fs : flaps) {
+    std::size_t c = 0;
+    for (const double ct : {0.0, 0.12}) {
+      ManeuverPlan base;
+      base.flap_deg = fs.flap;
+      base.thrust_coefficient = ct;
+      for (std::size_t j = 0; j < fs.estimation.size(); ++j) {
+        ManeuverPlan m = base;
+        m.axis = ManeuverAxis::combined;
+        m.kcas_kt = fs.estimation[j];
+        m.elevator = shape(j + c + 2);
+        m.aileron = shape(j + c + 1);
+        m.rudder = shape(j + c);
+        add(m);
+      }
+      ManeuverPlan v = base;
+      v.axis = ManeuverAxis::longitudinal;
+      v.kcas_kt = fs.validation;
+      v.elevator = shape(c + f + 2);
+      v.validation = true;
+      add(v);
+      if (f == 0 && c == 1) {
+        v.axis = ManeuverAxis::lateral;
+        v.elevator.reset();
+        v.aileron = shape(f + 1);
+        v.rudder = shape(f + 2);
+        add(v);
+      }
+      if (c == 0) {
+        ManeuverPlan m = base;
+        m.ice = IceState::iced;
+        m.kcas_kt = fs.iced;
+        m.validation = true;
+        m.axis = ManeuverAxis::longitudinal;
+        m.elevator = shape(f + 1);
         add(m);
       }
       ++c;
@@ -443,11 +516,12 @@ std::vector<Channel> measured_channels(const sim::SimulationHistory<double>& h,
   return channels;
 }
 
-Metadata maneuver_metadata(const AeroDatabase& truth, const ManeuverPlan& plan,
-                           const sim::AircraftSetup& setup, const CampaignOptions& options) {
+Metadata maneuver_metadata(const AeroDatabase& truth, const std::string& aircraft_label,
+                           const ManeuverPlan& plan, const sim::AircraftSetup& setup,
+                           const CampaignOptions& options) {
   Metadata md;
   md.source_file = plan.id + ".csv";
-  md.aircraft = "DHC-6 Twin Otter (SYNTHETIC)";
+  md.aircraft = aircraft_label;
   md.maneuver_id = plan.id;
   md.test_date = "synthetic";
   std::string input_list;
@@ -486,12 +560,15 @@ Metadata maneuver_metadata(const AeroDatabase& truth, const ManeuverPlan& plan,
 
 }  // namespace
 
-Maneuver generate_maneuver(const AeroDatabase& truth, const ManeuverPlan& plan, std::size_t index,
-                           const CampaignOptions& options) {
+Maneuver generate_maneuver(const AeroDatabase& truth, const aircraft::AircraftDefinition& aircraft,
+                           const std::string& aircraft_label, const ManeuverPlan& plan,
+                           std::size_t index, const CampaignOptions& options) {
   sim::AircraftSetup setup;
   setup.flap = plan.flap_deg * units::kDegree;
   setup.ice = plan.ice;
-  setup.mass = aircraft::twin_otter().analysis_mass();
+  setup.mass = aircraft.analysis_mass();
+  setup.circuit = aircraft.circuit;
+  setup.pilot = aircraft.pilot;
   const sim::TrimResult trim = trim_for(truth, setup, plan, options);
 
   const double dt = 1.0 / options.sample_rate_hz;
@@ -505,7 +582,7 @@ Maneuver generate_maneuver(const AeroDatabase& truth, const ManeuverPlan& plan, 
       fly(truth, setup, trim, plan, time, driving_surfaces(commanded, options, dt, engine));
   std::vector<Channel> channels =
       measured_channels(h, commanded, setup.flap, plan, options, engine);
-  Metadata md = maneuver_metadata(truth, plan, setup, options);
+  Metadata md = maneuver_metadata(truth, aircraft_label, plan, setup, options);
 
   // The coefficient columns as an analyst computes them from the measurements (the
   // SIDPAC files' CX..Cn): tailsim's own conditioning, rates differentiated after
@@ -519,6 +596,11 @@ Maneuver generate_maneuver(const AeroDatabase& truth, const ManeuverPlan& plan, 
   channels.push_back(make_channel("Cm", "1", c.Cm));
   channels.push_back(make_channel("Cn", "1", c.Cn));
   return Maneuver(std::move(md), std::move(channels));
+}
+
+Maneuver generate_maneuver(const AeroDatabase& truth, const ManeuverPlan& plan, std::size_t index,
+                           const CampaignOptions& options) {
+  return generate_maneuver(truth, aircraft::twin_otter(), kTwinOtterLabel, plan, index, options);
 }
 
 void write_maneuver_csv(const std::filesystem::path& path, const Maneuver& m) {
@@ -593,6 +675,20 @@ constexpr const char* kRecoveryBounds =
     "\"lateral/Cn_beta\" = 0.01, \"lateral/Cn_p\" = 0.04, \"lateral/Cn_r\" = 0.03, "
     "\"lateral/Cn_da\" = 0.01, \"lateral/Cn_dr\" = 0.02";
 
+// The trainer's bounds, the same rule as the Twin Otter's, scaled (docs/campaign.md): the
+// force and moment tables and the lateral derivatives keep the Twin Otter's absolute bounds
+// (the same sensors, noise and turbulence on coefficients of the same size); the pitch-rate
+// derivatives scale with the size of the trainer's (Cmq -12.4 against -34.2: 15 x 0.36).
+constexpr const char* kTrainerRecoveryBounds =
+    "\"wing_body/CX_wb\" = 0.01, \"wing_body/CZ_wb\" = 0.02, \"wing_body/Cm_wb\" = 0.03, "
+    "\"wing_body/CZq_wb\" = 5.5, \"wing_body/Cmq_wb\" = 5.5, "
+    "\"lateral/CY_beta\" = 0.02, \"lateral/CY_p\" = 0.05, \"lateral/CY_r\" = 0.05, "
+    "\"lateral/CY_da\" = 0.02, \"lateral/CY_dr\" = 0.02, "
+    "\"lateral/Cl_beta\" = 0.02, \"lateral/Cl_p\" = 0.06, \"lateral/Cl_r\" = 0.05, "
+    "\"lateral/Cl_da\" = 0.02, \"lateral/Cl_dr\" = 0.01, "
+    "\"lateral/Cn_beta\" = 0.01, \"lateral/Cn_p\" = 0.04, \"lateral/Cn_r\" = 0.03, "
+    "\"lateral/Cn_da\" = 0.01, \"lateral/Cn_dr\" = 0.02";
+
 // The real NASA maneuvers the pipeline estimates and replays, with their output-error models.
 constexpr std::array<std::pair<const char*, const char*>, 6> kNasaManeuvers{{
     {"totter_f1_017_data.csv", "sidpac-lat"},
@@ -603,24 +699,20 @@ constexpr std::array<std::pair<const char*, const char*>, 6> kNasaManeuvers{{
     {"totter_9752ed20_data.csv", "sidpac-lon"},
 }};
 
-std::string campaign_toml(const AeroDatabase& truth, const std::vector<ManeuverPlan>& plan,
-                          const std::vector<std::string>& files, const CampaignOptions& o) {
+std::string campaign_toml(const CampaignDefinition& c, const std::vector<std::string>& files,
+                          const CampaignOptions& o) {
+  const AeroDatabase& truth = c.truth;
+  const std::vector<ManeuverPlan>& plan = c.plan;
   const SensorNoise noise;
   const Turbulence turb;
   const SensorBiases b = campaign_biases();
   std::string t;
-  t += "# The SYNTHETIC reference flight-test campaign (docs/campaign.md). Generated by\n";
+  t += fmt::format("# {} (docs/campaign.md). Generated by\n", c.title);
   t += "# tailsim_generate_campaign from the simulator and the truth database below; do not\n";
   t += "# edit: regenerate (a test checks the files are what the generator makes).\n\n";
   t += "[campaign]\n";
-  t += "name = \"twin-otter-reference-campaign\"\n";
-  t += "description = \"SYNTHETIC Twin Otter flight-test campaign: flaps 0/10/20 deg, CT "
-       "0/0.07/0.14, "
-       "clean and iced tail, doublet, 2-1-1 and 3-2-1-1 inputs on every axis; estimation: clean "
-       "combined "
-       "(elevator, aileron, rudder in one record) maneuvers at five speeds per configuration; "
-       "validation: "
-       "held-out clean and iced-tail maneuvers\"\n";
+  t += fmt::format("name = {}\n", toml_string(c.name));
+  t += fmt::format("description = {}\n", toml_string(c.description));
   t += "synthetic = true\n";
   t += "generator = \"tailsim_generate_campaign\"\n";
   t += fmt::format("seed = {}\n", o.seed);
@@ -630,9 +722,7 @@ std::string campaign_toml(const AeroDatabase& truth, const std::vector<ManeuverP
   t += "[truth]\n";
   t += fmt::format("database = {}\n", toml_string(truth.identity().name));
   t += fmt::format("kind = {}\n", toml_string(std::string(to_string(truth.identity().kind))));
-  // The function's name when the campaign was first generated (now
-  // synthetic::reference_twin_otter()); kept so that data/campaign/ regenerates byte for byte.
-  t += "source = \"database_builder::reference_twin_otter() (tailsim db show reference)\"\n";
+  t += fmt::format("source = {}\n", toml_string(c.truth_source));
   t += fmt::format("description = {}\n\n", toml_string(truth.identity().description));
   t += "[sensors]  # white-noise standard deviations\n";
   t += fmt::format("airspeed_m_s = {:g}\nalpha_beta_deg = {:g}\nrates_deg_s = {:g}\n",
@@ -666,16 +756,21 @@ std::string campaign_toml(const AeroDatabase& truth, const std::vector<ManeuverP
   t += "[acceptance.peaks]\ntrim_alpha_deg = 0.2\npeak_alpha_deg = 0.5\npeak_time_s = 0.1\n";
   t += "# Truth recovery: max |candidate - truth| over the tested range, in the tables' units.\n";
   t += "[acceptance.truth_recovery]\nmax_abs = { ";
-  t += kRecoveryBounds;
+  t += c.recovery_bounds;
   t += " }\n\n";
   t += "# The pipeline (tailsim pipeline, docs/pipeline.md): the build campaign supplying "
        "geometry,\n";
   t += "# tail section data and build options (its totals are replaced by this campaign's\n";
-  t += "# estimates), and the real NASA maneuvers (never copied here) estimated by output error\n";
-  t += "# and replayed when their folder, beside the checkout, exists.\n";
-  t += "[pipeline]\nbuild = \"../campaigns/twin_otter.toml\"\n";
-  t += "nasa_folder = \"../../../shared/data/nasa-twin-otter\"\n";
-  for (const auto& [file, model] : kNasaManeuvers)
+  if (c.nasa.empty()) {
+    t += "# estimates).\n";
+  } else {
+    t += "# estimates), and the real NASA maneuvers (never copied here) estimated by output "
+         "error\n";
+    t += "# and replayed when their folder, beside the checkout, exists.\n";
+  }
+  t += fmt::format("[pipeline]\nbuild = {}\n", toml_string(c.build));
+  if (!c.nasa_folder.empty()) t += fmt::format("nasa_folder = {}\n", toml_string(c.nasa_folder));
+  for (const auto& [file, model] : c.nasa)
     t += fmt::format("[[pipeline.nasa]]\nfile = \"{}\"\nmodel = \"{}\"\n", file, model);
   t += "\n";
   for (std::size_t i = 0; i < plan.size(); ++i) {
@@ -696,12 +791,62 @@ std::string campaign_toml(const AeroDatabase& truth, const std::vector<ManeuverP
 
 }  // namespace
 
-CampaignSummary generate_campaign(const std::filesystem::path& directory,
+CampaignDefinition twin_otter_campaign() {
+  std::vector<std::pair<std::string, std::string>> nasa;
+  for (const auto& [file, model] : kNasaManeuvers) nasa.emplace_back(file, model);
+  return CampaignDefinition{
+      .aircraft = aircraft::twin_otter(),
+      .aircraft_label = kTwinOtterLabel,
+      .truth = synthetic::reference_twin_otter(),
+      .plan = reference_campaign_plan(),
+      .title = "The SYNTHETIC reference flight-test campaign",
+      .name = "twin-otter-reference-campaign",
+      .description =
+          "SYNTHETIC Twin Otter flight-test campaign: flaps 0/10/20 deg, CT 0/0.07/0.14, clean "
+          "and iced tail, doublet, 2-1-1 and 3-2-1-1 inputs on every axis; estimation: clean "
+          "combined (elevator, aileron, rudder in one record) maneuvers at five speeds per "
+          "configuration; validation: held-out clean and iced-tail maneuvers",
+      // The function's name when the campaign was first generated (now
+      // synthetic::reference_twin_otter()); kept so that data/campaign/ regenerates byte for
+      // byte.
+      .truth_source = "database_builder::reference_twin_otter() (tailsim db show reference)",
+      .recovery_bounds = kRecoveryBounds,
+      .build = "../campaigns/twin_otter.toml",
+      .nasa_folder = "../../../shared/data/nasa-twin-otter",
+      .nasa = std::move(nasa)};
+}
+
+CampaignDefinition trainer_campaign() {
+  return CampaignDefinition{
+      .aircraft = synthetic::reference_trainer_aircraft(),
+      .aircraft_label = "synthetic-trainer (SYNTHETIC single-engine trainer, not a real aircraft)",
+      .truth = synthetic::reference_trainer(),
+      .plan = trainer_campaign_plan(),
+      .title = "The SYNTHETIC trainer's flight-test campaign, NOT A REAL AIRCRAFT",
+      .name = "trainer-reference-campaign",
+      .description =
+          "SYNTHETIC flight-test campaign of the SYNTHETIC single-engine trainer (not a real "
+          "aircraft): flaps 0/20 deg, CT 0/0.12, clean and iced tail, doublet, 2-1-1 and "
+          "3-2-1-1 inputs on every axis; estimation: clean combined (elevator, aileron, rudder "
+          "in one record) maneuvers at five speeds per configuration; validation: held-out "
+          "clean and iced-tail maneuvers",
+      .truth_source = "synthetic::reference_trainer() (tailsim db show reference-trainer)",
+      .recovery_bounds = kTrainerRecoveryBounds,
+      .build = "build.toml",
+      .nasa_folder = {},
+      .nasa = {}};
+}
+
+CampaignSummary generate_campaign(const CampaignDefinition& campaign,
+                                  const std::filesystem::path& directory,
                                   const CampaignOptions& options, unsigned threads) {
-  const AeroDatabase truth = synthetic::reference_twin_otter();
-  const std::vector<ManeuverPlan> plan = reference_campaign_plan();
+  const std::vector<ManeuverPlan>& plan = campaign.plan;
   const std::vector<Maneuver> maneuvers = simulator::parallel_map(
-      plan.size(), [&](std::size_t i) { return generate_maneuver(truth, plan[i], i, options); },
+      plan.size(),
+      [&](std::size_t i) {
+        return generate_maneuver(campaign.truth, campaign.aircraft, campaign.aircraft_label,
+                                 plan[i], i, options);
+      },
       threads);
   std::filesystem::create_directories(directory);
   CampaignSummary summary;
@@ -711,7 +856,7 @@ CampaignSummary generate_campaign(const std::filesystem::path& directory,
     summary.bytes += std::filesystem::file_size(directory / file);
     summary.files.push_back(file);
   }
-  const std::string toml = campaign_toml(truth, plan, summary.files, options);
+  const std::string toml = campaign_toml(campaign, summary.files, options);
   write_file_atomically(directory / "campaign.toml", Publish::replace,
                         [&](const std::filesystem::path& temp) {
                           std::ofstream out(temp, std::ios::binary);
@@ -725,6 +870,11 @@ CampaignSummary generate_campaign(const std::filesystem::path& directory,
                         });
   summary.bytes += std::filesystem::file_size(directory / "campaign.toml");
   return summary;
+}
+
+CampaignSummary generate_campaign(const std::filesystem::path& directory,
+                                  const CampaignOptions& options, unsigned threads) {
+  return generate_campaign(twin_otter_campaign(), directory, options, threads);
 }
 
 }  // namespace tailsim::synthetic

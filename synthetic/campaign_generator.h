@@ -1,7 +1,8 @@
 #pragma once
-/// The SYNTHETIC reference flight-test campaign (docs/campaign.md): maneuvers flown by the
-/// simulator against a truth database (the built-in reference Twin Otter, nonlinear in
-/// alpha with stall, clean and iced tail), sampled at 50 Hz, with sensor noise, constant
+/// The SYNTHETIC flight-test campaigns (docs/campaign.md): maneuvers flown by the simulator
+/// against a truth database (the built-in reference Twin Otter, or the SYNTHETIC trainer's
+/// truth, synthetic/reference_trainer.h: nonlinear in alpha with stall, clean and iced tail)
+/// at the aircraft's analysis weight, sampled at 50 Hz, with sensor noise, constant
 /// sensor biases and light turbulence, written as tailsim flight-data CSV files (one per
 /// maneuver, docs/data-formats.md) plus a campaign TOML listing the maneuvers, their
 /// estimation/validation split, the truth database and the seed.
@@ -20,8 +21,10 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "aircraft/aircraft_definition.h"
 #include "core/aero_database.h"
 #include "core/units.h"
 #include "flight_data/maneuver.h"
@@ -58,6 +61,13 @@ struct ManeuverPlan {
 /// lateral-directional at CT 0.07), plus a held-out clean lateral-directional one at CT 0.07.
 std::vector<ManeuverPlan> reference_campaign_plan();
 
+/// The SYNTHETIC trainer's plan (docs/campaign.md): flaps 0 and 20 deg x CT 0 and 0.12; per
+/// configuration five clean combined maneuvers for estimation from cruise down to about
+/// 1.25 Vs (trim alpha about -1 .. +7 deg); for validation a held-out clean longitudinal
+/// maneuver per configuration, a clean lateral-directional one at flaps 0, CT 0.12, and an
+/// iced-tail longitudinal one at flaps 0 and at flaps 20 (CT 0).
+std::vector<ManeuverPlan> trainer_campaign_plan();
+
 /// Input schedule of a maneuver: start time and unit width of each surface's input (s),
 /// amplitude (rad), and the record length (s).
 struct InputTiming {
@@ -87,9 +97,15 @@ struct SensorBiases {
 };
 SensorBiases campaign_biases();
 
-/// Flies maneuver `index` of `plan` against `truth` and returns it as recorded (channels
-/// in the CSV's units, metadata as the CSV carries it). Throws InputError when the trim
-/// fails.
+/// Flies maneuver `index` of `plan` against `truth` as `aircraft` (its analysis weight's
+/// mass, its elevator circuit and pilot) and returns it as recorded (channels in the CSV's
+/// units, metadata as the CSV carries it, `aircraft_label` as its aircraft). Throws
+/// InputError when the trim fails.
+flight_data::Maneuver generate_maneuver(const AeroDatabase& truth,
+                                        const aircraft::AircraftDefinition& aircraft,
+                                        const std::string& aircraft_label, const ManeuverPlan& plan,
+                                        std::size_t index, const CampaignOptions& options);
+/// The same as the Twin Otter (aircraft::twin_otter(), "DHC-6 Twin Otter (SYNTHETIC)").
 flight_data::Maneuver generate_maneuver(const AeroDatabase& truth, const ManeuverPlan& plan,
                                         std::size_t index, const CampaignOptions& options);
 
@@ -103,8 +119,33 @@ struct CampaignSummary {
   std::size_t bytes = 0;
 };
 
-/// Generates every maneuver of reference_campaign_plan() into `directory` (created if
-/// needed) and writes `directory`/campaign.toml. threads as simulator::parallel_map.
+/// One SYNTHETIC campaign: the aircraft it is flown as, its truth, its plan and what its
+/// campaign.toml says (title, name, description, the truth's source, the truth-recovery bounds in
+/// the tables' units, the pipeline's build campaign and any real NASA maneuvers).
+struct CampaignDefinition {
+  aircraft::AircraftDefinition aircraft;
+  std::string aircraft_label;  ///< the records' `# aircraft:`
+  AeroDatabase truth;
+  std::vector<ManeuverPlan> plan;
+  std::string title;  ///< campaign.toml's first line
+  std::string name, description;
+  std::string truth_source;
+  std::string recovery_bounds;  ///< TOML inline-table body: "\"wing_body/CX_wb\" = 0.01, ..."
+  std::string build;            ///< [pipeline] build, relative to the campaign file
+  std::string nasa_folder;      ///< empty: no real maneuvers
+  std::vector<std::pair<std::string, std::string>> nasa;  ///< file, output-error model
+};
+
+/// The Twin Otter's (data/campaign/) and the SYNTHETIC trainer's (data/campaigns/trainer/).
+CampaignDefinition twin_otter_campaign();
+CampaignDefinition trainer_campaign();
+
+/// Generates every maneuver of the campaign's plan into `directory` (created if needed) and
+/// writes `directory`/campaign.toml. threads as simulator::parallel_map.
+CampaignSummary generate_campaign(const CampaignDefinition& campaign,
+                                  const std::filesystem::path& directory,
+                                  const CampaignOptions& options, unsigned threads = 0);
+/// The Twin Otter's.
 CampaignSummary generate_campaign(const std::filesystem::path& directory,
                                   const CampaignOptions& options, unsigned threads = 0);
 
