@@ -17,7 +17,7 @@
 #include "database_builder/table_digest.h"
 #include "database_builder/truth_recovery.h"
 #include "simulator/batch.h"
-#include "synthetic/reference_twin_otter.h"
+#include "synthetic/builtin_reference.h"
 #include "tailsim_version.h"
 
 namespace tailsim::workflows {
@@ -86,7 +86,8 @@ std::string read_candidate(const fs::path& path) {
 
 std::optional<AeroDatabase> campaign_truth(const PipelineCampaign& campaign) {
   if (campaign.truth.empty()) return std::nullopt;
-  if (campaign.truth == "reference") return synthetic::reference_twin_otter();
+  if (synthetic::builtin_reference_spec(campaign.truth))
+    return synthetic::builtin_reference(campaign.truth);
   return read_aero_database(campaign.truth);
 }
 
@@ -126,7 +127,10 @@ CandidateAcceptance judge_candidate(const PipelineCampaign& campaign,
   std::vector<std::size_t> held_out;
   for (std::size_t i = 0; i < checks.size(); ++i)
     if (checks[i].plan.validation) held_out.push_back(i);
-  const AeroDatabase reference = synthetic::reference_twin_otter();
+  // The built-in reference of the campaign's aircraft: its truth when that is built in
+  // (the trainer's), else the reference Twin Otter.
+  const AeroDatabase reference = synthetic::builtin_reference(
+      synthetic::builtin_reference_spec(campaign.truth).value_or("reference"));
   out.validation = simulator::parallel_map(
       held_out.size(),
       [&](std::size_t k) {

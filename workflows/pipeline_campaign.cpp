@@ -6,6 +6,7 @@
 
 #include "core/units.h"
 #include "simulator/replay.h"
+#include "synthetic/builtin_reference.h"
 #include "workflows/output_error_fit.h"
 #include "workflows/toml_reader.h"
 
@@ -125,7 +126,15 @@ PipelineCampaign read_pipeline_campaign(const std::filesystem::path& path) {
   r.known(truth, {"database", "kind", "file", "source", "description"}, "[truth]");
   if (const auto kind = r.text(truth, "kind")) {
     if (*kind == "reference") {
-      c.truth = "reference";
+      // The built-in reference the campaign names (database), the Twin Otter's without one.
+      const std::string name = r.text(truth, "database").value_or("reference");
+      const std::optional<std::string> spec = synthetic::builtin_reference_spec(name);
+      if (!spec)
+        r.fail(truth.get("database")->source(), "database",
+               fmt::format("no built-in reference database '{}'", name),
+               "write database = \"reference-twin-otter\" or \"reference-trainer\", or kind = "
+               "\"file\" with file = \"truth.h5\"");
+      c.truth = *spec;
     } else if (*kind == "file") {
       c.truth = r.relative(*r.text(truth, "file", true)).string();
     } else {

@@ -76,8 +76,9 @@ struct PipelineCampaign {
   bool synthetic = false;
   std::vector<PipelineManeuver> maneuvers;  ///< file order
   std::filesystem::path build;              ///< build campaign (its totals are replaced)
-  /// "reference" (the built-in reference database) or a database .h5 path; empty: no
-  /// truth (real flight data), truth recovery is skipped.
+  /// A built-in reference database's spec (synthetic/builtin_reference.h: "reference", the
+  /// Twin Otter's, or "reference-trainer", from [truth] kind = "reference" and its database)
+  /// or a database .h5 path; empty: no truth (real flight data), truth recovery is skipped.
   std::string truth;
   std::map<std::string, TheilLimits> theil_u_max;      ///< by axis: longitudinal, lateral
   std::map<std::string, MeanTheilLimit> mean_theil_u;  ///< by axis; primary channels always set

@@ -13,7 +13,7 @@
 #include "report/figure.h"
 #include "report/html_report.h"
 #include "simulator/batch.h"
-#include "synthetic/reference_twin_otter.h"
+#include "synthetic/builtin_reference.h"
 #include "workflows/channel_display.h"
 #include "workflows/maneuver_replay.h"
 
@@ -350,15 +350,16 @@ void data_check(Document& d, const PipelineResult& r) {
 }
 
 void estimates(Document& d, const PipelineCampaign& c, const PipelineResult& r) {
+  const bool builtin_truth = synthetic::builtin_reference_spec(c.truth).has_value();
   d.heading("Estimates per alpha bin and curve fits");
   d.paragraph(fmt::format(
       "Per configuration (flap, CT) and 2-deg alpha bin, stepwise regression of each "
       "coefficient on the local variables (app/campaign_estimation.h); points are the bins' "
       "estimates with one-sigma bars (coloured-residual corrected), lines the fitted curves "
       "over the fitted range{}. {}",
-      c.truth == "reference" ? " and the truth (the reference totals, at the estimates' "
-                               "reference elevator)"
-                             : "",
+      builtin_truth ? " and the truth (the reference totals, at the estimates' "
+                      "reference elevator)"
+                    : "",
       r.estimation.skipped.empty()
           ? std::string()
           : fmt::format("{} maneuvers of another ice state were not used for the totals.",
@@ -373,8 +374,8 @@ void estimates(Document& d, const PipelineCampaign& c, const PipelineResult& r) 
           "edges are extrapolated).",
           ce.flap / kDegree, ce.thrust_coefficient, ce.covered_alpha_min / kDegree,
           ce.covered_alpha_max / kDegree));
-  const database_builder::EstimatedTotals truth = c.truth == "reference"
-                                                      ? synthetic::reference_twin_otter_totals()
+  const database_builder::EstimatedTotals truth = builtin_truth
+                                                      ? synthetic::builtin_reference_totals(c.truth)
                                                       : database_builder::EstimatedTotals{};
   const bool add_thrust = r.estimation.totals.cx_includes_thrust && !truth.cx_includes_thrust;
   if (r.estimation.configurations.empty()) return;
@@ -430,7 +431,7 @@ void estimates(Document& d, const PipelineCampaign& c, const PipelineResult& r) 
         f.series.push_back(std::move(fit));
         const auto* tc = configuration_at(truth, ce.flap, ce.thrust_coefficient);
         const auto* est = configuration_at(r.estimation.totals, ce.flap, ce.thrust_coefficient);
-        if (c.truth == "reference" && columns().contains(column.column) && !(tc && est))
+        if (builtin_truth && columns().contains(column.column) && !(tc && est))
           without_truth.push_back(ct);
         if (tc && est && columns().contains(column.column)) {
           Series t{ct + " truth", {}, {}, {}, SeriesStyle::truth, colour};
