@@ -80,6 +80,11 @@ tailsim_add_test(NAME campaign_generator_test
   LIBS tailsim_workflows nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 target_compile_definitions(campaign_generator_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
 add_dependencies(campaign_generator_test tailsim)
+tailsim_add_test(NAME trainer_campaign_test
+  SOURCES trainer_campaign_test.cpp
+  LIBS tailsim_workflows)
+target_compile_definitions(trainer_campaign_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
+add_dependencies(trainer_campaign_test tailsim)
 tailsim_add_test(NAME cli_vn_test
   SOURCES cli_vn_test.cpp
   LIBS tailsim_simulator tailsim_aircraft tailsim_synthetic nlohmann_json::nlohmann_json)
