@@ -15,6 +15,7 @@
 #include "simulator/aero_buildup.h"
 #include "simulator/linear_database.h"
 #include "simulator/trim.h"
+#include "synthetic/reference_trainer.h"
 #include "synthetic/reference_twin_otter.h"
 #include "tests/temp_dir.h"
 
@@ -351,4 +352,69 @@ TEST_CASE("the reference trims iced and with full flap", "[reference]") {
   // Flaps 40 adds about 1.0 of CL at the same alpha: 80 KTAS trims well below the clean
   // trim's 10.3 deg.
   CHECK(f.alpha < 5.0 * kDegree);
+}
+
+// The SYNTHETIC trainer (synthetic/reference_trainer.h, not a real aircraft): a second
+// aircraft through the same build, checked against the simulator's build-up as the Twin
+// Otter is.
+TEST_CASE("the trainer: wing-body + tail gives back its totals at every fitted breakpoint",
+          "[build][trainer]") {
+  const BuildInputs in = reference_trainer_inputs();
+  CHECK(in.engines == 1);
+  const AeroDatabase db = build_database(in).database;
+  CHECK(db.identity().name == "reference-trainer");
+  CHECK(db.identity().source_notes.find("NOT A REAL AIRCRAFT") != std::string::npos);
+  int points = 0;
+  for (const auto& c : in.totals.configurations)
+    for (const auto& p : c.points) {
+      const Coefficients b = buildup(db, p.alpha, p.elevator, c.flap, c.thrust_coefficient);
+      for (const auto& [got, want] :
+           {std::pair{b.cx, p.cx.value}, {b.cz, p.cz.value}, {b.cm, p.cm.value}})
+        CHECK(std::abs(got - want) / std::max(std::abs(want), b.tail_scale) < 1e-9);
+      ++points;
+    }
+  CHECK(points == 4 * 8);  // flaps 0, 20 x CT 0, 0.12 x alpha -2 .. 12 every 2 deg
+  // Its own tail and wing, not the Twin Otter's: S 174 ft^2, S_t 21.5 ft^2 at 15.1 ft.
+  const double ft = units::kFoot;
+  CHECK(db.wing().area == Approx(174.0 * ft * ft).epsilon(1e-12));
+  CHECK(db.tail_geometry().area == Approx(21.5 * ft * ft).epsilon(1e-12));
+  CHECK(db.tail_geometry().arm == Approx(15.1 * ft).epsilon(1e-12));
+  // Cmde matching gives a plausible tail efficiency for its tail and elevator.
+  for (const auto& c : in.totals.configurations) {
+    const double eta = db.tail(IceState::clean).eta(c.flap, c.thrust_coefficient);
+    CHECK(eta > 0.7);
+    CHECK(eta < 1.3);
+  }
+}
+
+// The slipstream term takes the thrust coefficient per propeller, CT S V^2/(2 N n^2 D^4)
+// (database_build.h), in DATCOM's parameter n^2 D^2 CT_prop / V^2 = CT S / (2 N D^2)
+// (downwash.h): one propeller of diameter D loads its slipstream as two of diameter
+// D / sqrt(2) do, so the two builds' downwash tables agree, and two of diameter D (half the
+// thrust each) give less power-on downwash than one.
+TEST_CASE("the slipstream's thrust coefficient is per propeller", "[build]") {
+  BuildInputs one = reference_trainer_inputs();
+  one.engines = 1;
+  BuildInputs two_small = one;
+  two_small.engines = 2;
+  two_small.power.prop_diameter = one.power.prop_diameter / std::sqrt(2.0);
+  BuildInputs two = one;
+  two.engines = 2;
+  const AeroDatabase a = build_database(one).database;
+  const AeroDatabase b = build_database(two_small).database;
+  const AeroDatabase c = build_database(two).database;
+  const double ct = 0.12;
+  for (const double alpha_deg : {0.0, 4.0, 8.0})
+    for (const double flap_deg : {0.0, 20.0}) {
+      INFO("alpha " << alpha_deg << " flap " << flap_deg);
+      const double alpha = alpha_deg * kDegree, flap = flap_deg * kDegree;
+      const double ea = a.downwash().epsilon(alpha, flap, ct, kSpeed);
+      CHECK(b.downwash().epsilon(alpha, flap, ct, kSpeed) == Approx(ea).epsilon(1e-9));
+      CHECK(c.downwash().epsilon(alpha, flap, ct, kSpeed) < ea);
+      // Power off, the propellers do not matter.
+      CHECK(c.downwash().epsilon(alpha, flap, 0.0, kSpeed) ==
+            Approx(a.downwash().epsilon(alpha, flap, 0.0, kSpeed)).epsilon(1e-12));
+    }
+  one.engines = 0;
+  CHECK_THROWS_AS(build_database(one), InputError);
 }
