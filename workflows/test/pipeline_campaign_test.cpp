@@ -181,3 +181,25 @@ TEST_CASE("every other section's keys and numbers are checked", "[pipeline_campa
     check_names(config_error([&] { read_pipeline_campaign(f); }), f, "model");
   }
 }
+
+TEST_CASE("[truth] kind = \"reference\" names a built-in database", "[pipeline_campaign]") {
+  const TempDir dir;
+  SECTION("the Twin Otter's, by its database name") {
+    CHECK(read_pipeline_campaign(campaign_with(dir, "", "")).truth == "reference");
+  }
+  SECTION("the SYNTHETIC trainer's: its own shipped campaign") {
+    const auto trainer =
+        read_pipeline_campaign(kSource / "data" / "campaigns" / "trainer" / "campaign.toml");
+    CHECK(trainer.truth == "reference-trainer");
+    CHECK(trainer.synthetic);
+    CHECK(trainer.maneuvers.size() == 27);
+    CHECK(trainer.nasa.empty());
+  }
+  SECTION("one tailsim does not have") {
+    const auto f = campaign_with(dir, "database = \"reference-twin-otter\"",
+                                 "database = \"reference-concorde\"");
+    const auto e = config_error([&] { read_pipeline_campaign(f); });
+    check_names(e, f, "database");
+    CHECK(e.problem() == "no built-in reference database 'reference-concorde'");
+  }
+}
