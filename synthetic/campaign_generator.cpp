@@ -830,7 +830,7 @@ CampaignDefinition trainer_campaign() {
           "3-2-1-1 inputs on every axis; estimation: clean combined (elevator, aileron, rudder "
           "in one record) maneuvers at five speeds per configuration; validation: held-out "
           "clean and iced-tail maneuvers",
-      .truth_source = "synthetic::reference_trainer() (tailsim db show reference-trainer)",
+      .truth_source = "synthetic::reference_trainer() (the built-in --db reference-trainer)",
       .recovery_bounds = kTrainerRecoveryBounds,
       .build = "build.toml",
       .nasa_folder = {},
