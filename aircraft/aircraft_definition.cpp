@@ -30,7 +30,7 @@ void check_aircraft(const AircraftDefinition& a) {
          "fix [geometry]");
   if (t.elevator_area > t.area || t.elevator_chord > t.chord)
     fail("the elevator is larger than the tail", "give the elevator's part of the tail");
-  if (a.propulsion.engines < 1) fail("has no engine", "give [propulsion] engines >= 1");
+  if (a.downwash_power.engines < 1) fail("has no engine", "give [propulsion] engines >= 1");
   if (!std::isfinite(a.body_normal_force_slope))
     fail("the body normal-force slope is not finite", "fix [fuselage]");
   if (a.tail_clean.deflections.empty() || a.tail_iced.deflections.empty())

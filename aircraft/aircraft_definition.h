@@ -20,12 +20,11 @@
 
 namespace tailsim::aircraft {
 
-/// Propulsion as the database build needs it: the slipstream's downwash term takes the
-/// thrust coefficient per propeller, CT_prop = CT S V^2 / (2 N n^2 D^4) for N engines of
-/// equal thrust (CT = total thrust / (qbar S)). The propeller's speed and diameter sit in
-/// `downwash_power` (database_builder::PowerEffect, with the DATCOM slipstream gains).
+/// Propulsion: the number of engines and the propellers' speed and diameter sit in
+/// `downwash_power` (database_builder::PowerEffect, with the DATCOM slipstream gains), where
+/// the slipstream's downwash term takes the thrust coefficient per propeller,
+/// CT_prop = CT S V^2 / (2 N n^2 D^4) for N engines of equal thrust (CT = T / (qbar S)).
 struct Propulsion {
-  int engines = 0;  ///< N, >= 1
   /// The thrust line passes through the c.g. along body x (the simulator's and the JSBSim
   /// export's assumption, docs/simulator.md); a file states it to say so.
   bool thrust_through_cg = true;

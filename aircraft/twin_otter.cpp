@@ -35,7 +35,7 @@ AircraftDefinition twin_otter() {
   a.tail_iced.deflections = database_builder::appendix_d_lewice();
   a.downwash = database_builder::DownwashGeometry{};
   a.downwash_power = database_builder::PowerEffect{};
-  a.propulsion = Propulsion{.engines = 2, .thrust_through_cg = true};
+  a.propulsion = Propulsion{.thrust_through_cg = true};
   a.body_normal_force_slope = 0.396 + 0.10;
   a.loadings = simulator::LoadingTable{
       {{9943.0, 26189.0, 33459.0, 47918.0, 1490.0}, {10957.0, 26659.0, 34649.0, 51648.0, 1560.0}}};

@@ -16,6 +16,7 @@ add_library(tailsim_cli STATIC
   estimate_output_error.cpp
   estimate_frequency_domain.cpp
   linear_command.cpp
+  aircraft_option.cpp
   trim_command.cpp
   vn_command.cpp
   replay_json.cpp

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/aircraft_option.h"
 #include "app/db_commands.h"
 #include "app/envelope_warnings.h"
 #include "app/exit_code.h"
@@ -33,7 +34,8 @@ using simulator::PushoverRequest;
 struct PushoverOptions {
   std::string db, ice = "clean", command = "pilot", out;
   std::string registry = "tables";
-  double flap_deg = 0.0, kcas = 0.0, alt_ft = 7000.0, weight_lb = 10000.0;
+  double flap_deg = 0.0, kcas = 0.0, alt_ft = 7000.0;
+  AircraftOptions aircraft;  ///< --aircraft, --weight-lb
   double target_nz = 0.0, lightening_fraction = 0.5;
   bool alternate = false, battery = false, json = false;
   std::vector<double> flaps{0.0, 10.0, 20.0, 30.0, 40.0};
@@ -53,9 +55,6 @@ PushoverCommandMode command_mode(const std::string& s) {
 }
 
 PushoverRequest base_request(const PushoverOptions& o) {
-  if (!(o.weight_lb > 0.0) || !std::isfinite(o.weight_lb))
-    throw InputError({.channel = "--weight-lb"}, "the weight must be positive",
-                     "give the weight in lbf, e.g. --weight-lb 10000");
   if (!(o.lightening_fraction > 0.0 && o.lightening_fraction < 1.0))
     throw InputError({.channel = "--lightening-fraction"}, "the fraction must be in (0, 1)",
                      "give e.g. --lightening-fraction 0.5");
@@ -64,7 +63,11 @@ PushoverRequest base_request(const PushoverOptions& o) {
   r.ice = o.ice == "iced" ? IceState::iced : IceState::clean;
   r.calibrated_airspeed = o.kcas * units::kKnot;
   r.altitude = o.alt_ft * units::kFoot;
-  r.weight_lb = o.weight_lb;
+  const aircraft::AircraftDefinition aircraft = command_aircraft(o.aircraft);
+  r.weight_lb = command_weight_lb(o.aircraft, aircraft);
+  r.loadings = aircraft.loadings;
+  r.circuit = aircraft.circuit;
+  r.pilot = aircraft.pilot;
   r.command = command_mode(o.command);
   r.profile =
       o.alternate ? simulator::alternate_pushover_profile() : simulator::zero_g_pushover_profile();
@@ -259,12 +262,13 @@ void add_pushover_command(CLI::App& app, int& result) {
                                      "Target load factor, g (default 0; 0.3 with --alternate)");
   cmd->add_option("--alt-ft", o->alt_ft, "Pressure altitude (standard day), ft")
       ->capture_default_str();
-  cmd->add_option("--weight-lb", o->weight_lb, "Weight, lbf")->capture_default_str();
+  add_aircraft_options(*cmd, o->aircraft);
   cmd->add_option("--lightening-fraction", o->lightening_fraction,
                   "Stick-force lightening: reduction of dFs/dn flagged, fraction")
       ->capture_default_str();
-  cmd->add_flag("--alternate", o->alternate,
-                "Hiltner's alternate pushover (1998, §6.6): direct push to 0.3 g; exit 1 if it fails");
+  cmd->add_flag(
+      "--alternate", o->alternate,
+      "Hiltner's alternate pushover (1998, §6.6): direct push to 0.3 g; exit 1 if it fails");
   cmd->add_flag("--battery", o->battery, "Run every --flaps x --kcas-list x ice combination");
   cmd->add_option("--flaps", o->flaps, "Battery flap deflections, deg")
       ->delimiter(',')

@@ -1,4 +1,5 @@
 #include "app/replay_command.h"
+#include "app/aircraft_option.h"
 
 #include <fmt/format.h>
 
@@ -31,6 +32,7 @@ using Json = nlohmann::ordered_json;
 
 struct ReplayOptions {
   std::string db;
+  AircraftOptions aircraft;  ///< --aircraft: for records without mass properties
   std::string registry = "tables";
   std::vector<std::string> files;
   bool trim_start = false;
@@ -59,9 +61,11 @@ void add_replay_command(CLI::App& app, int& result) {
                   "at most, before the first input (docs/pipeline.md \"How a replay starts\")")
       ->check(CLI::Range(0.3, 60.0))
       ->excludes("--trim-start");
+  add_aircraft_options(*cmd, o->aircraft, false);
   cmd->add_flag("--json", o->json, "Write one JSON document to stdout");
   cmd->callback([o, &result] {
     const AeroDatabase db = workflows::load_database(o->db, o->registry);
+    const aircraft::AircraftDefinition aircraft = command_aircraft(o->aircraft);
     workflows::ReplayStart start;
     if (o->start_window > 0.0)
       start.window = workflows::StartWindowOptions{.max_duration = o->start_window};
@@ -72,7 +76,7 @@ void add_replay_command(CLI::App& app, int& result) {
         simulator::SimulationHistory<double> h;
         std::optional<workflows::StartWindow> window;
         try {
-          workflows::ManeuverReplay r = workflows::replay_record(m, db, start);
+          workflows::ManeuverReplay r = workflows::replay_record(m, db, start, aircraft);
           r.record.start_from_trim = o->trim_start;
           window = r.start;
           h = workflows::run_replay(db, r);

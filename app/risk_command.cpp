@@ -1,4 +1,5 @@
 #include "app/risk_command.h"
+#include "app/aircraft_option.h"
 
 #include <fmt/format.h>
 
@@ -41,7 +42,8 @@ struct RiskOptions {
   std::size_t samples = 0;
   std::uint64_t seed = 0;
   unsigned threads = 0;
-  double alt_ft = 7000.0, weight_lb = 10000.0, target_nz = 0.0, lightening_fraction = 0.5;
+  AircraftOptions aircraft;  ///< --aircraft, --weight-lb (the nominal weight)
+  double alt_ft = 7000.0, target_nz = 0.0, lightening_fraction = 0.5;
   double uncertainty_scale = 1.0;
   bool alternate = false, json = false;
   std::vector<double> flaps{0.0, 10.0, 20.0, 30.0, 40.0};
@@ -62,15 +64,16 @@ workflows::RiskRequest risk_request(const RiskOptions& o,
   if (o.samples == 0)
     throw InputError({.channel = "--samples"}, "at least one sample is needed",
                      "give e.g. --samples 200");
-  if (!(o.weight_lb > 0.0) || !std::isfinite(o.weight_lb))
-    throw InputError({.channel = "--weight-lb"}, "the weight must be positive",
-                     "give the weight in lbf, e.g. --weight-lb 10000");
   if (!(o.lightening_fraction > 0.0 && o.lightening_fraction < 1.0))
     throw InputError({.channel = "--lightening-fraction"}, "the fraction must be in (0, 1)",
                      "give e.g. --lightening-fraction 0.5");
   PushoverRequest base;
   base.altitude = o.alt_ft * units::kFoot;
-  base.weight_lb = o.weight_lb;
+  const aircraft::AircraftDefinition aircraft = command_aircraft(o.aircraft);
+  base.weight_lb = command_weight_lb(o.aircraft, aircraft);
+  base.loadings = aircraft.loadings;
+  base.circuit = aircraft.circuit;
+  base.pilot = aircraft.pilot;
   base.command = command_mode(o.command);
   base.profile =
       o.alternate ? simulator::alternate_pushover_profile() : simulator::zero_g_pushover_profile();
@@ -282,7 +285,7 @@ void add_risk_command(CLI::App& app, int& result) {
                                      "Target load factor, g (default 0; 0.3 with --alternate)");
   cmd->add_option("--alt-ft", o->alt_ft, "Pressure altitude (standard day), ft")
       ->capture_default_str();
-  cmd->add_option("--weight-lb", o->weight_lb, "Nominal weight, lbf")->capture_default_str();
+  add_aircraft_options(*cmd, o->aircraft);
   cmd->add_option("--lightening-fraction", o->lightening_fraction,
                   "Stick-force lightening: reduction of dFs/dn flagged, fraction")
       ->capture_default_str();

@@ -1,4 +1,5 @@
 #include "app/sim_command.h"
+#include "app/aircraft_option.h"
 
 #include <fmt/format.h>
 
@@ -43,13 +44,9 @@ using Json = nlohmann::ordered_json;
 struct SimOptions {
   std::string db, case_file, out;
   std::string registry = "tables";
+  AircraftOptions aircraft;  ///< --aircraft (the case gives the weight)
   bool json = false;
 };
-
-// The seed's low inertias (Table 3.1, docs/simulator.md) at the case's weight.
-simulator::MassProperties<double> twin_otter_mass(double mass) {
-  return {mass, 26189.0, 33459.0, 47918.0, 1490.0};
-}
 
 // A table over time from case points plus an offset; a constant when the case gives none.
 GriddedTable input_table(const char* name, const char* unit, const workflows::CaseTable& t,
@@ -135,7 +132,7 @@ void write_csv(const std::string& path, const simulator::SimulationHistory<doubl
 
 void write_h5(const std::string& path, const std::string& case_path,
               const simulator::SimulationHistory<double>& h, const simulator::AircraftInputs& in,
-              const workflows::SimCase& c) {
+              const workflows::SimCase& c, const simulator::MassProperties<double>& mass) {
   std::vector<flight_data::Channel> channels;
   channels.push_back({"t", units::parse("s"), h.time});
   for (const Column& col : columns()) {
@@ -154,7 +151,6 @@ void write_h5(const std::string& path, const std::string& case_path,
   m.configuration.flap_rad = c.flap;
   m.configuration.ice = c.ice;
   if (c.thrust_coefficient.empty()) m.configuration.thrust_coefficient = in.thrust_coefficient(0.0);
-  const simulator::MassProperties<double> mass = twin_otter_mass(c.mass);
   m.mass_properties =
       flight_data::MassProperties{mass.mass, mass.ixx, mass.iyy, mass.izz, mass.ixz, {}};
   const std::vector<flight_data::Maneuver> ms{flight_data::Maneuver(m, std::move(channels))};
@@ -175,6 +171,7 @@ void add_sim_command(CLI::App& app, int& result) {
   cmd->add_option("--case", o->case_file, "Case file, TOML or .json (docs/simulator.md)")
       ->required();
   cmd->add_option("--out", o->out, "Write the histories to FILE.csv or FILE.h5");
+  add_aircraft_options(*cmd, o->aircraft, false);
   cmd->add_flag("--json", o->json, "Write one JSON document to stdout");
   cmd->callback([o, &result] {
     if (!o->out.empty() && !ends_with(o->out, ".csv") && !ends_with(o->out, ".h5"))
@@ -182,10 +179,11 @@ void add_sim_command(CLI::App& app, int& result) {
     if (!o->out.empty()) database_builder::refuse_output_in_registry(o->out);
     const workflows::SimCase c = workflows::read_sim_case(o->case_file);
     const AeroDatabase db = workflows::load_database(o->db, o->registry);
-    simulator::AircraftSetup setup;
+    const aircraft::AircraftDefinition aircraft = command_aircraft(o->aircraft);
+    simulator::AircraftSetup setup =
+        command_setup({.file = o->aircraft.file, .weight_lb = c.weight_lb}, aircraft);
     setup.flap = c.flap;
     setup.ice = c.ice;
-    setup.mass = twin_otter_mass(c.mass);
     const double v = c.true_airspeed
                          ? *c.true_airspeed
                          : tas_from_cas(*c.calibrated_airspeed, standard_atmosphere(c.altitude));
@@ -242,7 +240,7 @@ void add_sim_command(CLI::App& app, int& result) {
       if (ends_with(o->out, ".csv"))
         write_csv(o->out, h, inputs);
       else
-        write_h5(o->out, c.path, h, inputs, c);
+        write_h5(o->out, c.path, h, inputs, c, setup.mass);
     }
     double min_nz = h.outputs[0].nz, max_nz = min_nz, min_at = h.outputs[0].alpha_tail;
     for (const auto& s : h.outputs) {

@@ -12,7 +12,6 @@
 #include "app/exit_code.h"
 #include "core/input_error.h"
 #include "core/units.h"
-#include "aircraft/twin_otter.h"
 #include "workflows/database_source.h"
 
 namespace tailsim::cli {
@@ -94,8 +93,7 @@ void add_trim_point_options(CLI::App& cmd, TrimPointOptions& o, bool full) {
   cmd.add_option("--ice", o.ice, "Tail ice state")
       ->check(CLI::IsMember({"clean", "iced"}))
       ->capture_default_str();
-  cmd.add_option("--weight-lb", o.weight_lb, "Weight, lbf (inertias from Hiltner 1998 Table 3.1)")
-      ->capture_default_str();
+  add_aircraft_options(cmd, o.aircraft);
   if (full) {
     cmd.add_option("--gamma-deg", o.gamma_deg,
                    "Flight-path angle, deg: fixed, CT free (default 0 without --ct)")
@@ -110,13 +108,9 @@ void add_trim_point_options(CLI::App& cmd, TrimPointOptions& o, bool full) {
 }
 
 simulator::AircraftSetup aircraft_setup(const TrimPointOptions& o) {
-  if (!(o.weight_lb > 0.0) || !std::isfinite(o.weight_lb))
-    throw InputError({.channel = "--weight-lb"}, "the weight must be positive",
-                     "give the weight in lbf, e.g. --weight-lb 10000");
-  simulator::AircraftSetup s;
+  simulator::AircraftSetup s = command_setup(o.aircraft, command_aircraft(o.aircraft));
   s.flap = units::deg_to_rad(o.flap_deg);
   s.ice = o.ice == "iced" ? IceState::iced : IceState::clean;
-  s.mass = aircraft::twin_otter().mass_at(o.weight_lb);
   return s;
 }
 

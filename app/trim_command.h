@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include "app/aircraft_option.h"
 #include "simulator/aircraft_model.h"
 #include "simulator/trim.h"
 
@@ -27,14 +28,14 @@ struct TrimPointOptions {
   double ct = 0.0;
   double gamma_deg = 0.0;
   std::string ice = "clean";
-  double weight_lb = 10000.0;  ///< the seed's analysis weight (reference-facts §1)
+  AircraftOptions aircraft;  ///< --aircraft, --weight-lb
   double bank_deg = 0.0;
   double pitch_rate_deg_s = 0.0;
   bool json = false;
   CLI::Option* ct_option = nullptr;  ///< set when --ct was given (CT fixed, gamma free)
 };
 
-/// Adds --db --kcas --alt-ft --flap-deg --ct --ice --weight-lb --json; with `full` also
+/// Adds --db --kcas --alt-ft --flap-deg --ct --ice --aircraft --weight-lb --json; with `full` also
 /// --gamma-deg, --bank-deg and --pitch-rate-deg-s.
 void add_trim_point_options(CLI::App& cmd, TrimPointOptions& o, bool full);
 

@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "app/aircraft_option.h"
 #include "app/db_commands.h"
 #include "app/exit_code.h"
 #include "core/input_error.h"
 #include "core/units.h"
 #include "report/figure.h"
-#include "aircraft/twin_otter.h"
 #include "simulator/vn_diagram.h"
 #include "workflows/database_source.h"
 
@@ -34,7 +34,7 @@ struct VnCommandOptions {
   std::vector<double> ct;
   std::string ice = "iced";
   double alt_ft = 7000.0;
-  double weight_lb = 10000.0;
+  AircraftOptions aircraft;  ///< --aircraft, --weight-lb
   double kcas_min = 63.0, kcas_max = 150.0;
   int kcas_count = 30;
   unsigned threads = 0;
@@ -137,9 +137,8 @@ report::Figure vn_figure(const std::vector<VnPoint>& points, const std::string& 
 }
 
 int run_vn(const VnCommandOptions& o) {
-  if (!(o.weight_lb > 0.0) || !std::isfinite(o.weight_lb))
-    throw InputError({.channel = "--weight-lb"}, "the weight must be positive",
-                     "give the weight in lbf, e.g. --weight-lb 10000");
+  const aircraft::AircraftDefinition aircraft = command_aircraft(o.aircraft);
+  const double weight_lb = command_weight_lb(o.aircraft, aircraft);
   if (!(o.kcas_min > 0.0) || !(o.kcas_max >= o.kcas_min) || o.kcas_count < 1 ||
       (o.kcas_count == 1 && o.kcas_max != o.kcas_min))
     throw InputError({.channel = "--kcas-min"},
@@ -148,7 +147,8 @@ int run_vn(const VnCommandOptions& o) {
   const AeroDatabase db = workflows::load_database(o.db, o.registry);
   simulator::VnOptions options;
   options.altitude = o.alt_ft * units::kFoot;
-  options.mass = aircraft::twin_otter().mass_at(o.weight_lb);
+  options.mass = aircraft.mass_at(weight_lb);
+  options.circuit = aircraft.circuit;
   options.ice = o.ice == "iced" ? IceState::iced : IceState::clean;
   simulator::VnGrid grid;
   for (double f : o.flap_deg) grid.flaps.push_back(units::deg_to_rad(f));
@@ -165,13 +165,15 @@ int run_vn(const VnCommandOptions& o) {
     Json j;
     j["ice"] = o.ice;
     j["alt_ft"] = o.alt_ft;
-    j["weight_lb"] = o.weight_lb;
+    j["aircraft"] = aircraft.name;
+    j["weight_lb"] = weight_lb;
     j["points"] = Json::array();
     for (const VnPoint& p : points) j["points"].push_back(point_json(p));
     std::puts(j.dump(2).c_str());
   } else {
-    fmt::print("V-n diagram, {} tail, {:g} ft, {:g} lb (nz body axis; status: what bounds it)\n",
-               o.ice, o.alt_ft, o.weight_lb);
+    fmt::print(
+        "V-n diagram, {}, {} tail, {:g} ft, {:g} lb (nz body axis; status: what bounds it)\n",
+        aircraft.name, o.ice, o.alt_ft, weight_lb);
     print_table(points);
   }
   return kSuccess;
@@ -197,8 +199,7 @@ void add_vn_command(CLI::App& app, int& result) {
       ->capture_default_str();
   cmd->add_option("--alt-ft", o->alt_ft, "Pressure altitude (standard day), ft")
       ->capture_default_str();
-  cmd->add_option("--weight-lb", o->weight_lb, "Weight, lbf (inertias from Hiltner 1998 Table 3.1)")
-      ->capture_default_str();
+  add_aircraft_options(*cmd, o->aircraft);
   cmd->add_option("--kcas-min", o->kcas_min, "Lowest calibrated airspeed, kt")
       ->capture_default_str();
   cmd->add_option("--kcas-max", o->kcas_max, "Highest calibrated airspeed, kt")

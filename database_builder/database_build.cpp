@@ -291,7 +291,8 @@ Downwash wing_downwash(const BuildInputs& in, const BuildGrid& g, const TotalsBy
   const double n = in.power.prop_speed, d = in.power.prop_diameter;
   DownwashGrid dw_grid{dw_alpha, {}, {v}};
   for (const double ct : g.cts)
-    dw_grid.thrust.push_back(ct * in.wing.area * v * v / (4 * n * n * std::pow(d, 4)));
+    dw_grid.thrust.push_back(ct * in.wing.area * v * v /
+                             (2.0 * in.power.engines * n * n * std::pow(d, 4)));
   DownwashTables tables = build_downwash(wing_lift, in.downwash, in.power, dw_grid);
   // d eps/d alpha from the eps table itself (downwash_gradient.h), so the lag and the
   // steady downwash agree by construction; DATCOM's analytic gradient differs from the

@@ -15,7 +15,7 @@
 ///      a CDmin increment, Cm extrapolated linearly in flap.
 ///   3. downwash: DATCOM (downwash.h) from the wing's lift = aircraft CL (lowest CT) minus
 ///      the fuselage and propeller normal force; the power effect at the propeller thrust
-///      coefficient CT_prop = CT S V^2/(4 n^2 D^4) (two engines), which makes it
+///      coefficient CT_prop = CT S V^2/(2 N n^2 D^4) (N engines, power.engines), which makes it
 ///      speed-independent; clamped past +-16 deg.
 ///   4. eta_t(flap, CT) from Cmde matching: the 1/sigma^2-weighted mean over the fitted
 ///      breakpoints of Cmde / (dCm_tail/dde at eta = 1, +- 5 deg about the reference

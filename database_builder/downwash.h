@@ -50,6 +50,7 @@ GriddedTable sedpwr_table();
 
 /// Propeller power effect (seed Appendix E, DATCOM §4.6.3).
 struct PowerEffect {
+  int engines = 2;                            ///< N propellers of equal thrust
   double prop_speed = 30.0;                   ///< n, rev/s
   double prop_diameter = 8.5 * units::kFoot;  ///< D
   double gain_flaps_up = 9.9 * units::kDegree;

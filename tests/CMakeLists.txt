@@ -144,3 +144,9 @@ add_dependencies(cli_risk_test tailsim)
 add_test(NAME cli_risk_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/risk_mpi_test.sh
                                    $<TARGET_FILE:tailsim>)
 set_tests_properties(cli_risk_mpi PROPERTIES SKIP_RETURN_CODE 77)
+# --aircraft FILE under the commands (docs/aircraft.md): doubled Iyy halves the first step's q.
+tailsim_add_test(NAME cli_aircraft_test
+  SOURCES cli_aircraft_test.cpp
+  LIBS tailsim_simulator nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_aircraft_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
+add_dependencies(cli_aircraft_test tailsim)

@@ -66,7 +66,7 @@ TEST_CASE("tailsim build with no campaign builds the shipped one from the repo r
   CHECK(j["configurations"].size() == 15);  // flaps 0..40 x CT 0, 0.07, 0.14
   const tailsim::AeroDatabase db = tailsim::read_aero_database(out);
   CHECK(db.identity().kind == tailsim::DatabaseKind::candidate);
-  // The campaign's [mass_properties]: 10,000 lb, seed Table 3.1's inertias interpolated.
+  // The aircraft file's loadings at 10,000 lb: seed Table 3.1's inertias interpolated.
   REQUIRE(db.mass_properties());
   CHECK(db.mass_properties()->mass == Approx(10000.0 * 0.45359237));
   CHECK(db.mass_properties()->iyy == Approx(33459.0 + 1190.0 * 57.0 / 1014.0).margin(5e-4));
@@ -91,6 +91,8 @@ TEST_CASE("tailsim build refuses an unknown campaign key, naming it, and writes 
   std::string campaign = read_text(kSource / "data/campaigns/twin_otter.toml");
   campaign.replace(campaign.find("drag_cl_min"), 11, "drag_cl_mni");
   // Inputs are relative to the campaign: point them at the shipped files.
+  campaign.replace(campaign.find("\"../aircraft/"), 13,
+                   std::string("\"").append((kSource / "data/aircraft/").string()));
   campaign.replace(campaign.find("\"reference_totals.csv\""), 22,
                    std::string("\"")
                        .append((kSource / "data/campaigns/reference_totals.csv").string())
@@ -115,6 +117,8 @@ TEST_CASE("tailsim build refuses numbers outside their allowed ranges, naming fi
                       .append("\""));
   shipped.replace(shipped.find("\"../windtunnel/"), 15,
                   std::string("\"").append((kSource / "data/windtunnel/").string()));
+  shipped.replace(shipped.find("\"../aircraft/"), 13,
+                  std::string("\"").append((kSource / "data/aircraft/").string()));
   const auto run = [&](const std::string& from, const std::string& to) {
     std::string campaign = shipped;
     REQUIRE(campaign.find(from) != std::string::npos);
@@ -136,12 +140,19 @@ TEST_CASE("tailsim build refuses numbers outside their allowed ranges, naming fi
                   "range 1..90 deg") != std::string::npos);
   CHECK(run("alpha_step_deg = 1.0", "alpha_step_deg = 1e-9").find("'alpha_step_deg'") !=
         std::string::npos);
-  // Once an unrelated downwash error naming no file; and 1e9 ft^2 once accepted.
-  CHECK(
-      run("wing_area_ft2 = 420.0", "wing_area_ft2 = -420.0").find("allowed range 5..21500 ft^2") !=
-      std::string::npos);
-  CHECK(run("wing_area_ft2 = 420.0", "wing_area_ft2 = 1e9").find("'wing_area_ft2'") !=
-        std::string::npos);
+  // The aircraft file the campaign names, with a hostile wing: once an unrelated downwash
+  // error naming no file; and 1e9 ft^2 once accepted.
+  const auto hostile_aircraft = [&](const std::string& area) {
+    std::string aircraft = read_text(kSource / "data/aircraft/dhc6_twin_otter.toml");
+    aircraft.replace(aircraft.find("wing_area_ft2 = 420.0"), 21, "wing_area_ft2 = " + area);
+    const fs::path f = dir.write("aircraft-hostile.toml", aircraft);
+    const std::string err =
+        run((kSource / "data/aircraft/dhc6_twin_otter.toml").string(), f.string());
+    CHECK(err.find("aircraft-hostile.toml") != std::string::npos);
+    return err;
+  };
+  CHECK(hostile_aircraft("-420.0").find("allowed range 5..21500 ft^2") != std::string::npos);
+  CHECK(hostile_aircraft("1e9").find("'wing_area_ft2'") != std::string::npos);
   // Once accepted.
   CHECK(run("flap_deg = 10\n", "flap_deg = 0\n").find("flap 0 deg is listed twice") !=
         std::string::npos);

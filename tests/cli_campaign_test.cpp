@@ -85,11 +85,15 @@ std::string quoted(const fs::path& p) { return std::string("'").append(p.string(
 std::string campaign_with(const std::string& inputs) {
   const std::string shipped =
       tailsim::test::slurp(fs::path(TAILSIM_SOURCE_DIR) / "data/campaigns/twin_otter.toml");
-  const auto begin = shipped.find("[inputs]"), end = shipped.find("[geometry]");
+  const auto begin = shipped.find("[inputs]"), end = shipped.find("[tail]");
   REQUIRE(begin != std::string::npos);
   const std::string section =
       (fs::path(TAILSIM_SOURCE_DIR) / "data/windtunnel/osu_twin_otter_synthetic.csv").string();
-  return cat(shipped.substr(0, begin), "[inputs]\n", inputs, "section_data = \"", section, "\"\n\n",
+  const std::string aircraft =
+      (fs::path(TAILSIM_SOURCE_DIR) / "data/aircraft/dhc6_twin_otter.toml").string();
+  std::string head = shipped.substr(0, begin);
+  head.replace(head.find("\"../aircraft/dhc6_twin_otter.toml\""), 34, cat("\"", aircraft, "\""));
+  return cat(head, "[inputs]\n", inputs, "section_data = \"", section, "\"\n\n",
              shipped.substr(end));
 }
 

@@ -58,6 +58,8 @@ fs::path build_campaign(const TempDir& dir, const std::vector<fs::path>& maneuve
   std::string text = slurp(kData / "campaigns" / "twin_otter.toml");
   text = std::regex_replace(text, std::regex("section_data = \"\\.\\./"),
                             "section_data = \"" + kData.string() + "/");
+  text = std::regex_replace(text, std::regex("aircraft = \"\\.\\./"),
+                            "aircraft = \"" + kData.string() + "/");
   std::string list;
   for (const fs::path& m : maneuvers) list += (list.empty() ? "\"" : ", \"") + m.string() + "\"";
   text = std::regex_replace(

@@ -8,6 +8,7 @@ find_package(tomlplusplus REQUIRED)
 add_library(tailsim_workflows STATIC
   range.cpp
   toml_reader.cpp
+  aircraft_file.cpp
   build_campaign.cpp
   campaign_estimation.cpp
   flight_coverage.cpp

@@ -1,6 +1,7 @@
 #include "workflows/build_campaign.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <toml++/toml.h>
 
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "aircraft/twin_otter.h"
 #include "core/input_error.h"
 #include "core/units.h"
 #include "database_builder/estimated_totals_csv.h"
@@ -21,6 +23,7 @@
 #include "database_builder/tail_tables_from_sections.h"
 #include "flight_data/read_maneuver.h"
 #include "windtunnel_data/section_csv.h"
+#include "workflows/aircraft_file.h"
 #include "workflows/campaign_estimation.h"
 #include "workflows/flight_coverage.h"
 #include "workflows/toml_reader.h"
@@ -38,19 +41,8 @@ using Reader = TomlReader;
 // any small or medium aircraft (a 1 m model to a 100 t transport), not tuned to the Twin
 // Otter. docs/database-build.md "Allowed ranges" states them and why.
 struct BuildCampaignRanges {
-  Range wing_area{5.0, 21500.0, "ft^2"};  // 0.46 .. 2000 m^2
-  Range wing_span{3.0, 330.0, "ft"};      // 0.9 .. 100 m
-  Range wing_chord{0.3, 50.0, "ft"};
-  Range tail_area{0.5, 5000.0, "ft^2"};
-  Range tail_span{1.0, 130.0, "ft"};
-  Range tail_chord{0.15, 35.0, "ft"};
-  Range tail_arm{1.0, 200.0, "ft"};
-  Range tail_incidence{-15.0, 15.0, "deg"};
-  Range elevator_area{0.05, 5000.0, "ft^2"};  // and at most the tail's
-  Range elevator_chord{0.05, 35.0, "ft"};     // and at most the tail's
-  Range downwash_lag_length{0.0, 200.0, "ft"};
-  Range aspect_ratio{0.5, 50.0, ""};  // b^2/S of the wing and of the tail
-  Range speed{10.0, 400.0, "kt"};     // section_speed_kt, downwash_speed_kt
+  // [geometry]: read_geometry_table (aircraft_file.h), whose ranges docs/aircraft.md lists.
+  Range speed{10.0, 400.0, "kt"};  // section_speed_kt, downwash_speed_kt
   Range elevator{-60.0, 60.0, "deg"};
   Range tail_alpha{-40.0, 40.0, "deg"};  // the fairing angles of [[tail.override]]
   Range alpha_extent{1.0, 90.0, "deg"};
@@ -81,6 +73,14 @@ std::vector<DeflectionConstants> constants(const Reader& r, const toml::table& t
   r.fail(t.get(key) ? t.get(key)->source() : t.source(), key,
          fmt::format("unknown deflection constants '{}'", name),
          "use appendix_d_baseline or appendix_d_lewice");
+}
+
+// The elevators of a tail's deflection rows, deg, for a message.
+std::vector<std::string> row_elevators(const std::vector<DeflectionConstants>& rows) {
+  std::vector<std::string> out;
+  for (const DeflectionConstants& d : rows)
+    out.push_back(fmt::format("{:g}", d.elevator / kDegree));
+  return out;
 }
 
 // The totals estimated from the files, and the flight data's ranges (flight_coverage.h).
@@ -138,7 +138,7 @@ Campaign read_campaign(const std::filesystem::path& path, const EstimatedTotals*
   const auto relative = [&](const std::string& p) { return r.relative(p); };
 
   const toml::table& c = r.table(root, "campaign");
-  r.known(c, {"name", "description", "notes"}, "[campaign]");
+  r.known(c, {"name", "description", "notes", "aircraft"}, "[campaign]");
   DatabaseIdentity identity{*r.text(c, "name", true), r.text(c, "description").value_or(""),
                             DatabaseKind::candidate, ""};
   identity.source_notes =
@@ -174,66 +174,41 @@ Campaign read_campaign(const std::filesystem::path& path, const EstimatedTotals*
   }
   const std::filesystem::path section_path = relative(*r.text(inputs, "section_data", true));
 
-  const toml::table& g = r.table(root, "geometry");
-  r.known(g,
-          {"wing_area_ft2", "wing_span_ft", "wing_chord_ft", "tail_area_ft2", "tail_span_ft",
-           "tail_chord_ft", "tail_arm_ft", "tail_incidence_deg", "elevator_area_ft2",
-           "elevator_chord_ft", "downwash_lag_length_ft"},
-          "[geometry]");
-  const double ft2 = kFoot * kFoot;
-  const double wing_area = r.need_in(g, "wing_area_ft2", kRange.wing_area);
-  const double wing_span = r.need_in(g, "wing_span_ft", kRange.wing_span);
-  const double tail_area = r.need_in(g, "tail_area_ft2", kRange.tail_area);
-  const double tail_span = r.need_in(g, "tail_span_ft", kRange.tail_span);
-  const double tail_chord = r.need_in(g, "tail_chord_ft", kRange.tail_chord);
-  const double elevator_area = r.need_in(g, "elevator_area_ft2", kRange.elevator_area);
-  const double elevator_chord = r.need_in(g, "elevator_chord_ft", kRange.elevator_chord);
-  const auto aspect_ratio = [&](const char* span_key, double span, double area,
-                                const char* surface) {
-    const double ar = span * span / area;
-    if (!kRange.aspect_ratio.contains(ar))
-      r.fail(g.get(span_key)->source(), span_key,
-             fmt::format("the {} aspect ratio span^2/area is {:.3g}, outside {}", surface, ar,
-                         kRange.aspect_ratio.text()),
-             fmt::format("check the {}'s span and area (both in ft)", surface));
+  // The aircraft: named by the campaign (an aircraft file, docs/aircraft.md), or the
+  // campaign's own [geometry] and [mass_properties] flown as the built-in Twin Otter for the
+  // rest (downwash, propellers, tail 3-D constants by name).
+  const std::optional<std::string> aircraft_file = r.text(c, "aircraft");
+  const auto not_with_aircraft = [&](const toml::table& tbl, const char* key, const char* what) {
+    if (aircraft_file && tbl.get(key))
+      r.fail(tbl.get(key)->source(), key,
+             fmt::format("{} is given both here and by the aircraft file", what),
+             fmt::format("remove {} (the aircraft file {} gives it)", key, *aircraft_file));
   };
-  aspect_ratio("wing_span_ft", wing_span, wing_area, "wing");
-  aspect_ratio("tail_span_ft", tail_span, tail_area, "tail");
-  if (elevator_area > tail_area)
-    r.fail(g.get("elevator_area_ft2")->source(), "elevator_area_ft2",
-           fmt::format("the elevator's area {:g} ft^2 exceeds the tail's {:g} ft^2", elevator_area,
-                       tail_area),
-           "give the elevator's area behind the hinge line, part of tail_area_ft2");
-  if (elevator_chord > tail_chord)
-    r.fail(g.get("elevator_chord_ft")->source(), "elevator_chord_ft",
-           fmt::format("the elevator's chord {:g} ft exceeds the tail's {:g} ft", elevator_chord,
-                       tail_chord),
-           "give the elevator's chord behind the hinge line, part of tail_chord_ft");
-  const WingGeometry wing{wing_area * ft2, wing_span * kFoot,
-                          r.need_in(g, "wing_chord_ft", kRange.wing_chord) * kFoot, std::nullopt};
-  const ::tailsim::TailGeometry tail{
-      .area = tail_area * ft2,
-      .span = tail_span * kFoot,
-      .chord = tail_chord * kFoot,
-      .arm = r.need_in(g, "tail_arm_ft", kRange.tail_arm) * kFoot,
-      .incidence = r.need_in(g, "tail_incidence_deg", kRange.tail_incidence) * kDegree,
-      .elevator_area = elevator_area * ft2,
-      .elevator_chord = elevator_chord * kFoot,
-      .downwash_lag_length =
-          r.need_in(g, "downwash_lag_length_ft", kRange.downwash_lag_length) * kFoot};
+  not_with_aircraft(root, "geometry", "[geometry]");
+  not_with_aircraft(root, "mass_properties", "[mass_properties]");
+  const aircraft::AircraftDefinition aircraft =
+      aircraft_file ? read_aircraft_file(relative(*aircraft_file)) : aircraft::twin_otter();
+  const auto [wing, tail] = aircraft_file ? std::pair{aircraft.wing, aircraft.tail}
+                                          : read_geometry_table(r, r.table(root, "geometry"));
 
   const toml::table& t = r.table(root, "tail");
   r.known(t,
           {"section_speed_kt", "clean_ice", "iced_ice", "clean_constants", "iced_constants",
            "override"},
           "[tail]");
-  Tail3dOptions clean, iced;
-  clean.geometry.area = iced.geometry.area = tail.area;
-  clean.geometry.span = iced.geometry.span = tail.span;
-  clean.geometry.mean_chord = iced.geometry.mean_chord = tail.chord;
-  clean.geometry.aspect_ratio = iced.geometry.aspect_ratio = tail.span * tail.span / tail.area;
-  clean.deflections = constants(r, t, "clean_constants", "appendix_d_baseline");
-  iced.deflections = constants(r, t, "iced_constants", "appendix_d_lewice");
+  not_with_aircraft(t, "clean_constants", "the clean tail's 3-D constants");
+  not_with_aircraft(t, "iced_constants", "the iced tail's 3-D constants");
+  Tail3dOptions clean = aircraft.tail_clean, iced = aircraft.tail_iced;
+  if (!aircraft_file) {
+    for (Tail3dOptions* o : {&clean, &iced}) {
+      o->geometry.area = tail.area;
+      o->geometry.span = tail.span;
+      o->geometry.mean_chord = tail.chord;
+      o->geometry.aspect_ratio = tail.span * tail.span / tail.area;
+    }
+    clean.deflections = constants(r, t, "clean_constants", "appendix_d_baseline");
+    iced.deflections = constants(r, t, "iced_constants", "appendix_d_lewice");
+  }
   if (const toml::node* n = t.get("override")) {
     const toml::array* list = n->as_array();
     if (!list)
@@ -256,7 +231,8 @@ Campaign read_campaign(const std::filesystem::path& path, const EstimatedTotals*
       });
       if (it == list_of.end())
         r.fail(o->source(), "elevator_deg", "no deflection row at that elevator",
-               "use one of -26.6, -20, -10, 0, 10, 14.2");
+               fmt::format("use one of the {} tail's rows: {}", which,
+                           fmt::join(row_elevators(list_of), ", ")));
       if (auto v = r.number_in(*o, "alpha_fairing_min_deg", kRange.tail_alpha))
         it->alpha_fairing_min = *v * kDegree;
       if (auto v = r.number_in(*o, "alpha_fairing_max_deg", kRange.tail_alpha))
@@ -279,6 +255,8 @@ Campaign read_campaign(const std::filesystem::path& path, const EstimatedTotals*
            "body_normal_force_slope_per_rad", "downwash_speed_kt"},
           "[options]");
   BuildOptions options;
+  not_with_aircraft(o, "body_normal_force_slope_per_rad", "the body normal-force slope");
+  options.body_normal_force_slope = aircraft.body_normal_force_slope;
   if (auto v = r.number_in(o, "alpha_extent_deg", kRange.alpha_extent))
     options.alpha_extent = *v * kDegree;
   if (auto v = r.number_in(o, "alpha_step_deg", kRange.alpha_step))
@@ -333,15 +311,25 @@ Campaign read_campaign(const std::filesystem::path& path, const EstimatedTotals*
   coverage.tail_clean = runs("clean_ice", "baseline");
   coverage.tail_iced = runs("iced_ice", "LEWICE");
   std::ostringstream json;
-  json << toml::json_formatter{root};
+  if (aircraft_file) {
+    // Provenance: the aircraft file's tables beside the campaign's.
+    toml::table recorded = root;
+    recorded.insert_or_assign("aircraft_file",
+                              TomlReader(relative(*aircraft_file), "docs/aircraft.md").parse());
+    json << toml::json_formatter{recorded};
+  } else {
+    json << toml::json_formatter{root};
+  }
   EstimatedTotals estimated = totals ? *totals
                               : maneuver_paths.empty()
                                   ? read_estimated_totals_csv(totals_path)
                                   : estimate_totals(maneuver_paths, path, wing, coverage);
   return Campaign{BuildInputs{std::move(identity), wing, tail, std::move(estimated),
                               section("clean_ice", "baseline"), section("iced_ice", "LEWICE"),
-                              std::move(clean), std::move(iced), DownwashGeometry{}, PowerEffect{},
-                              std::move(options), std::move(coverage), mass_properties(r, root)},
+                              std::move(clean), std::move(iced), aircraft.downwash,
+                              aircraft.downwash_power, std::move(options), std::move(coverage),
+                              aircraft_file ? std::optional(aircraft.analysis_mass_properties())
+                                            : mass_properties(r, root)},
                   totals_path, section_path, json.str(), maneuver_paths};
 }
 

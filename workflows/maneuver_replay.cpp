@@ -78,7 +78,8 @@ simulator::RigidBodyState<double> measured_state(const flight_data::Maneuver& m,
   return x;
 }
 
-ManeuverReplay replay_record(const flight_data::Maneuver& m, const AeroDatabase& db) {
+ManeuverReplay replay_record(const flight_data::Maneuver& m, const AeroDatabase& db,
+                             const aircraft::AircraftDefinition& aircraft) {
   ManeuverReplay r;
   r.source_file = m.metadata().source_file;
   const std::span<const double> t = m.time();
@@ -108,6 +109,8 @@ ManeuverReplay replay_record(const flight_data::Maneuver& m, const AeroDatabase&
   } else if (md.configuration.thrust_coefficient) {
     r.record.thrust_coefficient.assign(m.samples(), *md.configuration.thrust_coefficient);
   }
+  r.setup.circuit = aircraft.circuit;
+  r.setup.pilot = aircraft.pilot;
   r.setup.density_ratio = density_ratio(m);
   r.setup.flap = md.configuration.flap_rad.value_or(0.0);
   r.setup.ice = md.configuration.ice.value_or(IceState::clean);
@@ -119,14 +122,15 @@ ManeuverReplay replay_record(const flight_data::Maneuver& m, const AeroDatabase&
       r.cg_transferred = true;
     }
   } else {
-    r.setup.mass = {10000.0 * units::kPoundMass, 26189.0, 33459.0, 47918.0, 1490.0};
+    r.setup.mass = aircraft.analysis_mass();
   }
   return r;
 }
 
 ManeuverReplay replay_record(const flight_data::Maneuver& m, const AeroDatabase& db,
-                             const ReplayStart& start) {
-  ManeuverReplay r = replay_record(m, db);
+                             const ReplayStart& start,
+                             const aircraft::AircraftDefinition& aircraft) {
+  ManeuverReplay r = replay_record(m, db, aircraft);
   if (!start.window) return r;
   // A trimmed CT is held at its value for the window's model: the biases are measured
   // against it, and a second trim would cancel the X-force bias it is meant to carry.

@@ -9,7 +9,6 @@
 #include "core/numerical_error.h"
 #include "simulator/batch.h"
 #include "simulator/tail_limits.h"
-#include "aircraft/twin_otter.h"
 #include "simulator/vn_diagram.h"
 #include "workflows/rank_correlation.h"
 
@@ -43,7 +42,8 @@ void add_vn(const AeroDatabase& db, const simulator::PushoverRequest& r, PointOu
   using simulator::VnStatus;
   simulator::VnOptions options;
   options.altitude = r.altitude;
-  options.mass = aircraft::twin_otter().mass_at(r.weight_lb);
+  options.mass = r.loadings.at(r.weight_lb);
+  options.circuit = r.circuit;
   options.ice = r.ice;
   try {
     simulator::VnCondition condition;  // thrust_coefficient unset: level flight, CT free

@@ -169,8 +169,7 @@ SimCase read_sim_case(const std::string& file) {
            "give the airspeed as kcas or as ktas");
   c.altitude = r.need_in(*trim, "alt_ft", kRange.altitude) * units::kFoot;
   c.flap = units::deg_to_rad(r.number_in(*trim, "flap_deg", kRange.flap).value_or(0.0));
-  if (const auto v = r.number_in(*trim, "weight_lb", kRange.weight))
-    c.mass = *v * units::kPoundMass;
+  if (const auto v = r.number_in(*trim, "weight_lb", kRange.weight)) c.weight_lb = *v;
   c.flight_path_angle =
       units::deg_to_rad(r.number_in(*trim, "gamma_deg", kRange.flight_path_angle).value_or(0.0));
 

@@ -31,8 +31,8 @@ struct SimCase {
   double altitude = 0.0;                      ///< m (alt_ft, geometric, standard day)
   double flap = 0.0;                          ///< rad
   IceState ice = IceState::clean;
-  double mass = 10000.0 * 0.45359237;  ///< kg (weight_lb; default 10,000 lb)
-  double flight_path_angle = 0.0;      ///< rad
+  std::optional<double> weight_lb;  ///< lbf; empty: the aircraft's analysis weight
+  double flight_path_angle = 0.0;   ///< rad
   // [inputs]
   simulator::PitchInputMode mode = simulator::PitchInputMode::elevator;
   CaseTable pitch;  ///< elevator increment (rad), stick-force increment (N) or n_c (1)

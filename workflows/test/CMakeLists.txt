@@ -4,7 +4,7 @@
 tailsim_add_test(NAME workflows_test
   SOURCES toml_reader_test.cpp build_campaign_test.cpp sim_case_test.cpp
           pipeline_campaign_test.cpp equation_error_model_test.cpp
-          records_mass_properties_test.cpp
+          records_mass_properties_test.cpp aircraft_file_test.cpp
   LIBS tailsim_workflows)
 
 # The Monte Carlo risk pieces (risk_analysis.h and what it uses).

@@ -24,10 +24,12 @@ using tailsim::workflows::test::config_error;
 
 const fs::path kCampaigns = fs::path(TAILSIM_SOURCE_DIR) / "data" / "campaigns";
 
-std::string shipped() {
-  std::ifstream in(kCampaigns / "twin_otter.toml");
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
+
+std::string shipped() { return read_text(kCampaigns / "twin_otter.toml"); }
 
 // The shipped campaign in `dir` (its inputs by absolute path) with `from` replaced by `to`.
 fs::path campaign_with(const TempDir& dir, const std::string& from, const std::string& to) {
@@ -41,8 +43,47 @@ fs::path campaign_with(const TempDir& dir, const std::string& from, const std::s
   replace("\"reference_totals.csv\"",
           std::string("\"").append((kCampaigns / "reference_totals.csv").string()).append("\""));
   replace("\"../windtunnel/", std::string("\"").append((kCampaigns / "../windtunnel/").string()));
+  replace("\"../aircraft/", std::string("\"").append((kCampaigns / "../aircraft/").string()));
   if (!from.empty()) replace(from, to);
   return dir.write("campaign.toml", text);
+}
+
+// A campaign of the older form: its own [geometry] and [mass_properties] (the Twin Otter's,
+// as the shipped campaign carried them before it named its aircraft file), no aircraft;
+// inputs by absolute path.
+fs::path legacy_campaign_with(const TempDir& dir, const std::string& from, const std::string& to) {
+  std::string text = read_text(campaign_with(dir, "", ""));
+  const auto line = text.find("aircraft = ");
+  REQUIRE(line != std::string::npos);
+  text.erase(line, text.find('\n', line) - line + 1);
+  text.insert(text.find("[tail]"), R"([geometry]
+wing_area_ft2 = 420.0
+wing_span_ft = 65.0
+wing_chord_ft = 6.5
+tail_area_ft2 = 97.95
+tail_span_ft = 20.67
+tail_chord_ft = 4.75
+tail_arm_ft = 20.37
+tail_incidence_deg = 0.0
+elevator_area_ft2 = 29.385
+elevator_chord_ft = 1.425
+downwash_lag_length_ft = 20.37
+
+[mass_properties]
+weight_lb = 10000.0
+ixx_kg_m2 = 26215.420
+iyy_kg_m2 = 33525.893
+izz_kg_m2 = 48127.675
+ixz_kg_m2 = 1493.935
+source = "seed Table 3.1 at 10,000 lb, written to 3 decimals"
+
+)");
+  if (!from.empty()) {
+    const auto at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+  }
+  return dir.write("legacy.toml", text);
 }
 
 }  // namespace
@@ -61,12 +102,12 @@ TEST_CASE("the shipped campaign's mass properties: seed Table 3.1 at 10,000 lb",
   const auto m = read_campaign(kCampaigns / "twin_otter.toml").inputs.mass_properties;
   REQUIRE(m);
   CHECK(m->mass == Approx(10000.0 * 0.45359237).epsilon(1e-15));  // lb -> kg, exactly
-  // Linear in weight between 9,943 lb (26,189 ...) and 10,957 lb (26,659 ...) kg m^2,
-  // written to 3 decimals: s = 57/1014.
-  CHECK(m->ixx == Approx(26189.0 + 470.0 * 57.0 / 1014.0).margin(5e-4));
-  CHECK(m->iyy == Approx(33459.0 + 1190.0 * 57.0 / 1014.0).margin(5e-4));
-  CHECK(m->izz == Approx(47918.0 + 3730.0 * 57.0 / 1014.0).margin(5e-4));
-  CHECK(m->ixz == Approx(1490.0 + 70.0 * 57.0 / 1014.0).margin(5e-4));
+  // The aircraft file's loadings: linear in weight between 9,943 lb (26,189 ...) and
+  // 10,957 lb (26,659 ...) kg m^2, s = 57/1014.
+  CHECK(m->ixx == Approx(26189.0 + 470.0 * 57.0 / 1014.0).epsilon(1e-14));
+  CHECK(m->iyy == Approx(33459.0 + 1190.0 * 57.0 / 1014.0).epsilon(1e-14));
+  CHECK(m->izz == Approx(47918.0 + 3730.0 * 57.0 / 1014.0).epsilon(1e-14));
+  CHECK(m->ixz == Approx(1490.0 + 70.0 * 57.0 / 1014.0).epsilon(1e-14));
   CHECK_FALSE(m->cg);
   CHECK(m->source.find("seed Table 3.1") != std::string::npos);
 }
@@ -74,24 +115,24 @@ TEST_CASE("the shipped campaign's mass properties: seed Table 3.1 at 10,000 lb",
 TEST_CASE("[mass_properties]: ranges, both c.g. coordinates or neither, optional",
           "[build_campaign]") {
   const TempDir dir;
-  const fs::path heavy = campaign_with(dir, "weight_lb = 10000.0", "weight_lb = 1e7");
+  const fs::path heavy = legacy_campaign_with(dir, "weight_lb = 10000.0", "weight_lb = 1e7");
   check_range_error(config_error([&] { read_campaign(heavy); }), heavy, "weight_lb",
                     "1..300000 lb");
   const fs::path half =
-      campaign_with(dir, "weight_lb = 10000.0", "weight_lb = 10000.0\ncg_station_ft = 20.0");
+      legacy_campaign_with(dir, "weight_lb = 10000.0", "weight_lb = 10000.0\ncg_station_ft = 20.0");
   check_names(config_error([&] { read_campaign(half); }), half, "cg_waterline_ft");
-  const fs::path both = campaign_with(dir, "weight_lb = 10000.0",
-                                      "weight_lb = 10000.0\ncg_station_ft = 20.0\n"
-                                      "cg_waterline_ft = -1.0");
+  const fs::path both = legacy_campaign_with(dir, "weight_lb = 10000.0",
+                                             "weight_lb = 10000.0\ncg_station_ft = 20.0\n"
+                                             "cg_waterline_ft = -1.0");
   const auto cg = read_campaign(both).inputs.mass_properties->cg;
   REQUIRE(cg);
   CHECK(cg->station == Approx(20.0 * 0.3048));
   CHECK(cg->waterline == Approx(-0.3048));
   // Without the table the database records none.
-  const std::string text = shipped();
+  const std::string text = read_text(legacy_campaign_with(dir, "", ""));
   const std::size_t from = text.find("[mass_properties]"), to = text.find("[tail]");
   REQUIRE(from < to);
-  const auto c = read_campaign(campaign_with(dir, text.substr(from, to - from), ""));
+  const auto c = read_campaign(legacy_campaign_with(dir, text.substr(from, to - from), ""));
   CHECK_FALSE(c.inputs.mass_properties);
 }
 
@@ -126,28 +167,68 @@ TEST_CASE("a runaway alpha grid is an error naming the key, before any memory go
 TEST_CASE("implausible geometry is an error naming the key", "[build_campaign]") {
   const TempDir dir;
   SECTION("a negative wing area (once an unrelated downwash error naming no file)") {
-    const auto f = campaign_with(dir, "wing_area_ft2 = 420.0", "wing_area_ft2 = -420.0");
+    const auto f = legacy_campaign_with(dir, "wing_area_ft2 = 420.0", "wing_area_ft2 = -420.0");
     check_range_error(config_error([&] { read_campaign(f); }), f, "wing_area_ft2", "5..21500 ft^2");
   }
   SECTION("1e9 ft^2 (once accepted)") {
-    const auto f = campaign_with(dir, "wing_area_ft2 = 420.0", "wing_area_ft2 = 1e9");
+    const auto f = legacy_campaign_with(dir, "wing_area_ft2 = 420.0", "wing_area_ft2 = 1e9");
     check_range_error(config_error([&] { read_campaign(f); }), f, "wing_area_ft2", "5..21500 ft^2");
   }
   SECTION("a wing of aspect ratio 0.1") {
-    const auto f = campaign_with(dir, "wing_span_ft = 65.0", "wing_span_ft = 6.5");
+    const auto f = legacy_campaign_with(dir, "wing_span_ft = 65.0", "wing_span_ft = 6.5");
     const auto e = config_error([&] { read_campaign(f); });
     check_names(e, f, "wing_span_ft");
     CHECK(e.problem().find("wing aspect ratio") != std::string::npos);
   }
   SECTION("an elevator larger than its tail") {
-    const auto f = campaign_with(dir, "elevator_area_ft2 = 29.385", "elevator_area_ft2 = 129.0");
+    const auto f =
+        legacy_campaign_with(dir, "elevator_area_ft2 = 29.385", "elevator_area_ft2 = 129.0");
     check_names(config_error([&] { read_campaign(f); }), f, "elevator_area_ft2");
   }
   SECTION("a tail incidence of inf") {
-    const auto f = campaign_with(dir, "tail_incidence_deg = 0.0", "tail_incidence_deg = inf");
+    const auto f =
+        legacy_campaign_with(dir, "tail_incidence_deg = 0.0", "tail_incidence_deg = inf");
     check_range_error(config_error([&] { read_campaign(f); }), f, "tail_incidence_deg",
                       "-15..15 deg");
   }
+}
+
+TEST_CASE("a campaign naming its aircraft gives no geometry, mass or tail constants itself",
+          "[build_campaign]") {
+  const TempDir dir;
+  for (const auto& [extra, key] :
+       {std::pair<std::string, std::string>{"[geometry]\nwing_area_ft2 = 420.0\n", "geometry"},
+        {"[mass_properties]\nweight_lb = 10000.0\n", "mass_properties"}}) {
+    const auto f = campaign_with(dir, "[tail]\n", extra + "\n[tail]\n");
+    const auto e = config_error([&] { read_campaign(f); });
+    check_names(e, f, key);
+    CHECK(e.problem().find("aircraft file") != std::string::npos);
+  }
+  const auto f = campaign_with(dir, "iced_ice = \"LEWICE\"",
+                               "iced_ice = \"LEWICE\"\nclean_constants = \"appendix_d_baseline\"");
+  check_names(config_error([&] { read_campaign(f); }), f, "clean_constants");
+  const auto missing = campaign_with(dir, "dhc6_twin_otter.toml", "no_such_aircraft.toml");
+  const auto e = config_error([&] { read_campaign(missing); });
+  INFO(e.what());
+  CHECK(e.where().file.find("no_such_aircraft.toml") != std::string::npos);
+}
+
+// The older form (inline geometry and mass, Appendix D constants by name) builds the same
+// inputs as the aircraft file where they overlap.
+TEST_CASE("the inline form and the aircraft file give the same build inputs", "[build_campaign]") {
+  const TempDir dir;
+  const auto a = read_campaign(campaign_with(dir, "", "")).inputs;
+  const auto b = read_campaign(legacy_campaign_with(dir, "", "")).inputs;
+  CHECK(a.wing.area == b.wing.area);
+  CHECK(a.tail.arm == b.tail.arm);
+  CHECK(a.tail.elevator_area == b.tail.elevator_area);
+  CHECK(a.tail_clean.geometry.aspect_ratio == b.tail_clean.geometry.aspect_ratio);
+  REQUIRE(a.tail_clean.deflections.size() == b.tail_clean.deflections.size());
+  for (std::size_t i = 0; i < a.tail_clean.deflections.size(); ++i)
+    CHECK(a.tail_clean.deflections[i].alpha_fairing_max ==
+          b.tail_clean.deflections[i].alpha_fairing_max);  // the override applies to both
+  CHECK(a.power.engines == b.power.engines);
+  CHECK(a.options.body_normal_force_slope == b.options.body_normal_force_slope);
 }
 
 TEST_CASE("[[flaps]] and [tail] numbers are checked", "[build_campaign]") {
