@@ -94,13 +94,14 @@ aircraft::AircraftDefinition reference_trainer_aircraft() {
                                                   .lift_slope = 0.080 / kDegree,
                                                   .flap_half_span = 11.0 * kFoot,
                                                   .flap_chart_value = 20.0};
+  a.downwash_power.engines = 1;
   a.downwash_power.prop_speed = 40.0;
   a.downwash_power.prop_diameter = 6.25 * kFoot;
   a.downwash_power.gain_flaps_up = 8.0 * kDegree;
   a.downwash_power.gain_flaps_down = 7.0 * kDegree;
   a.downwash_power.offset_flaps_down = -0.7 * kDegree;
   a.downwash_power.flaps_down = 10.0 * kDegree;
-  a.propulsion = aircraft::Propulsion{.engines = 1, .thrust_through_cg = true};
+  a.propulsion = aircraft::Propulsion{.thrust_through_cg = true};
   a.body_normal_force_slope = 0.30 + 0.06;
   a.loadings = simulator::LoadingTable{
       {{1900.0, 1150.0, 1600.0, 2450.0, 0.0}, {2450.0, 1420.0, 1950.0, 2950.0, 0.0}}};
@@ -184,7 +185,7 @@ BuildInputs reference_trainer_inputs() {
   BuildOptions options;
   options.flaps = {{0.0, 1.45, 0.0}, {20.0 * kDegree, 1.85, 0.0}, {30.0 * kDegree, 2.00, 0.015}};
   options.body_normal_force_slope = a.body_normal_force_slope;
-  BuildInputs in{
+  return BuildInputs{
       std::move(identity),
       a.wing,
       a.tail,
@@ -199,8 +200,6 @@ BuildInputs reference_trainer_inputs() {
       DataCoverage{
           {}, synthetic_runs(sections, "clean", speed), synthetic_runs(sections, "glaze", speed)},
       a.analysis_mass_properties()};
-  in.engines = a.propulsion.engines;
-  return in;
 }
 
 AeroDatabase reference_trainer() { return build_database(reference_trainer_inputs()).database; }

@@ -360,7 +360,7 @@ TEST_CASE("the reference trims iced and with full flap", "[reference]") {
 TEST_CASE("the trainer: wing-body + tail gives back its totals at every fitted breakpoint",
           "[build][trainer]") {
   const BuildInputs in = reference_trainer_inputs();
-  CHECK(in.engines == 1);
+  CHECK(in.power.engines == 1);
   const AeroDatabase db = build_database(in).database;
   CHECK(db.identity().name == "reference-trainer");
   CHECK(db.identity().source_notes.find("NOT A REAL AIRCRAFT") != std::string::npos);
@@ -388,18 +388,18 @@ TEST_CASE("the trainer: wing-body + tail gives back its totals at every fitted b
 }
 
 // The slipstream term takes the thrust coefficient per propeller, CT S V^2/(2 N n^2 D^4)
-// (database_build.h), in DATCOM's parameter n^2 D^2 CT_prop / V^2 = CT S / (2 N D^2)
-// (downwash.h): one propeller of diameter D loads its slipstream as two of diameter
-// D / sqrt(2) do, so the two builds' downwash tables agree, and two of diameter D (half the
-// thrust each) give less power-on downwash than one.
+// (database_build.h; N = PowerEffect::engines), in DATCOM's parameter n^2 D^2 CT_prop / V^2 = CT S
+// / (2 N D^2) (downwash.h): one propeller of diameter D loads its slipstream as two of diameter D /
+// sqrt(2) do, so the two builds' downwash tables agree, and two of diameter D (half the thrust
+// each) give less power-on downwash than one.
 TEST_CASE("the slipstream's thrust coefficient is per propeller", "[build]") {
   BuildInputs one = reference_trainer_inputs();
-  one.engines = 1;
+  one.power.engines = 1;
   BuildInputs two_small = one;
-  two_small.engines = 2;
+  two_small.power.engines = 2;
   two_small.power.prop_diameter = one.power.prop_diameter / std::sqrt(2.0);
   BuildInputs two = one;
-  two.engines = 2;
+  two.power.engines = 2;
   const AeroDatabase a = build_database(one).database;
   const AeroDatabase b = build_database(two_small).database;
   const AeroDatabase c = build_database(two).database;
@@ -415,6 +415,6 @@ TEST_CASE("the slipstream's thrust coefficient is per propeller", "[build]") {
       CHECK(c.downwash().epsilon(alpha, flap, 0.0, kSpeed) ==
             Approx(a.downwash().epsilon(alpha, flap, 0.0, kSpeed)).epsilon(1e-12));
     }
-  one.engines = 0;
+  one.power.engines = 0;
   CHECK_THROWS_AS(build_database(one), InputError);
 }
