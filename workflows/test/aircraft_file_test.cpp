@@ -1,16 +1,18 @@
-// The aircraft file: the shipped Twin Otter file is the built-in aircraft, field by field
-// and bit for bit; every number has a range and every key is required; a file's mistakes
-// name the file, line and key.
+// The aircraft file: the shipped Twin Otter file is the built-in aircraft, and the shipped
+// SYNTHETIC trainer file the built-in trainer, field by field and bit for bit; every number has a
+// range and every key is required; a file's mistakes name the file, line and key.
 #include "workflows/aircraft_file.h"
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
 
 #include "aircraft/twin_otter.h"
+#include "synthetic/reference_trainer.h"
 #include "tests/temp_dir.h"
 #include "workflows/test/config_error.h"
 
@@ -69,12 +71,8 @@ void check_tail_options(const tailsim::database_builder::Tail3dOptions& a,
   CHECK(a.horn_ch_delta == b.horn_ch_delta);
 }
 
-}  // namespace
-
-// Exact equality (==, not Approx): the file must reproduce today's Twin Otter bit for bit.
-TEST_CASE("the shipped Twin Otter file is the built-in aircraft, bit for bit", "[aircraft]") {
-  const AircraftDefinition f = read_aircraft_file(kTwinOtter);
-  const AircraftDefinition b = tailsim::aircraft::twin_otter();
+// Exact equality (==, not Approx), field by field.
+void check_same_aircraft(const AircraftDefinition& f, const AircraftDefinition& b) {
   CHECK(f.name == b.name);
   CHECK(f.description == b.description);
   CHECK(f.source == b.source);
@@ -133,6 +131,32 @@ TEST_CASE("the shipped Twin Otter file is the built-in aircraft, bit for bit", "
   CHECK(f.pilot.reaction_delay == b.pilot.reaction_delay);
   CHECK(f.pilot.lead == b.pilot.lead);
   CHECK(f.pilot.lag == b.pilot.lag);
+}
+
+}  // namespace
+
+// The file must reproduce today's Twin Otter bit for bit.
+TEST_CASE("the shipped Twin Otter file is the built-in aircraft, bit for bit", "[aircraft]") {
+  check_same_aircraft(read_aircraft_file(kTwinOtter), tailsim::aircraft::twin_otter());
+}
+
+// The second aircraft: data/aircraft/trainer.toml is synthetic::reference_trainer_aircraft()
+// (the SYNTHETIC trainer, not a real aircraft), and not the Twin Otter.
+TEST_CASE("the shipped trainer file is the built-in SYNTHETIC trainer, bit for bit",
+          "[aircraft][trainer]") {
+  const AircraftDefinition f =
+      read_aircraft_file(fs::path(TAILSIM_SOURCE_DIR) / "data" / "aircraft" / "trainer.toml");
+  check_same_aircraft(f, tailsim::synthetic::reference_trainer_aircraft());
+  CHECK(f.name == "synthetic-trainer");
+  CHECK(f.description.find("not a real aircraft") != std::string::npos);
+  CHECK(f.downwash_power.engines == 1);
+  // Independent of the code: the file's own numbers, by hand (ft, lb, deg).
+  CHECK(f.wing.area == Approx(174.0 * 0.3048 * 0.3048).epsilon(1e-14));
+  CHECK(f.tail.span * f.tail.span / f.tail.area == Approx(9.3 * 9.3 / 21.5).epsilon(1e-14));
+  CHECK(f.circuit.elevator_min == Approx(-25.0 * M_PI / 180.0).epsilon(1e-14));
+  CHECK(f.circuit.elevator_max == Approx(20.0 * M_PI / 180.0).epsilon(1e-14));
+  CHECK(f.analysis_mass().mass == Approx(2200.0 * 0.45359237).epsilon(1e-14));
+  CHECK(f.analysis_mass().iyy == Approx(1600.0 + 350.0 * 300.0 / 550.0).epsilon(1e-14));
 }
 
 // Independent of the code: seed Table 3.1's published numbers, by hand.
