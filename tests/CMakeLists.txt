@@ -38,6 +38,11 @@ tailsim_add_test(NAME cli_pipeline_test
   LIBS tailsim_database_builder nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_pipeline_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
 add_dependencies(cli_pipeline_test tailsim)
+tailsim_add_test(NAME cli_trainer_pipeline_test
+  SOURCES cli_trainer_pipeline_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_trainer_pipeline_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
+add_dependencies(cli_trainer_pipeline_test tailsim)
 tailsim_add_test(NAME cli_trim_test
   SOURCES cli_trim_test.cpp
   LIBS tailsim_simulator tailsim_aircraft nlohmann_json::nlohmann_json)
