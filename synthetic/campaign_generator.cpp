@@ -315,7 +315,8 @@ std::vector<ManeuverPlan> trainer_campaign_plan() {
   // Vs (CLmax 1.45 / 1.85, 2,200 lb, 5,000 ft) = 51 / 45 KCAS. As in the Twin Otter's plan,
   // each estimation speed puts the trim alpha near the centre of a standard 2-deg alpha bin
   // (about -1, 0, 2, 4, 6.5 deg; docs/campaign.md) and the lowest trims above 6 deg;
-  // validation speeds trim near 2 deg, iced ones a little faster.
+  // validation speeds trim near 1 deg (between two estimation speeds), iced ones a little
+  // faster.
   const std::array<FlapSpeeds, 2> flaps{{{0.0, {123.0, 107.0, 88.0, 76.0, 64.0}, 95.0, 100.0},
                                          {20.0, {80.0, 75.0, 68.0, 62.0, 57.0}, 70.0, 72.0}}};
   std::vector<ManeuverPlan> plan;

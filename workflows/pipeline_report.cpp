@@ -822,7 +822,8 @@ fs::path write_pipeline_report(const PipelineCampaign& campaign, const PipelineR
   validation(d, campaign, result);
   tuning(d, result);
   recovery(d, result);
-  nasa(d, result);
+  // Only a campaign that lists real NASA maneuvers (the Twin Otter's) gets their section.
+  if (!campaign.nasa.empty()) nasa(d, result);
   stepwise_logs(d, result);
   const fs::path html = folder / "report.html";
   d.write(fmt::format("tailsim pipeline: {}", campaign.name), html, threads);
