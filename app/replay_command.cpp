@@ -76,7 +76,8 @@ void add_replay_command(CLI::App& app, int& result) {
         simulator::SimulationHistory<double> h;
         std::optional<workflows::StartWindow> window;
         try {
-          workflows::ManeuverReplay r = workflows::replay_record(m, db, start, aircraft);
+          workflows::ManeuverReplay r = workflows::replay_record(
+              m, db, start, o->aircraft.file.empty() ? nullptr : &aircraft);
           r.record.start_from_trim = o->trim_start;
           window = r.start;
           h = workflows::run_replay(db, r);

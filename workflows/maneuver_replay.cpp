@@ -4,6 +4,7 @@
 #include <span>
 #include <string>
 
+#include "aircraft/twin_otter.h"
 #include "core/atmosphere.h"
 #include "core/input_error.h"
 #include "core/units.h"
@@ -79,7 +80,8 @@ simulator::RigidBodyState<double> measured_state(const flight_data::Maneuver& m,
 }
 
 ManeuverReplay replay_record(const flight_data::Maneuver& m, const AeroDatabase& db,
-                             const aircraft::AircraftDefinition& aircraft) {
+                             const aircraft::AircraftDefinition* flown_as) {
+  const aircraft::AircraftDefinition flown = flown_as ? *flown_as : aircraft::twin_otter();
   ManeuverReplay r;
   r.source_file = m.metadata().source_file;
   const std::span<const double> t = m.time();
@@ -109,8 +111,8 @@ ManeuverReplay replay_record(const flight_data::Maneuver& m, const AeroDatabase&
   } else if (md.configuration.thrust_coefficient) {
     r.record.thrust_coefficient.assign(m.samples(), *md.configuration.thrust_coefficient);
   }
-  r.setup.circuit = aircraft.circuit;
-  r.setup.pilot = aircraft.pilot;
+  r.setup.circuit = flown.circuit;
+  r.setup.pilot = flown.pilot;
   r.setup.density_ratio = density_ratio(m);
   r.setup.flap = md.configuration.flap_rad.value_or(0.0);
   r.setup.ice = md.configuration.ice.value_or(IceState::clean);
@@ -122,15 +124,19 @@ ManeuverReplay replay_record(const flight_data::Maneuver& m, const AeroDatabase&
       r.cg_transferred = true;
     }
   } else {
-    r.setup.mass = aircraft.analysis_mass();
+    const std::optional<AircraftMassProperties>& built_for = db.mass_properties();
+    r.setup.mass = flown_as || !built_for ? flown.analysis_mass()
+                                          : simulator::MassProperties<double>{
+                                                built_for->mass, built_for->ixx, built_for->iyy,
+                                                built_for->izz, built_for->ixz};
   }
   return r;
 }
 
 ManeuverReplay replay_record(const flight_data::Maneuver& m, const AeroDatabase& db,
                              const ReplayStart& start,
-                             const aircraft::AircraftDefinition& aircraft) {
-  ManeuverReplay r = replay_record(m, db, aircraft);
+                             const aircraft::AircraftDefinition* flown_as) {
+  ManeuverReplay r = replay_record(m, db, flown_as);
   if (!start.window) return r;
   // A trimmed CT is held at its value for the window's model: the biases are measured
   // against it, and a second trim would cancel the X-force bias it is meant to carry.

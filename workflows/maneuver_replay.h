@@ -13,10 +13,11 @@
 ///               a warm day is replayed in its own air, not the standard day's
 ///   setup       flap from the metadata (0 when absent), ice clean unless the metadata
 ///               says iced; mass and inertias from the record (its metadata: the mean of
-///               its mass channels), else the aircraft's at its analysis weight (the
-///               built-in Twin Otter unless given); when both the record's c.g. and the database's
-///               moment reference point are known, the moments are transferred to the record's c.g.
-///               (simulator/aero_buildup.h BuildupCorrections)
+///               its mass channels), else the given aircraft's at its analysis weight,
+///               else the database's recorded mass properties (those of the aircraft it
+///               was built for), else the built-in Twin Otter's; when both the record's c.g. and
+///               the database's moment reference point are known, the moments are transferred to
+///               the record's c.g. (simulator/aero_buildup.h BuildupCorrections)
 /// How the replay starts (ReplayStart): from the measured first sample as it is, or from
 /// the start window (replay_start_window.h: initial state and trim biases estimated over
 /// the quiet first second). Compared channels: every maneuver channel that is an output
@@ -27,7 +28,7 @@
 #include <string>
 #include <vector>
 
-#include "aircraft/twin_otter.h"
+#include "aircraft/aircraft_definition.h"
 #include "core/aero_database.h"
 #include "flight_data/maneuver.h"
 #include "simulator/aircraft_model.h"
@@ -46,15 +47,16 @@ struct ManeuverReplay {
 };
 
 /// The measured start. Throws InputError naming the maneuver's file and the missing channel.
-/// `aircraft`: the mass properties a record without them is flown with, and the elevator
-/// circuit and pilot model of the setup.
+/// `aircraft` (optional): the mass properties a record without them is flown with (see the
+/// header for the order), and the elevator circuit and pilot model of the setup (the
+/// built-in Twin Otter's without one).
 ManeuverReplay replay_record(const flight_data::Maneuver& m, const AeroDatabase& db,
-                             const aircraft::AircraftDefinition& aircraft = aircraft::twin_otter());
+                             const aircraft::AircraftDefinition* aircraft = nullptr);
 
 /// replay_record, then the start window when `start` asks for one (estimated with `db`).
 ManeuverReplay replay_record(const flight_data::Maneuver& m, const AeroDatabase& db,
                              const ReplayStart& start,
-                             const aircraft::AircraftDefinition& aircraft = aircraft::twin_otter());
+                             const aircraft::AircraftDefinition* aircraft = nullptr);
 
 /// The replay's simulated history. Throws InputError (naming the maneuver's file) for a bad
 /// record and std::out_of_range when the run leaves the atmosphere.
