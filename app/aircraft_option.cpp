@@ -1,6 +1,7 @@
 #include "app/aircraft_option.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/input_error.h"
 #include "workflows/aircraft_file.h"
@@ -17,8 +18,10 @@ void add_aircraft_options(CLI::App& cmd, AircraftOptions& o, bool weight) {
                    "loading table)");
 }
 
-aircraft::AircraftDefinition command_aircraft(const AircraftOptions& o) {
-  return workflows::load_aircraft(o.file);
+aircraft::AircraftDefinition command_aircraft(const AircraftOptions& o, const AeroDatabase& db) {
+  aircraft::AircraftDefinition a = workflows::load_aircraft(o.file);
+  warn_if_built_for_another(db, a);
+  return a;
 }
 
 double command_weight_lb(const AircraftOptions& o, const aircraft::AircraftDefinition& a) {
@@ -27,6 +30,19 @@ double command_weight_lb(const AircraftOptions& o, const aircraft::AircraftDefin
     throw InputError({.channel = "--weight-lb"}, "the weight must be positive",
                      "give the weight in lbf, e.g. --weight-lb 10000");
   return w;
+}
+
+void warn_if_built_for_another(const AeroDatabase& db, const aircraft::AircraftDefinition& a) {
+  const std::optional<AircraftMassProperties>& built_for = db.mass_properties();
+  if (!built_for) return;
+  const double flown = a.analysis_mass().mass;
+  if (std::abs(built_for->mass / flown - 1.0) <= 0.2) return;
+  std::fprintf(stderr,
+               "tailsim: warning: database '%s' was built for an aircraft of %.0f kg (%s); it is "
+               "flown as '%s' (%.0f kg at its analysis weight): pass --aircraft FILE for the "
+               "aircraft it was built for\n",
+               db.identity().name.c_str(), built_for->mass, built_for->source.c_str(),
+               a.name.c_str(), flown);
 }
 
 simulator::AircraftSetup command_setup(const AircraftOptions& o,

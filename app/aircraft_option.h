@@ -10,6 +10,7 @@
 #include <string>
 
 #include "aircraft/aircraft_definition.h"
+#include "core/aero_database.h"
 #include "simulator/aircraft_model.h"
 
 namespace tailsim {
@@ -22,12 +23,19 @@ struct AircraftOptions {
 /// Adds --aircraft and, with `weight`, --weight-lb.
 void add_aircraft_options(CLI::App& cmd, AircraftOptions& o, bool weight = true);
 
-/// The aircraft the options name. InputError for a bad file.
-aircraft::AircraftDefinition command_aircraft(const AircraftOptions& o);
+/// The aircraft the options name (InputError for a bad file), checked against the database
+/// it flies (warn_if_built_for_another).
+aircraft::AircraftDefinition command_aircraft(const AircraftOptions& o, const AeroDatabase& db);
 
 /// The weight the options give, or the aircraft's analysis weight. InputError (--weight-lb)
 /// unless positive and finite.
 double command_weight_lb(const AircraftOptions& o, const aircraft::AircraftDefinition& a);
+
+/// Warns on stderr when the database records mass properties (those of the aircraft it was
+/// built for, at that aircraft's analysis weight) whose mass differs from `a`'s at its
+/// analysis weight by more than 20 %: a database flown as another aircraft than its own
+/// (e.g. a trainer's tables with the built-in Twin Otter's inertias), said, not silent.
+void warn_if_built_for_another(const AeroDatabase& db, const aircraft::AircraftDefinition& a);
 
 /// A setup of the aircraft at the options' weight: mass, elevator circuit, pilot model.
 simulator::AircraftSetup command_setup(const AircraftOptions& o,

@@ -82,7 +82,7 @@ Json modes_json(const std::vector<sim::FlightMode>& modes) {
 
 int run_linear(const TrimPointOptions& o) {
   const AeroDatabase db = workflows::load_database(o.db, o.registry);
-  const sim::AircraftSetup setup = aircraft_setup(o);
+  const sim::AircraftSetup setup = aircraft_setup(o, db);
   const sim::TrimResult t = sim::trim(db, setup, trim_request(o));
   if (!t.trimmed()) {
     std::fprintf(stderr, "tailsim: error: %s\n", t.message.c_str());
@@ -122,8 +122,8 @@ int run_linear(const TrimPointOptions& o) {
       "trim: alpha {:.3f} deg, elevator {:.3f} deg, gamma {:.3f} deg, CT {:.4f}, KTAS {:.2f}\n",
       deg(t.alpha), deg(t.elevator), deg(t.flight_path_angle), t.thrust_coefficient,
       t.true_airspeed / units::kKnot);
-  fmt::print("short period (two-state, Hiltner 1998 Ch. 4): wn {:.4f} rad/s, zeta {:.4f}\n", sp.frequency,
-             sp.damping);
+  fmt::print("short period (two-state, Hiltner 1998 Ch. 4): wn {:.4f} rad/s, zeta {:.4f}\n",
+             sp.frequency, sp.damping);
   fmt::print("  +1 deg elevator step: alpha ss {:.4f} peak {:.4f} deg at {:.3f} s\n",
              sp.alpha.steady_state, sp.alpha.peak, sp.alpha.peak_time);
   fmt::print("                        q ss {:.4f} peak {:.4f} deg/s at {:.3f} s\n",

@@ -54,7 +54,7 @@ PushoverCommandMode command_mode(const std::string& s) {
   return PushoverCommandMode::pilot;
 }
 
-PushoverRequest base_request(const PushoverOptions& o) {
+PushoverRequest base_request(const PushoverOptions& o, const AeroDatabase& db) {
   if (!(o.lightening_fraction > 0.0 && o.lightening_fraction < 1.0))
     throw InputError({.channel = "--lightening-fraction"}, "the fraction must be in (0, 1)",
                      "give e.g. --lightening-fraction 0.5");
@@ -63,7 +63,7 @@ PushoverRequest base_request(const PushoverOptions& o) {
   r.ice = o.ice == "iced" ? IceState::iced : IceState::clean;
   r.calibrated_airspeed = o.kcas * units::kKnot;
   r.altitude = o.alt_ft * units::kFoot;
-  const aircraft::AircraftDefinition aircraft = command_aircraft(o.aircraft);
+  const aircraft::AircraftDefinition aircraft = command_aircraft(o.aircraft, db);
   r.weight_lb = command_weight_lb(o.aircraft, aircraft);
   r.loadings = aircraft.loadings;
   r.circuit = aircraft.circuit;
@@ -172,7 +172,7 @@ int run_single(const PushoverOptions& o) {
   if (!o.out.empty()) database_builder::refuse_output_in_registry(o.out);
   check_airspeed(o.kcas);
   const AeroDatabase db = workflows::load_database(o.db, o.registry);
-  const PushoverRequest r = base_request(o);
+  const PushoverRequest r = base_request(o, db);
   const simulator::PushoverRun run = simulator::run_pushover(db, r);
   simulator::PushoverCriteria criteria;
   criteria.lightening_fraction = o.lightening_fraction;
@@ -200,7 +200,7 @@ int run_single(const PushoverOptions& o) {
 
 int run_battery(const PushoverOptions& o) {
   const AeroDatabase db = workflows::load_database(o.db, o.registry);
-  PushoverRequest base = base_request(o);
+  PushoverRequest base = base_request(o, db);
   std::vector<double> flaps, speeds;
   for (double f : o.flaps) flaps.push_back(units::deg_to_rad(f));
   for (double v : o.speeds) {

@@ -65,7 +65,7 @@ void add_replay_command(CLI::App& app, int& result) {
   cmd->add_flag("--json", o->json, "Write one JSON document to stdout");
   cmd->callback([o, &result] {
     const AeroDatabase db = workflows::load_database(o->db, o->registry);
-    const aircraft::AircraftDefinition aircraft = command_aircraft(o->aircraft);
+    const aircraft::AircraftDefinition aircraft = command_aircraft(o->aircraft, db);
     workflows::ReplayStart start;
     if (o->start_window > 0.0)
       start.window = workflows::StartWindowOptions{.max_duration = o->start_window};

@@ -59,8 +59,8 @@ PushoverCommandMode command_mode(const std::string& s) {
   return PushoverCommandMode::pilot;
 }
 
-workflows::RiskRequest risk_request(const RiskOptions& o,
-                                    const workflows::UncertaintyModel& model) {
+workflows::RiskRequest risk_request(const RiskOptions& o, const workflows::UncertaintyModel& model,
+                                    const AeroDatabase& db) {
   if (o.samples == 0)
     throw InputError({.channel = "--samples"}, "at least one sample is needed",
                      "give e.g. --samples 200");
@@ -69,7 +69,7 @@ workflows::RiskRequest risk_request(const RiskOptions& o,
                      "give e.g. --lightening-fraction 0.5");
   PushoverRequest base;
   base.altitude = o.alt_ft * units::kFoot;
-  const aircraft::AircraftDefinition aircraft = command_aircraft(o.aircraft);
+  const aircraft::AircraftDefinition aircraft = command_aircraft(o.aircraft, db);
   base.weight_lb = command_weight_lb(o.aircraft, aircraft);
   base.loadings = aircraft.loadings;
   base.circuit = aircraft.circuit;
@@ -221,7 +221,7 @@ int run_risk(RiskOptions o, const ProcessGroup& group) {
   if (!o.plot.empty()) database_builder::refuse_output_in_registry(o.plot);
   const ModelledDatabase md = modelled_database(o);
   const AeroDatabase& db = md.db;
-  const workflows::RiskRequest request = risk_request(o, md.model);
+  const workflows::RiskRequest request = risk_request(o, md.model, db);
   // Under mpirun each rank is a process: one thread each unless --threads says otherwise.
   if (group.size() > 1 && o.threads_option->count() == 0) o.threads = 1;
   const SampleShare share = sample_share(o.samples, group.rank(), group.size());

@@ -179,7 +179,7 @@ void add_sim_command(CLI::App& app, int& result) {
     if (!o->out.empty()) database_builder::refuse_output_in_registry(o->out);
     const workflows::SimCase c = workflows::read_sim_case(o->case_file);
     const AeroDatabase db = workflows::load_database(o->db, o->registry);
-    const aircraft::AircraftDefinition aircraft = command_aircraft(o->aircraft);
+    const aircraft::AircraftDefinition aircraft = command_aircraft(o->aircraft, db);
     simulator::AircraftSetup setup =
         command_setup({.file = o->aircraft.file, .weight_lb = c.weight_lb}, aircraft);
     setup.flap = c.flap;

@@ -67,7 +67,7 @@ void print_trim(const TrimResult& t) {
 
 int run_trim(const TrimPointOptions& o) {
   const AeroDatabase db = workflows::load_database(o.db, o.registry);
-  const TrimResult t = simulator::trim(db, aircraft_setup(o), trim_request(o));
+  const TrimResult t = simulator::trim(db, aircraft_setup(o, db), trim_request(o));
   if (o.json)
     std::puts(trim_json(t).dump(2).c_str());
   else if (t.trimmed())
@@ -107,8 +107,8 @@ void add_trim_point_options(CLI::App& cmd, TrimPointOptions& o, bool full) {
   cmd.add_flag("--json", o.json, "Write one JSON document to stdout");
 }
 
-simulator::AircraftSetup aircraft_setup(const TrimPointOptions& o) {
-  simulator::AircraftSetup s = command_setup(o.aircraft, command_aircraft(o.aircraft));
+simulator::AircraftSetup aircraft_setup(const TrimPointOptions& o, const AeroDatabase& db) {
+  simulator::AircraftSetup s = command_setup(o.aircraft, command_aircraft(o.aircraft, db));
   s.flap = units::deg_to_rad(o.flap_deg);
   s.ice = o.ice == "iced" ? IceState::iced : IceState::clean;
   return s;

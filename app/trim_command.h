@@ -40,7 +40,7 @@ struct TrimPointOptions {
 void add_trim_point_options(CLI::App& cmd, TrimPointOptions& o, bool full);
 
 /// Throws InputError for an option value outside the model (e.g. a weight not positive).
-simulator::AircraftSetup aircraft_setup(const TrimPointOptions& o);
+simulator::AircraftSetup aircraft_setup(const TrimPointOptions& o, const AeroDatabase& db);
 simulator::TrimRequest trim_request(const TrimPointOptions& o);
 
 /// Adds the `trim` subcommand to `app`; it stores its exit code in `result` when it runs.

@@ -137,14 +137,14 @@ report::Figure vn_figure(const std::vector<VnPoint>& points, const std::string& 
 }
 
 int run_vn(const VnCommandOptions& o) {
-  const aircraft::AircraftDefinition aircraft = command_aircraft(o.aircraft);
-  const double weight_lb = command_weight_lb(o.aircraft, aircraft);
   if (!(o.kcas_min > 0.0) || !(o.kcas_max >= o.kcas_min) || o.kcas_count < 1 ||
       (o.kcas_count == 1 && o.kcas_max != o.kcas_min))
     throw InputError({.channel = "--kcas-min"},
                      "the airspeed range must be positive and increasing with at least one speed",
                      "e.g. --kcas-min 63 --kcas-max 150 --kcas-count 30");
   const AeroDatabase db = workflows::load_database(o.db, o.registry);
+  const aircraft::AircraftDefinition aircraft = command_aircraft(o.aircraft, db);
+  const double weight_lb = command_weight_lb(o.aircraft, aircraft);
   simulator::VnOptions options;
   options.altitude = o.alt_ft * units::kFoot;
   options.mass = aircraft.mass_at(weight_lb);

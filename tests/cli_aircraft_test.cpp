@@ -155,3 +155,41 @@ TEST_CASE("the weight option looks up the aircraft file loadings", "[cli][aircra
   CHECK(trim("")["alpha_deg"].get<double>() ==
         trim(" --weight-lb 10000")["alpha_deg"].get<double>());
 }
+
+// A database built for another aircraft, flown without --aircraft: said on stderr, not
+// silent; flown as its own aircraft: no warning.
+TEST_CASE("flying a database as another aircraft than its own is warned about", "[cli][aircraft]") {
+  const TempDir dir;
+  const fs::path source(TAILSIM_SOURCE_DIR);
+  std::string light = read_text(kTwinOtter);
+  light = replaced(light, "analysis_weight_lb = 10000.0", "analysis_weight_lb = 5000.0");
+  light = replaced(light, "weight_lb = 9943.0", "weight_lb = 4900.0");
+  light = replaced(light, "weight_lb = 10957.0", "weight_lb = 5400.0");
+  const fs::path light_file = dir.write("light.toml", light);
+  std::string campaign = read_text(source / "data/campaigns/twin_otter.toml");
+  campaign = replaced(campaign, "\"../aircraft/dhc6_twin_otter.toml\"",
+                      std::string("\"").append(light_file.string()).append("\""));
+  campaign = replaced(campaign, "\"reference_totals.csv\"",
+                      std::string("\"")
+                          .append((source / "data/campaigns/reference_totals.csv").string())
+                          .append("\""));
+  campaign = replaced(campaign, "\"../windtunnel/",
+                      std::string("\"").append((source / "data/windtunnel/").string()));
+  const fs::path db = dir.path() / "light.h5";
+  const auto built = run_tailsim(std::string("build ")
+                                     .append(quoted(dir.write("light_campaign.toml", campaign)))
+                                     .append(" --out ")
+                                     .append(quoted(db)));
+  INFO(built.err);
+  REQUIRE(built.exit_code == 0);
+  const std::string trim =
+      std::string("trim --db ").append(quoted(db)).append(" --kcas 120 --alt-ft 5000 --flap-deg 0");
+  const auto as_twin_otter = run_tailsim(trim);
+  CHECK(as_twin_otter.exit_code == 0);
+  CHECK(as_twin_otter.err.find("warning: database") != std::string::npos);
+  CHECK(as_twin_otter.err.find("--aircraft") != std::string::npos);
+  const auto as_own =
+      run_tailsim(std::string(trim).append(" --aircraft ").append(quoted(light_file)));
+  CHECK(as_own.exit_code == 0);
+  CHECK(as_own.err.find("warning") == std::string::npos);
+}
