@@ -111,8 +111,9 @@ void add_check_command(CLI::App& app, int& result) {
       ->capture_default_str();
   cmd->add_option("--setup", o->setup,
                   "tailsim: initial states estimated, every output fitted; sidpac: SIDPAC's "
-                  "dcmp (initial state held at the first sample, scale factors about it, "
-                  "V alpha theta or beta phi psi fitted; --scale-factors then ignored)")
+                  "dcmp (initial state held at the first sample smoothed at 2 Hz, scale "
+                  "factors about it, V alpha theta or beta phi psi fitted, Adams-Bashforth "
+                  "integration, Cramer-Rao bounds; --scale-factors then ignored)")
       ->check(CLI::IsMember({"tailsim", "sidpac"}))
       ->capture_default_str();
   cmd->add_option("--corrected", o->corrected_out,

@@ -8,6 +8,7 @@ add_library(tailsim_estimation STATIC
   aoa_bins.cpp
   breakpoint_fit.cpp
   smoothing.cpp
+  end_point_smoothing.cpp
   force_moment_coefficients.cpp
   data_compatibility.cpp
   output_error.cpp

@@ -8,11 +8,13 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <span>
 
 #include <fmt/format.h>
 
 #include "core/input_error.h"
 #include "core/units.h"
+#include "estimation/end_point_smoothing.h"
 
 namespace tailsim::estimation {
 namespace {
@@ -25,6 +27,7 @@ constexpr int kScales = 4;   // alpha beta phi theta
 constexpr int kOffsets = 2;  // alpha beta
 constexpr std::array<const char*, 6> kInputs = {"ax", "ay", "az", "p", "q", "r"};
 constexpr std::array<const char*, 6> kOutputs = {"V", "alpha", "beta", "phi", "theta", "psi"};
+constexpr std::array<const char*, 6> kStateNames = {"u", "v", "w", "phi", "theta", "psi"};
 
 struct Record {
   double dt = 0.0;
@@ -35,7 +38,8 @@ struct Record {
   std::array<double, 6> sigma{};  // per output channel
   std::vector<int> fitted;        // output channels fitted (kOutputs indices)
   bool scale_about_first = false;
-  // SIDPAC's longitudinal setup: v, phi, psi taken from the measurements (empty: integrated).
+  CompatibilityOptions::Integrator integrator = CompatibilityOptions::Integrator::runge_kutta_4;
+  // SIDPAC's setup: states taken from the measurements (empty: integrated).
   std::array<std::vector<double>, 6> measured_state;
 };
 
@@ -86,28 +90,41 @@ struct Reconstruction {
       for (int c = 0; c < 6; ++c) out[c] = a[c] + h * b[c];
       return out;
     };
+    // The state with the measured states put in, at sample `at` + frac.
+    const auto measured = [&](Vec6<T> x, std::size_t at, double frac) {
+      for (int c = 0; c < 6; ++c) {
+        const auto& m = rec.measured_state[static_cast<std::size_t>(c)];
+        if (!m.empty()) x[c] = T(frac == 0.0 ? m[at] : m[at] + frac * (m[at + 1] - m[at]));
+      }
+      return x;
+    };
+    const auto derivative = [&](const Vec6<T>& x, std::size_t at, double frac) {
+      return kinematics(measured(x, at, frac), input_at(at, frac));
+    };
     Vec6<T> s;
     for (int c = 0; c < 6; ++c) s[c] = x0[c];
+    s = measured(s, first, 0.0);
     T* out = residual;
     const double h = rec.dt;
     T first_alpha(0.0), first_beta(0.0), first_phi(0.0), first_theta(0.0);
+    std::array<Vec6<T>, 3> history;  // Adams-Bashforth: derivatives at k-1, k-2, k-3
     for (std::size_t k = first; k < first + samples; ++k) {
       if (k > first) {
-        const Vec6<T> start = input_at(k - 1, 0.0), mid = input_at(k - 1, 0.5),
-                      end = input_at(k, 0.0);
-        const auto measured = [&](Vec6<T> x, std::size_t at, double frac) {
-          for (int c = 0; c < 6; ++c) {
-            const auto& m = rec.measured_state[static_cast<std::size_t>(c)];
-            if (!m.empty()) x[c] = T(frac == 0.0 ? m[at] : m[at] + frac * (m[at + 1] - m[at]));
+        const Vec6<T> k1 = derivative(s, k - 1, 0.0);
+        if (rec.integrator == CompatibilityOptions::Integrator::runge_kutta_4) {
+          const Vec6<T> k2 = derivative(add(s, k1, h / 2), k - 1, 0.5);
+          const Vec6<T> k3 = derivative(add(s, k2, h / 2), k - 1, 0.5);
+          const Vec6<T> k4 = derivative(add(s, k3, h), k, 0.0);
+          for (int c = 0; c < 6; ++c) s[c] += h / 6 * (k1[c] + 2.0 * k2[c] + 2.0 * k3[c] + k4[c]);
+        } else {
+          history = {k1, k == first + 1 ? k1 : history[0], k == first + 1 ? k1 : history[1]};
+          if (k <= first + 2) {  // midpoint RK2, the input averaged over the step
+            s = add(s, derivative(add(s, k1, h / 2), k - 1, 0.5), h);
+          } else {
+            for (int c = 0; c < 6; ++c)
+              s[c] += h / 12 * (23.0 * history[0][c] - 16.0 * history[1][c] + 5.0 * history[2][c]);
           }
-          return x;
-        };
-        s = measured(s, k - 1, 0.0);
-        const Vec6<T> k1 = kinematics(s, start);
-        const Vec6<T> k2 = kinematics(measured(add(s, k1, h / 2), k - 1, 0.5), mid);
-        const Vec6<T> k3 = kinematics(measured(add(s, k2, h / 2), k - 1, 0.5), mid);
-        const Vec6<T> k4 = kinematics(measured(add(s, k3, h), k, 0.0), end);
-        for (int c = 0; c < 6; ++c) s[c] += h / 6 * (k1[c] + 2.0 * k2[c] + 2.0 * k3[c] + k4[c]);
+        }
         s = measured(s, k, 0.0);
       }
       const T airspeed = sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
@@ -209,11 +226,20 @@ CompatibilityOptions excited_scale_factors(const Maneuver& m) {
 }
 
 CompatibilityOptions sidpac_setup(const Maneuver& m) {
-  CompatibilityOptions c = excited_scale_factors(m);
-  const bool longitudinal = c.alpha_scale;
+  return sidpac_setup(excited_scale_factors(m).alpha_scale);
+}
+
+CompatibilityOptions sidpac_setup(bool longitudinal) {
+  CompatibilityOptions c;
+  c.alpha_scale = c.theta_scale = longitudinal;
+  c.beta_scale = c.phi_scale = !longitudinal;
   c.hold_initial_state = true;
   c.scale_about_first_sample = true;
-  c.measured_lateral_states = longitudinal;
+  c.initial_state_cutoff_hz = 2.0;  // SIDPAC's dcmp_est and compat demos
+  c.integrator = CompatibilityOptions::Integrator::adams_bashforth_3;
+  c.scale_errors_by_residual_variance = false;
+  c.reweighting = CompatibilityOptions::Reweighting::sidpac;
+  if (longitudinal) c.measured_states = {false, true, false, true, false, true};  // v phi psi
   c.biases = longitudinal ? std::array<bool, 6>{true, false, true, false, true, false}
                           : std::array<bool, 6>{false, true, false, true, false, true};
   c.outputs = longitudinal ? std::array<bool, 6>{true, true, false, false, true, false}
@@ -225,13 +251,20 @@ CompatibilityResult reconstruct_flight_path(const Maneuver& m,
                                             const CompatibilityOptions& options) {
   Record rec = make_record(m, options.use_psi);
   rec.scale_about_first = options.scale_about_first_sample;
-  if (options.measured_lateral_states) {
-    auto& v = rec.measured_state[1];
-    for (std::size_t k = 0; k < rec.samples; ++k)
-      v.push_back(rec.output[0][k] * std::sin(rec.output[2][k]));
-    rec.measured_state[3] = rec.output[3];
-    if (rec.has_psi) rec.measured_state[5] = rec.output[5];  // unwrapped; else integrated
+  rec.integrator = options.integrator;
+  // The measured states u v w phi theta psi (psi unwrapped; without the channel, integrated).
+  std::array<std::vector<double>, kStates> state_measured;
+  for (std::size_t k = 0; k < rec.samples; ++k) {
+    const double v = rec.output[0][k], a = rec.output[1][k], b = rec.output[2][k];
+    state_measured[0].push_back(v * std::cos(a) * std::cos(b));
+    state_measured[1].push_back(v * std::sin(b));
+    state_measured[2].push_back(v * std::sin(a) * std::cos(b));
   }
+  state_measured[3] = rec.output[3];
+  state_measured[4] = rec.output[4];
+  if (rec.has_psi) state_measured[5] = rec.output[5];
+  for (std::size_t c = 0; c < kStates; ++c)
+    if (options.measured_states[c]) rec.measured_state[c] = state_measured[c];
   for (int c = 0; c < (rec.has_psi ? 6 : 5); ++c)
     if (options.outputs[static_cast<std::size_t>(c)]) rec.fitted.push_back(c);
   if (rec.fitted.empty()) {
@@ -249,17 +282,19 @@ CompatibilityResult reconstruct_flight_path(const Maneuver& m,
   std::vector<std::size_t> segment_first(n_segments + 1);
   for (std::size_t i = 0; i <= n_segments; ++i) segment_first[i] = rec.samples * i / n_segments;
 
-  // Each segment starts from its measured state (no sensor errors).
+  // Each segment starts from its measured state (no sensor errors), or (SIDPAC) from that
+  // state smoothed at its first sample.
   std::vector<std::array<double, kStates>> x0(n_segments);
   for (std::size_t i = 0; i < n_segments; ++i) {
-    const std::size_t k = segment_first[i];
-    const double v = rec.output[0][k], a = rec.output[1][k], b = rec.output[2][k];
-    x0[i] = {v * std::cos(a) * std::cos(b),
-             v * std::sin(b),
-             v * std::sin(a) * std::cos(b),
-             rec.output[3][k],
-             rec.output[4][k],
-             rec.has_psi ? rec.output[5][k] : 0.0};
+    const std::size_t k = segment_first[i], length = segment_first[i + 1] - k;
+    for (std::size_t c = 0; c < kStates; ++c) {
+      const auto& x = state_measured[c];
+      if (x.empty()) continue;  // psi without the channel: 0
+      x0[i][c] = options.initial_state_cutoff_hz > 0.0
+                     ? smoothed_first_sample(std::span(x).subspan(k, length), rec.dt,
+                                             options.initial_state_cutoff_hz, kStateNames[c])
+                     : x[k];
+    }
   }
   std::array<double, kBiases> bias{};
   std::array<double, kScales> scale{};
@@ -313,6 +348,27 @@ CompatibilityResult reconstruct_flight_path(const Maneuver& m,
   solver.parameter_tolerance = 1e-12;
   CompatibilityResult result;
   ceres::Solver::Summary summary;
+  // Each fitted channel's residual RMS at the current parameters, SI.
+  const auto residual_rms = [&] {
+    std::vector<double> residuals;
+    problem.Evaluate(ceres::Problem::EvaluateOptions(), nullptr, &residuals, nullptr, nullptr);
+    std::array<double, 6> out{};
+    for (int f = 0; f < channels; ++f) {
+      const int c = rec.fitted[static_cast<std::size_t>(f)];
+      double sum = 0.0;
+      for (std::size_t k = 0; k < rec.samples; ++k) {
+        const double r = residuals[k * static_cast<std::size_t>(channels) + f] * rec.sigma[c];
+        sum += r * r;
+      }
+      out[c] = std::sqrt(sum / static_cast<double>(rec.samples));
+    }
+    return out;
+  };
+  const bool sidpac_weights = options.reweighting == CompatibilityOptions::Reweighting::sidpac;
+  if (sidpac_weights) {
+    const auto start = residual_rms();
+    for (const int c : rec.fitted) rec.sigma[c] = std::max(start[c], 1e-12);
+  }
   bool settled = false;
   std::array<double, 6> rms{};
   for (int pass = 0; pass < options.max_reweightings && !settled; ++pass) {
@@ -323,19 +379,15 @@ CompatibilityResult reconstruct_flight_path(const Maneuver& m,
       result.reason = summary.message;
       return result;
     }
-    std::vector<double> residuals;
-    problem.Evaluate(ceres::Problem::EvaluateOptions(), nullptr, &residuals, nullptr, nullptr);
+    rms = residual_rms();
     settled = true;
-    for (int f = 0; f < channels; ++f) {
-      const int c = rec.fitted[static_cast<std::size_t>(f)];
-      double sum = 0.0;
-      for (std::size_t k = 0; k < rec.samples; ++k) {
-        const double r = residuals[k * static_cast<std::size_t>(channels) + f] * rec.sigma[c];
-        sum += r * r;
-      }
-      rms[c] = std::sqrt(sum / static_cast<double>(rec.samples));
-      // Weights settle when no channel's noise level moves by more than 1 %.
-      if (std::abs(rms[c] - rec.sigma[c]) > 0.01 * rec.sigma[c]) settled = false;
+    for (const int c : rec.fitted) {
+      // Weights settle when no channel's noise level (tailsim: RMS within 1 %; SIDPAC:
+      // variance within 5 %) moves by more than that.
+      const double change = sidpac_weights
+                                ? std::abs(rms[c] * rms[c] / (rec.sigma[c] * rec.sigma[c]) - 1.0)
+                                : std::abs(rms[c] - rec.sigma[c]) / rec.sigma[c];
+      if (change > (sidpac_weights ? 0.05 : 0.01)) settled = false;
       rec.sigma[c] = std::max(rms[c], 1e-12);
     }
   }
@@ -394,8 +446,13 @@ CompatibilityResult reconstruct_flight_path(const Maneuver& m,
   }
   info = info.selfadjointView<Eigen::Lower>();
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(info);
+  // After the last reweighting each channel's weight is its mean squared residual, so
+  // without the residual-variance factor this is the Cramer-Rao bound (SIDPAC's).
   const double s2 =
-      2.0 * cost / std::max(1, static_cast<int>(rec.samples) * channels - static_cast<int>(n_kept));
+      options.scale_errors_by_residual_variance
+          ? 2.0 * cost /
+                std::max(1, static_cast<int>(rec.samples) * channels - static_cast<int>(n_kept))
+          : 1.0;
   // Relative eigenvalue floor: below 1e-12 the inverse would carry no digits.
   if (!(eig.eigenvalues().minCoeff() > 1e-12 * eig.eigenvalues().maxCoeff())) {
     result.status = CompatibilityStatus::unidentifiable;
@@ -423,15 +480,17 @@ CompatibilityResult reconstruct_flight_path(const Maneuver& m,
         for (double& v : ch.si) v -= bias[c];
       }
     }
-    // About zero, or (SIDPAC's setup) about the measured first sample.
-    const auto invert = [&](double k, double b) {
-      const double first = options.scale_about_first_sample && !ch.si.empty() ? ch.si[0] : 0.0;
+    // About zero, or (SIDPAC's setup) about the first sample of the held initial state.
+    const auto invert = [&](double k, double b, double held_first) {
+      const double first = options.scale_about_first_sample ? held_first : 0.0;
       for (double& v : ch.si) v = (v - b - first) / (1.0 + k) + first;
     };
-    if (ch.name == "alpha") invert(scale[0], offset[0]);
-    if (ch.name == "beta") invert(scale[1], offset[1]);
-    if (ch.name == "phi") invert(scale[2], 0.0);
-    if (ch.name == "theta") invert(scale[3], 0.0);
+    const auto& s0 = x0.front();
+    const double v0 = std::sqrt(s0[0] * s0[0] + s0[1] * s0[1] + s0[2] * s0[2]);
+    if (ch.name == "alpha") invert(scale[0], offset[0], std::atan2(s0[2], s0[0]));
+    if (ch.name == "beta") invert(scale[1], offset[1], std::asin(s0[1] / v0));
+    if (ch.name == "phi") invert(scale[2], 0.0, s0[3]);
+    if (ch.name == "theta") invert(scale[3], 0.0, s0[4]);
   }
   result.corrected.emplace(m.metadata(), std::move(corrected));
   return result;

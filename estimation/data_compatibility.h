@@ -17,7 +17,8 @@
 /// and the two vane offsets b_alpha, b_beta. SIDPAC's setup (sidpac_setup) instead holds
 /// the initial state, takes the scale factors about the first sample and fits a subset of
 /// the outputs with a subset of the biases. Integration is RK4 over the sample steps
-/// with the inputs linear between samples; the least-squares problem is solved with Ceres
+/// with the inputs linear between samples (SIDPAC's setup: Adams-Bashforth 3); the
+/// least-squares problem is solved with Ceres
 /// (automatic derivatives through the whole integration). Each channel's residual is
 /// divided by that channel's noise level, re-estimated as the residual RMS after each
 /// solve until it settles (the maximum-likelihood weighting for white residuals).
@@ -53,6 +54,15 @@ struct CompatibilityOptions {
   bool vane_offsets = false;  ///< b_alpha, b_beta (weakly separable from w0, v0)
   bool use_psi = true;        ///< fit psi when the maneuver has it
   int max_reweightings = 20;  ///< solves with updated channel weights
+  enum class Reweighting {
+    /// tailsim: first weights each channel's spread; settled when no channel's residual RMS
+    /// changes by more than 1 % between solves.
+    until_settled,
+    /// SIDPAC's compat: first weights the residuals at the starting parameters; settled when
+    /// no channel's noise variance (mean squared residual) changes by more than 5 %.
+    sidpac,
+  };
+  Reweighting reweighting = Reweighting::until_settled;
   /// Biases estimated, in the order ax ay az p q r (the others stay zero).
   std::array<bool, 6> biases = {true, true, true, true, true, true};
   /// Outputs fitted, in the order V alpha beta phi theta psi (psi also needs use_psi).
@@ -62,18 +72,36 @@ struct CompatibilityOptions {
   /// SIDPAC's dcmp: a scale factor multiplies the output's change from its first sample,
   ///   y_m = (1 + k)(y − y(0)) + y(0)   (per segment), instead of the output itself.
   bool scale_about_first_sample = false;
-  /// SIDPAC's longitudinal dcmp: v, phi, psi are the measured ones (v = V sin beta), not
-  /// integrated.
-  bool measured_lateral_states = false;
+  /// SIDPAC's dcmp: states replaced by their measured values (u = V cos alpha cos beta,
+  /// v = V sin beta, w = V sin alpha cos beta, phi, theta, psi) wherever the kinematics or
+  /// the outputs use them, in the order u v w phi theta psi; the others are integrated.
+  std::array<bool, 6> measured_states = {};
+  /// SIDPAC's dcmp: a held initial state is the smoothed first sample of the measured
+  /// u v w phi theta psi (smoothed_first_sample, end_point_smoothing.h) at this cut-off,
+  /// Hz; 0 takes the raw first sample.
+  double initial_state_cutoff_hz = 0.0;
+  enum class Integrator {
+    runge_kutta_4,      ///< tailsim: RK4, the inputs linear between samples
+    adams_bashforth_3,  ///< SIDPAC: third-order Adams-Bashforth, two midpoint RK2 steps first
+  };
+  Integrator integrator = Integrator::runge_kutta_4;
+  /// Standard errors sqrt(diag(M^-1)) times the weighted residual variance (tailsim), or
+  /// sqrt(diag(M^-1)) with each channel's noise variance the mean squared residual (SIDPAC's
+  /// Cramer-Rao bound, M = sum S' R^-1 S).
+  bool scale_errors_by_residual_variance = true;
 };
 
 /// SIDPAC's data-compatibility setup (dcmp, Klein & Morelli §10.2): initial state held at
-/// the measured first sample, scale factors about the first sample; a longitudinal
-/// maneuver (pitch rate varying most) fits V, alpha, theta with the ax, az, q biases and
-/// k_alpha, k_theta, with v, phi, psi the measured ones; a lateral one fits beta, phi (psi
-/// when present) with the ay, p, r biases and k_beta, k_phi. Which setup recovers injected
-/// sensor errors: docs/conditioning.md (tailsim's; a held initial state biases them).
+/// the measured first sample smoothed at 2 Hz (SIDPAC's xsmep), scale factors about the
+/// first sample, third-order Adams-Bashforth integration, Cramer-Rao bounds from the mean
+/// squared residuals; a longitudinal maneuver (pitch rate varying most) fits V, alpha,
+/// theta with the ax, az, q biases and k_alpha, k_theta, with v, phi, psi the measured
+/// ones; a lateral one fits beta, phi (psi when present) with the ay, p, r biases and
+/// k_beta, k_phi. Which setup recovers injected sensor errors: docs/conditioning.md
+/// (tailsim's; a held initial state biases them).
 CompatibilityOptions sidpac_setup(const flight_data::Maneuver& maneuver);
+/// The same for a chosen axis.
+CompatibilityOptions sidpac_setup(bool longitudinal);
 
 enum class CompatibilityStatus {
   converged,       ///< Ceres converged and the channel weights settled

@@ -129,3 +129,27 @@ TEST_CASE("tailsim check --setup sidpac has the check --json shape, without init
   CHECK(nlohmann::json::parse(own.out)["files"][0]["estimates"].contains("u0"));
   CHECK(run_tailsim("check " + data("totter_demo_data") + " --setup other").exit_code != 0);
 }
+
+// Issue 25: SIDPAC's dcmp on totter_demo_data, run under Octave (tailsim's sign convention,
+// true = measured − bias): az bias +0.0005 (±0.0017) m/s², k_theta −0.0002 (±0.0048),
+// q bias −1.6e-6 rad/s, k_alpha −0.0006. `check --setup sidpac --json` agrees within 1σ:
+// SIDPAC's σ where it was given, else tailsim's stderr.
+TEST_CASE("tailsim check --setup sidpac reproduces SIDPAC's dcmp on totter_demo_data") {
+  const auto r = run_tailsim("check " + data("totter_demo_data") + " --setup sidpac --json");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& estimates = j["files"][0]["estimates"];
+  struct Dcmp {
+    const char* name;
+    double value, sigma;  // sigma 0: SIDPAC's not given
+  };
+  for (const Dcmp d : {Dcmp{"az_bias", 0.0005, 0.0017}, Dcmp{"theta_scale", -0.0002, 0.0048},
+                       Dcmp{"q_bias", -1.6e-6, 0.0}, Dcmp{"alpha_scale", -0.0006, 0.0}}) {
+    INFO(d.name);
+    REQUIRE(estimates.contains(d.name));
+    const double value = estimates[d.name]["value"], stderr_ = estimates[d.name]["stderr"];
+    INFO("tailsim " << value << " (" << stderr_ << "), SIDPAC " << d.value);
+    CHECK(std::abs(value - d.value) < (d.sigma > 0.0 ? d.sigma : stderr_));
+  }
+}

@@ -7,7 +7,8 @@ tailsim_add_nasa_test(NAME estimation_nasa_test
   SOURCES sidpac_twin_otter_test.cpp
   LIBS tailsim_estimation)
 tailsim_add_test(NAME estimation_conditioning_test
-  SOURCES smoothing_test.cpp force_moment_coefficients_test.cpp data_compatibility_test.cpp
+  SOURCES smoothing_test.cpp end_point_smoothing_test.cpp force_moment_coefficients_test.cpp
+          data_compatibility_test.cpp
   LIBS tailsim_estimation)
 tailsim_add_nasa_test(NAME estimation_conditioning_nasa_test
   SOURCES conditioning_nasa_test.cpp

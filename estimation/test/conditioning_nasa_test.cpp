@@ -165,10 +165,10 @@ TEST_CASE("Flight-path reconstruction on the NASA maneuvers", "[nasa][compatibil
 
 // Issue 25: SIDPAC's dcmp setup on totter_demo_data against SIDPAC's own run (tailsim's
 // sign convention, true = measured − bias): az bias +0.0005 (±0.0017) m/s², k_theta
-// −0.0002 (±0.0048), q bias −1.6e-6 rad/s, k_alpha −0.0006. Measured: the scale factors
-// within 1σ, the q bias 1.1σ and the az bias 2.2σ away (tailsim's stderr), so the
-// remaining difference (integration, initial-state smoothing or output biases of SIDPAC's
-// run, not known here) is bounded at 3σ.
+// −0.0002 (±0.0048), q bias −1.6e-6 rad/s, k_alpha −0.0006. Each within 1σ: SIDPAC's σ
+// where it was given, else tailsim's stderr (which matches SIDPAC's to 3 % where both are
+// known). Measured (docs/conditioning.md): z −0.24, 0.01, 0.02, 0.14; held at the raw first
+// sample instead of the smoothed one, az was −2.2σ away.
 TEST_CASE("SIDPAC's data-compatibility setup on totter_demo_data", "[nasa][compatibility]") {
   const auto m = load("totter_demo_data");
   const CompatibilityResult r = reconstruct_flight_path(m, sidpac_setup(m));
@@ -176,16 +176,19 @@ TEST_CASE("SIDPAC's data-compatibility setup on totter_demo_data", "[nasa][compa
   struct Dcmp {
     const char* name;
     double value;
+    double sigma;  // SIDPAC's; 0: not given
   };
-  for (const Dcmp d : {Dcmp{"az_bias", 0.0005}, Dcmp{"theta_scale", -0.0002},
-                       Dcmp{"q_bias", -1.6e-6}, Dcmp{"alpha_scale", -0.0006}}) {
+  for (const Dcmp d : {Dcmp{"az_bias", 0.0005, 0.0017}, Dcmp{"theta_scale", -0.0002, 0.0048},
+                       Dcmp{"q_bias", -1.6e-6, 0.0}, Dcmp{"alpha_scale", -0.0006, 0.0}}) {
     const auto e = std::find_if(r.estimates.begin(), r.estimates.end(),
                                 [&](const auto& x) { return x.name == d.name; });
     REQUIRE(e != r.estimates.end());
-    const double z = (e->value - d.value) / e->std_error;
+    const double sigma = d.sigma > 0.0 ? d.sigma : e->std_error;
+    const double z = (e->value - d.value) / sigma;
     std::printf("dcmp %-12s tailsim --setup sidpac %10.3g (%8.2g)  SIDPAC %10.3g  z %5.2f\n",
                 d.name, e->value, e->std_error, d.value, z);
-    CHECK(std::abs(z) < (std::string(d.name).find("scale") != std::string::npos ? 1.0 : 3.0));
+    CHECK(std::abs(z) < 1.0);
+    if (d.sigma > 0.0) CHECK(e->std_error == Approx(d.sigma).epsilon(0.1));
   }
   // Only V, alpha, theta fitted; the initial state is not an estimate.
   CHECK(r.residuals.size() == 3);

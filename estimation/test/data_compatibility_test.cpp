@@ -72,6 +72,29 @@ TEST_CASE("Flight-path reconstruction recovers injected biases and scale factors
   }
 }
 
+TEST_CASE("Flight-path reconstruction with SIDPAC's integrator and error bounds",
+          "[compatibility]") {
+  // Third-order Adams-Bashforth (two midpoint steps first) instead of RK4, and standard
+  // errors as SIDPAC's Cramer-Rao bound: the same recovery of the injected errors. Its
+  // truncation error at 50 Hz on this path (a few tenths of a rad/s at most) is orders
+  // below the noise; a wrong coefficient would drift the states by metres per second.
+  CompatibilityOptions c;
+  c.integrator = CompatibilityOptions::Integrator::adams_bashforth_3;
+  c.scale_errors_by_residual_variance = false;
+  for (unsigned seed : {1u, 2u}) {
+    const CompatibilityResult r = reconstruct_flight_path(analytic_flight_path(seed, true), c);
+    INFO("seed " << seed << ": " << r.reason);
+    check_recovered(r, kN);
+    const std::map<std::string, double> noise = {
+        {"V", kSigmaV},          {"alpha", kSigmaFlow},     {"beta", kSigmaFlow},
+        {"phi", kSigmaAttitude}, {"theta", kSigmaAttitude}, {"psi", kSigmaAttitude}};
+    for (const auto& fit : r.residuals) {
+      INFO(fit.channel);
+      CHECK(fit.rms == Approx(noise.at(fit.channel)).epsilon(0.1));
+    }
+  }
+}
+
 TEST_CASE("Flight-path reconstruction of a record longer than one segment", "[compatibility]") {
   // 150 s: three segments of 50 s, each from its own initial state, sharing the sensor
   // errors. The first segment's initial state is the record's. Inputs without noise: over
@@ -115,16 +138,11 @@ TEST_CASE("Flight-path reconstruction refuses bad input", "[compatibility]") {
 // (rms of error / stderr over the seeds) is in docs/conditioning.md.
 namespace {
 
-CompatibilityOptions sidpac_axis(bool longitudinal) {
-  CompatibilityOptions c;
-  c.hold_initial_state = c.scale_about_first_sample = true;
-  c.alpha_scale = c.theta_scale = longitudinal;
-  c.beta_scale = c.phi_scale = !longitudinal;
-  c.measured_lateral_states = longitudinal;
-  c.biases = longitudinal ? std::array<bool, 6>{true, false, true, false, true, false}
-                          : std::array<bool, 6>{false, true, false, true, false, true};
-  c.outputs = longitudinal ? std::array<bool, 6>{true, true, false, false, true, false}
-                           : std::array<bool, 6>{false, false, true, true, false, true};
+// SIDPAC's setup with its initial state held at the raw first sample instead of the
+// smoothed one (for the record whose first sample is exact).
+CompatibilityOptions sidpac_raw_first_sample(bool longitudinal) {
+  CompatibilityOptions c = sidpac_setup(longitudinal);
+  c.initial_state_cutoff_hz = 0.0;
   return c;
 }
 
@@ -182,10 +200,12 @@ TEST_CASE("Injected sensor errors: tailsim's setup recovers them, SIDPAC's held 
     for (unsigned seed = 1; seed <= static_cast<unsigned>(seeds); ++seed) {
       const auto m = one_axis_errors(analytic_flight_path(seed, true), longitudinal);
       const auto t = reconstruct_flight_path(m);  // every scale factor, as the test above
-      const auto s = reconstruct_flight_path(m, sidpac_axis(longitudinal));
-      // SIDPAC's setup on the same record with a noise-free first sample: isolates the
-      // initial state held at one noisy sample.
-      const auto f = reconstruct_flight_path(exact_first_sample(m), sidpac_axis(longitudinal));
+      const auto s = reconstruct_flight_path(m, sidpac_setup(longitudinal));
+      // SIDPAC's setup on the same record with a noise-free first sample, held as it is:
+      // isolates the error of the held initial state.
+      const auto f =
+          reconstruct_flight_path(exact_first_sample(m), sidpac_raw_first_sample(longitudinal));
+      INFO((longitudinal ? "longitudinal" : "lateral") << ", seed " << seed << ": " << s.reason);
       REQUIRE(t.status == CompatibilityStatus::converged);
       REQUIRE(s.status == CompatibilityStatus::converged);
       REQUIRE(f.status == CompatibilityStatus::converged);

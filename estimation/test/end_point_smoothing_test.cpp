@@ -1,0 +1,98 @@
+#include "estimation/end_point_smoothing.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "core/input_error.h"
+
+using namespace tailsim;
+using namespace tailsim::estimation;
+
+namespace {
+
+// Impulse response of a low-pass whose gain is 1 to f and falls as a raised cosine to 0 at
+// f + delta, by direct numerical integration of h(t) = 2 ∫ H(f') cos(2 pi f' t) df'
+// (Simpson's rule, 4000 intervals): independent of the closed form under test.
+double impulse_response(double t, double f, double delta) {
+  using std::numbers::pi;
+  const auto gain = [&](double x) {
+    return x <= f ? 1.0 : 0.5 * (1.0 + std::cos(pi * (x - f) / delta));
+  };
+  const int n = 4000;
+  const double top = f + delta, step = top / n;
+  double sum = 0.0;
+  for (int i = 0; i <= n; ++i) {
+    const double x = i * step;
+    const double weight = (i == 0 || i == n) ? 1.0 : (i % 2 ? 4.0 : 2.0);
+    sum += weight * gain(x) * std::cos(2 * pi * x * t);
+  }
+  return 2.0 * sum * step / 3.0;
+}
+
+}  // namespace
+
+TEST_CASE("End-point filter: the raised-cosine low-pass, folded and normalised", "[smoothing]") {
+  // 401 samples at 50 Hz as totter_demo_data: M = round(200.5 - 0.1) = 200, the roll-off
+  // pi / (M dt) = 0.785 Hz wide above the 2 Hz cut-off.
+  const double dt = 0.02, f = 2.0;
+  const std::vector<double> w = end_point_filter(401, dt, f);
+  REQUIRE(w.size() == 201);
+  const double delta = std::numbers::pi / (200 * dt);
+  std::vector<double> expected(w.size());
+  double sum = 0.0;
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    expected[k] = (k == 0 ? 1.0 : 2.0) * impulse_response(static_cast<double>(k) * dt, f, delta);
+    sum += expected[k];
+  }
+  double total = 0.0;
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    INFO("k = " << k);
+    CHECK(w[k] == Approx(expected[k] / sum).margin(1e-7));
+    total += w[k];
+  }
+  CHECK(total == Approx(1.0).epsilon(1e-12));
+  // h(0) = 2 f + delta before normalisation: the filter's area is its gain at DC.
+  CHECK(w[0] * sum == Approx(2 * f + delta).epsilon(1e-6));
+}
+
+TEST_CASE("Smoothed first sample: constants, the first sample itself, noise", "[smoothing]") {
+  const double dt = 0.02;
+  std::vector<double> x(401, 3.25);
+  CHECK(smoothed_first_sample(x, dt, 2.0) == Approx(3.25).epsilon(1e-12));
+  // Sample 0 never enters: a spike there does not move the estimate.
+  x[0] = 100.0;
+  CHECK(smoothed_first_sample(x, dt, 2.0) == Approx(3.25).epsilon(1e-12));
+
+  // A slow cosine starts at its crest (slope zero), where a one-sided filter's lead costs
+  // nothing to first order; 0.2 Hz is a tenth of the pass band: within 1 % of the value.
+  for (std::size_t k = 0; k < x.size(); ++k)
+    x[k] = std::cos(2 * std::numbers::pi * 0.2 * dt * static_cast<double>(k));
+  CHECK(smoothed_first_sample(x, dt, 2.0) == Approx(1.0).margin(0.01));
+
+  // White noise of unit variance: the raw first sample has standard deviation 1; a 2 Hz
+  // filter at 50 Hz averages over about 50 / (2 x 2) samples, so the smoothed one is well
+  // under half of that (400 records: the sample standard deviation is within 7 %).
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  double ss = 0.0;
+  const int records = 400;
+  for (int r = 0; r < records; ++r) {
+    for (double& v : x) v = unit(rng);
+    const double e = smoothed_first_sample(x, dt, 2.0);
+    ss += e * e;
+  }
+  CHECK(std::sqrt(ss / records) < 0.5);
+}
+
+TEST_CASE("End-point smoothing refuses short records and bad steps", "[smoothing]") {
+  const std::vector<double> x(7, 1.0);
+  CHECK_THROWS_AS(smoothed_first_sample(x, 0.02, 2.0, "theta"), InputError);
+  const std::vector<double> y(20, 1.0);
+  CHECK_THROWS_AS(smoothed_first_sample(y, 0.0, 2.0), InputError);
+  CHECK_THROWS_AS(smoothed_first_sample(y, 0.02, 0.0), InputError);
+  CHECK(smoothed_first_sample(std::vector<double>(8, 2.0), 0.02, 2.0) == Approx(2.0));
+}
