@@ -131,10 +131,10 @@ TEST_CASE("Flight-path reconstruction refuses bad input", "[compatibility]") {
 }
 
 // Issue 25: which setup recovers injected sensor errors: tailsim's (initial states
-// estimated, every output fitted) or SIDPAC's dcmp (initial state held at the measured
-// first sample, scale factors about it; longitudinal: V alpha theta fitted with the ax az q
-// biases and k_alpha k_theta; lateral: beta phi psi with the ay p r biases and k_beta
-// k_phi). Eight noise seeds of the analytic path (it excites both axes); the table
+// estimated, every output fitted) or SIDPAC's dcmp (sidpac_setup: initial state held at
+// the measured first sample smoothed at 2 Hz, scale factors about it; longitudinal: V alpha
+// theta fitted with the ax az q biases and k_alpha k_theta; lateral: beta phi psi with the
+// ay p r biases and k_beta k_phi). Eight noise seeds of the analytic path (it excites both axes); the table
 // (rms of error / stderr over the seeds) is in docs/conditioning.md.
 namespace {
 

@@ -71,7 +71,17 @@ TEST_CASE("Smoothed first sample: constants, the first sample itself, noise", "[
   // nothing to first order; 0.2 Hz is a tenth of the pass band: within 1 % of the value.
   for (std::size_t k = 0; k < x.size(); ++k)
     x[k] = std::cos(2 * std::numbers::pi * 0.2 * dt * static_cast<double>(k));
-  CHECK(smoothed_first_sample(x, dt, 2.0) == Approx(1.0).margin(0.01));
+  CHECK(smoothed_first_sample(x, dt, 2.0) == Approx(1.0).margin(0.003));
+
+  // A ramp a + b t: the filtered samples 1..3 lie on the ramp shifted by b x (the weights'
+  // first moment, the filter's lead; the weights are checked above), so the line through
+  // them meets sample 0 at a + b x lead (0.043 s here: the value SIDPAC takes).
+  const std::vector<double> w = end_point_filter(x.size(), dt, 2.0);
+  double lead = 0.0;
+  for (std::size_t k = 0; k < w.size(); ++k) lead += static_cast<double>(k) * dt * w[k];
+  CHECK(lead == Approx(0.043).margin(0.001));
+  for (std::size_t k = 0; k < x.size(); ++k) x[k] = 1.5 - 0.7 * dt * static_cast<double>(k);
+  CHECK(smoothed_first_sample(x, dt, 2.0) == Approx(1.5 - 0.7 * lead).epsilon(1e-10));
 
   // White noise of unit variance: the raw first sample has standard deviation 1; a 2 Hz
   // filter at 50 Hz averages over about 50 / (2 x 2) samples, so the smoothed one is well
