@@ -287,6 +287,14 @@ CompatibilityResult reconstruct_flight_path(const Maneuver& m,
   std::vector<std::array<double, kStates>> x0(n_segments);
   for (std::size_t i = 0; i < n_segments; ++i) {
     const std::size_t k = segment_first[i], length = segment_first[i + 1] - k;
+    if (options.initial_state_cutoff_hz > 0.0 && length < kEndPointMinSamples) {
+      throw InputError({.file = m.metadata().source_file, .sample = k},
+                       fmt::format("maneuver '{}': a segment of {} samples is too short to "
+                                   "smooth its initial state (at least {})",
+                                   m.metadata().maneuver_id, length, kEndPointMinSamples),
+                       "use a record sampled faster than every few seconds, or hold the raw "
+                       "first sample (initial_state_cutoff_hz = 0)");
+    }
     for (std::size_t c = 0; c < kStates; ++c) {
       const auto& x = state_measured[c];
       if (x.empty()) continue;  // psi without the channel: 0

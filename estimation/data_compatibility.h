@@ -93,9 +93,9 @@ struct CompatibilityOptions {
 
 /// SIDPAC's data-compatibility setup (dcmp, Klein & Morelli §10.2): initial state held at
 /// the measured first sample smoothed at 2 Hz (SIDPAC's xsmep), scale factors about the
-/// first sample, third-order Adams-Bashforth integration, Cramer-Rao bounds from the mean
-/// squared residuals; a longitudinal maneuver (pitch rate varying most) fits V, alpha,
-/// theta with the ax, az, q biases and k_alpha, k_theta, with v, phi, psi the measured
+/// first sample, third-order Adams-Bashforth integration, SIDPAC's reweighting, Cramer-Rao
+/// bounds from the mean squared residuals; a longitudinal maneuver (pitch rate varying most) fits
+/// V, alpha, theta with the ax, az, q biases and k_alpha, k_theta, with v, phi, psi the measured
 /// ones; a lateral one fits beta, phi (psi when present) with the ay, p, r biases and
 /// k_beta, k_phi. Which setup recovers injected sensor errors: docs/conditioning.md
 /// (tailsim's; a held initial state biases them).

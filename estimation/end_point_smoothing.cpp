@@ -11,8 +11,7 @@
 namespace tailsim::estimation {
 namespace {
 
-constexpr std::size_t kMinSamples = 8;  // samples 1..3 plus M after them
-constexpr std::size_t kFitted = 3;      // filtered samples the line is fitted to
+constexpr std::size_t kFitted = 3;  // filtered samples the line is fitted to
 
 // Impulse response of the low-pass with a raised-cosine roll-off from f to f + delta, at t.
 // sin a + sin b = 2 sin((a + b) / 2) cos((b - a) / 2) keeps it finite where 2 delta t = 1.
@@ -29,11 +28,11 @@ double raised_cosine_lowpass(double t, double f, double delta) {
 
 std::vector<double> end_point_filter(std::size_t samples, double dt, double cutoff_hz,
                                      std::string_view channel) {
-  if (!(dt > 0.0) || !(cutoff_hz > 0.0) || samples < kMinSamples) {
+  if (!(dt > 0.0) || !(cutoff_hz > 0.0) || samples < kEndPointMinSamples) {
     throw InputError({.channel = std::string(channel)},
                      fmt::format("end-point smoothing needs dt > 0, a cut-off > 0 and at least "
                                  "{} samples (dt {} s, cut-off {} Hz, {} samples)",
-                                 kMinSamples, dt, cutoff_hz, samples),
+                                 kEndPointMinSamples, dt, cutoff_hz, samples),
                      "use a longer record with a uniform time step");
   }
   const auto half = static_cast<std::size_t>(std::round(static_cast<double>(samples) / 2.0 - 0.1));

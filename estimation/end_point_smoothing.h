@@ -15,15 +15,19 @@
 /// record that starts on a slope is offset by slope x (the weights' first moment): that is
 /// SIDPAC's value, kept on purpose (check --setup sidpac reproduces SIDPAC's run).
 
+#include <cstddef>
 #include <span>
 #include <string_view>
 #include <vector>
 
 namespace tailsim::estimation {
 
+/// Fewest samples end-point smoothing takes: samples 1..3 and M = round(N/2 - 0.1) after them.
+inline constexpr std::size_t kEndPointMinSamples = 8;
+
 /// Weights of the one-sided filter, w[0] = h(0), w[k] = 2 h(k) (k = 1..M), summing to 1;
 /// M = round(samples / 2 - 0.1) as SIDPAC's. Throws InputError naming `channel` for a
-/// non-positive dt or cut-off, or fewer than 8 samples.
+/// non-positive dt or cut-off, or fewer than kEndPointMinSamples samples.
 std::vector<double> end_point_filter(std::size_t samples, double dt, double cutoff_hz,
                                      std::string_view channel = "signal");
 

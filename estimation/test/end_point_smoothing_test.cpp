@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "core/input_error.h"
@@ -83,19 +84,27 @@ TEST_CASE("Smoothed first sample: constants, the first sample itself, noise", "[
   for (std::size_t k = 0; k < x.size(); ++k) x[k] = 1.5 - 0.7 * dt * static_cast<double>(k);
   CHECK(smoothed_first_sample(x, dt, 2.0) == Approx(1.5 - 0.7 * lead).epsilon(1e-10));
 
-  // White noise of unit variance: the raw first sample has standard deviation 1; a 2 Hz
-  // filter at 50 Hz averages over about 50 / (2 x 2) samples, so the smoothed one is well
-  // under half of that (400 records: the sample standard deviation is within 7 %).
+  // White noise of unit variance: the raw first sample has standard deviation 1. The
+  // estimate is sum_k c_k x_k with the least-squares line through samples 1, 2, 3 met at 0,
+  // (4 y1 + y2 - 2 y3) / 3, of the filtered y_j = sum_k w_k x_(j+k): its standard deviation
+  // is |c| = 0.48 (the one-sided filter alone 0.42). 2000 records: within 5 % (3 sigma).
+  std::vector<double> c(x.size(), 0.0);
+  for (const auto& [j, a] : {std::pair{1, 4.0 / 3}, std::pair{2, 1.0 / 3}, std::pair{3, -2.0 / 3}})
+    for (std::size_t k = 0; k < w.size(); ++k) c[static_cast<std::size_t>(j) + k] += a * w[k];
+  double gain = 0.0;
+  for (const double v : c) gain += v * v;
+  gain = std::sqrt(gain);
+  CHECK(gain == Approx(0.48).margin(0.01));
   std::mt19937_64 rng(11);
   std::normal_distribution<double> unit(0.0, 1.0);
   double ss = 0.0;
-  const int records = 400;
+  const int records = 2000;
   for (int r = 0; r < records; ++r) {
     for (double& v : x) v = unit(rng);
     const double e = smoothed_first_sample(x, dt, 2.0);
     ss += e * e;
   }
-  CHECK(std::sqrt(ss / records) < 0.5);
+  CHECK(std::sqrt(ss / records) == Approx(gain).epsilon(0.05));
 }
 
 TEST_CASE("End-point smoothing refuses short records and bad steps", "[smoothing]") {
