@@ -66,7 +66,8 @@ double drag_of(double cx, double cz, double a) { return -cx * std::cos(a) - cz *
 
 // Totals of a tested configuration on the grid.
 ConfigTotals tested_totals(const TotalsConfiguration& c, const std::vector<double>& grid,
-                           double cl_max, const DragPolar& polar, bool cx_includes_thrust) {
+                           double cl_max, double stall_rounding_max, const DragPolar& polar,
+                           bool cx_includes_thrust) {
   std::vector<const TotalsAtAlpha*> in;
   for (const auto& p : c.points)
     if (inside(c, p.alpha)) in.push_back(&p);
@@ -78,7 +79,7 @@ ConfigTotals tested_totals(const TotalsConfiguration& c, const std::vector<doubl
     cd_in.push_back(drag_of(p->cx.value - thrust, p->cz.value, p->alpha));
   }
   ConfigTotals t;
-  t.lift.emplace(a_in, cl_in, cl_max);
+  t.lift.emplace(a_in, cl_in, cl_max, stall_rounding_max);
   const auto& lift = *t.lift;
   const auto edge_offset = [&](std::size_t k) {
     return cd_in[k] -
@@ -243,7 +244,7 @@ TotalsByConfiguration configuration_totals(const EstimatedTotals& totals, const 
     for (std::size_t k = 0; k < g.cts.size(); ++k) {
       if (tested) {
         t[j].push_back(tested_totals(*find_configuration(totals, g.flaps[j], g.cts[k]), g.alpha,
-                                     option.cl_max, polars.at(g.flaps[j]),
+                                     option.cl_max, o.stall_rounding_max, polars.at(g.flaps[j]),
                                      totals.cx_includes_thrust));
       } else {
         const ConfigTotals* below = top > 0 ? &t[top - 1][k] : nullptr;

@@ -55,6 +55,10 @@ struct BuildOptions {
   double iced_eta_factor = 1.2;
   double body_normal_force_slope = 0.396 + 0.10;  ///< fuselage + propeller CN per rad
   double downwash_speed = 50.0;                   ///< m/s, where the power term is evaluated
+  /// The widest stall rounding of the lift extension (lift_extension.h), rad: 8 deg, wider
+  /// than the reference Twin Otter's own (5.2 deg from its 12 deg data edge), so a build
+  /// from data that reach near stall keeps the seed's form.
+  double stall_rounding_max = 8.0 * units::kDegree;
 };
 
 struct BuildInputs {

@@ -10,7 +10,8 @@
 
 namespace tailsim::database_builder {
 
-ExtendedLift::ExtendedLift(std::vector<double> alpha, std::vector<double> lift, double cl_max)
+ExtendedLift::ExtendedLift(std::vector<double> alpha, std::vector<double> lift, double cl_max,
+                           double max_rounding)
     : alpha_(std::move(alpha)), lift_(std::move(lift)), cl_max_(cl_max) {
   const std::size_t n = alpha_.size();
   if (n < 2 || lift_.size() != n)
@@ -28,7 +29,17 @@ ExtendedLift::ExtendedLift(std::vector<double> alpha, std::vector<double> lift, 
         fmt::format("CLmax {:g} is not above the lift {:g} at the last fitted alpha {:g} deg",
                     cl_max_, lift_.back(), alpha_.back() / units::kDegree),
         "give a CLmax above the flight-test lift");
-  stall_alpha_ = alpha_.back() + 2.0 * (cl_max_ - lift_.back()) / slope_end_;
+  if (!(max_rounding > 0.0))
+    throw InputError({.channel = "stall_rounding_max_deg"},
+                     "the widest stall rounding is not positive", "give a positive width");
+  const double rounding = 2.0 * (cl_max_ - lift_.back()) / slope_end_;
+  if (rounding <= max_rounding) {
+    stall_alpha_ = alpha_.back() + rounding;
+    rounding_start_ = alpha_.back();
+  } else {
+    stall_alpha_ = alpha_.back() + (cl_max_ - lift_.back()) / slope_end_ + 0.5 * max_rounding;
+    rounding_start_ = stall_alpha_ - max_rounding;
+  }
   zero_lift_alpha_ = alpha_.front() - lift_.front() / slope_begin_;
 }
 
@@ -41,7 +52,8 @@ double ExtendedLift::positive(double a) const {
     const double t = (a - alpha_[i]) / (alpha_[i + 1] - alpha_[i]);
     return (1.0 - t) * lift_[i] + t * lift_[i + 1];
   }
-  const double d = stall_alpha_ - alpha_.back();
+  if (a <= rounding_start_) return lift_.back() + slope_end_ * (a - alpha_.back());
+  const double d = stall_alpha_ - rounding_start_;
   const double curvature = slope_end_ / (2.0 * d);
   const double knee = stall_alpha_ + 0.5 * d;  // parabola slope -a_e/2 here
   double cl;

@@ -6,6 +6,13 @@
 ///            points) the lift-curve slope is extrapolated falling linearly to zero at the
 ///            stall alpha_s and integrated, so CL = CLmax - a_e (alpha_s - alpha)^2 / (2 D),
 ///            D = alpha_s - alpha_e = 2 (CLmax - CL_e)/a_e: C1 at alpha_e, CLmax at alpha_s.
+///            The rounding spans at most D_max (`max_rounding`): when the fitted range ends
+///            further below stall than that (a local model of a few degrees' data), the lift
+///            stays linear at a_e from alpha_e to the rounding's start alpha_s - D_max and
+///            rounds over D_max, alpha_s = alpha_e + (CLmax - CL_e)/a_e + D_max/2 (C1 at
+///            both joins). The seed's falling slope is meant for data that reach near stall
+///            (its flight data end at 12 deg); spread over 20 deg it would bend an attached-
+///            flow lift curve that is still straight.
 ///   post-stall  the same parabola continues down until its slope is -a_e/2, then a line of
 ///            slope -a_e/2, floored at 0.7 CLmax (a gentle break: the seed calls its post-
 ///            stall "probably inaccurate, not of prime importance").
@@ -16,15 +23,18 @@
 ///   flaps    a flap setting without flight data takes a tested curve shifted by
 ///            CLmax_new - CLmax_tested (camber shift, seed §3.4).
 
+#include <limits>
 #include <vector>
 
 namespace tailsim::database_builder {
 
 class ExtendedLift {
  public:
-  /// alpha (strictly increasing, >= 2 points), CL at them, CLmax. Throws InputError when
-  /// CLmax is not above the last CL, the last slope is not positive, or the first is not.
-  ExtendedLift(std::vector<double> alpha, std::vector<double> lift, double cl_max);
+  /// alpha (strictly increasing, >= 2 points), CL at them, CLmax, the widest stall rounding
+  /// (rad, > 0; infinite: the seed's form always). Throws InputError when CLmax is not above
+  /// the last CL, the last slope is not positive, or the first is not.
+  ExtendedLift(std::vector<double> alpha, std::vector<double> lift, double cl_max,
+               double max_rounding = std::numeric_limits<double>::infinity());
 
   double operator()(double alpha) const;
   /// The attached-flow lift: the linear continuations of the end slopes, no stall (used by
@@ -42,6 +52,7 @@ class ExtendedLift {
   std::vector<double> alpha_, lift_;
   double cl_max_ = 0.0, slope_end_ = 0.0, slope_begin_ = 0.0;
   double stall_alpha_ = 0.0, zero_lift_alpha_ = 0.0;
+  double rounding_start_ = 0.0;  ///< alpha_s - D: the lift is linear at slope_end_ below it
   double shift_ = 0.0;
 };
 

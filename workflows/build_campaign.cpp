@@ -50,6 +50,7 @@ struct BuildCampaignRanges {
   Range drag_cl_min{-0.5, 1.5, ""};
   Range iced_eta_factor{0.5, 2.0, ""};
   Range body_normal_force_slope{0.0, 5.0, "/rad"};
+  Range stall_rounding{0.5, 40.0, "deg"};
   Range flap{-15.0, 60.0, "deg"};
   Range cl_max{0.5, 6.0, ""};
   Range cd_min_increment{0.0, 0.5, ""};
@@ -252,7 +253,7 @@ Campaign read_campaign(const std::filesystem::path& path, const EstimatedTotals*
   const toml::table& o = r.table(root, "options", false);
   r.known(o,
           {"alpha_extent_deg", "alpha_step_deg", "drag_cl_min", "iced_eta_factor",
-           "body_normal_force_slope_per_rad", "downwash_speed_kt"},
+           "body_normal_force_slope_per_rad", "downwash_speed_kt", "stall_rounding_max_deg"},
           "[options]");
   BuildOptions options;
   not_with_aircraft(o, "body_normal_force_slope_per_rad", "the body normal-force slope");
@@ -268,6 +269,8 @@ Campaign read_campaign(const std::filesystem::path& path, const EstimatedTotals*
     options.body_normal_force_slope = *v;
   if (auto v = r.number_in(o, "downwash_speed_kt", kRange.speed))
     options.downwash_speed = *v * units::kKnot;
+  if (auto v = r.number_in(o, "stall_rounding_max_deg", kRange.stall_rounding))
+    options.stall_rounding_max = *v * kDegree;
   if (const long points = 2 * std::lround(options.alpha_extent / options.alpha_step) + 1;
       points > kMaxAlphaPoints)
     r.fail(o.get("alpha_step_deg") ? o.get("alpha_step_deg")->source() : o.source(),

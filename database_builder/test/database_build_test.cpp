@@ -290,6 +290,50 @@ TEST_CASE("lift extension by hand: stall parabola, post-stall line, mirror", "[e
   CHECK_THROWS_AS(ExtendedLift(a, cl, 1.0), InputError);
 }
 
+// Data ending far below stall: CL = 5 (alpha + 2 deg) on -2 .. 2 deg, CLmax 1.5. The seed's
+// form would round over D = 2 (1.5 - 0.349)/5 = 0.4604 rad = 26.4 deg; capped at 8 deg the
+// lift stays linear to the rounding's start, by hand:
+//   alpha_s = 2 deg + (1.5 - 5 x 4 deg)/5 + 4 deg,  start = alpha_s - 8 deg.
+TEST_CASE("lift extension keeps an attached-flow line when the data end far below stall",
+          "[extension]") {
+  std::vector<double> a, cl;
+  for (int d = -2; d <= 2; d += 2) {
+    a.push_back(d * kDegree);
+    cl.push_back(5.0 * (d + 2) * kDegree);
+  }
+  const double width = 8.0 * kDegree;
+  const ExtendedLift lift(a, cl, 1.5, width);
+  const double cl_e = 5.0 * 4 * kDegree;
+  const double stall = 2 * kDegree + (1.5 - cl_e) / 5.0 + width / 2;
+  CHECK(lift.stall_alpha() == Approx(stall).epsilon(1e-14));
+  CHECK(lift(stall) == Approx(1.5).epsilon(1e-14));
+  const double start = stall - width;
+  CHECK(start > 10 * kDegree);  // linear well past the data
+  for (const double x : {4.0, 8.0, 10.0})
+    CHECK(lift(x * kDegree) == Approx(5.0 * (x + 2) * kDegree).epsilon(1e-14));
+  // C1 at the rounding's start: the parabola's value and slope equal the line's (h = 1e-6
+  // past it the parabola is below the line by a_e h^2 / (2 D) = 1.8e-11).
+  const double h = 1e-6;
+  CHECK(lift(start + h) == Approx(cl_e + 5.0 * (start + h - 2 * kDegree)).margin(3e-11));
+  CHECK((lift(start + h) - lift(start - h)) / (2 * h) == Approx(5.0).epsilon(1e-5));
+  // Halfway up the rounding: CLmax - 5 (D/2)^2 / (2D) = 1.5 - 5 D / 8.
+  CHECK(lift(start + width / 2) == Approx(1.5 - 5 * width / 8).epsilon(1e-13));
+  // Without the cap the seed's form: slope falling from the data's edge.
+  const ExtendedLift seed(a, cl, 1.5);
+  CHECK(seed.stall_alpha() == Approx(2 * kDegree + 2 * (1.5 - cl_e) / 5.0).epsilon(1e-14));
+  CHECK(seed(8 * kDegree) < lift(8 * kDegree));
+  // Data that reach near stall (the rounding narrower than the cap) are not changed.
+  std::vector<double> a2, cl2;
+  for (int d = -2; d <= 12; d += 2) {
+    a2.push_back(d * kDegree);
+    cl2.push_back(5.0 * (d + 2) * kDegree);
+  }
+  const ExtendedLift near(a2, cl2, 1.5, width), seed_near(a2, cl2, 1.5);
+  for (const double x : {12.0, 14.0, 16.0, 19.0})
+    CHECK(near(x * kDegree) == seed_near(x * kDegree));
+  CHECK_THROWS_AS(ExtendedLift(a, cl, 1.5, 0.0), InputError);
+}
+
 TEST_CASE("drag polar: standard-form constants recovered, thrust effect by hand", "[polar]") {
   // CD = 0.03 + 0.04 CL^2 + 0.02 (CL - 0.2)^2 = 0.0308 - 0.008 CL + 0.06 CL^2.
   std::vector<double> cl, cd;
