@@ -121,7 +121,12 @@ int run_gnuplot(const std::filesystem::path& script, const std::filesystem::path
 
 }  // namespace
 
-std::string gnuplot_script(const Figure& figure, const std::filesystem::path& svg) {
+FigureFormat figure_format(const std::filesystem::path& file) {
+  return file.extension() == ".png" ? FigureFormat::png : FigureFormat::svg;
+}
+
+std::string gnuplot_script(const Figure& figure, const std::filesystem::path& file,
+                           FigureFormat format) {
   check(figure);
   std::ostringstream s;
   // Buckets of about 3 pixels of the plot area (the figure less its margins).
@@ -140,9 +145,16 @@ std::string gnuplot_script(const Figure& figure, const std::filesystem::path& sv
     }
     s << "EOD\n";
   }
-  s << fmt::format("set terminal svg size {},{} noenhanced font 'sans,11' background '#ffffff'\n",
-                   figure.width_px, figure.height_px)
-    << "set output " << quoted(svg.string()) << '\n'
+  // The cairo PNG terminal's points are the SVG's pixels at 96/72: 'sans,8' there is the
+  // SVG's 'sans,11' drawn the same size.
+  if (format == FigureFormat::png)
+    s << fmt::format(
+        "set terminal pngcairo size {},{} noenhanced font 'sans,8' background '#ffffff'\n",
+        figure.width_px, figure.height_px);
+  else
+    s << fmt::format("set terminal svg size {},{} noenhanced font 'sans,11' background '#ffffff'\n",
+                     figure.width_px, figure.height_px);
+  s << "set output " << quoted(file.string()) << '\n'
     << "set title " << quoted(figure.title) << '\n'
     << "set xlabel " << quoted(figure.x_label) << '\n'
     << "set ylabel " << quoted(figure.y_label) << '\n'
@@ -160,8 +172,8 @@ std::string gnuplot_script(const Figure& figure, const std::filesystem::path& sv
   return s.str();
 }
 
-void render_svg(const Figure& figure, const std::filesystem::path& svg) {
-  write_file_atomically(svg, Publish::replace, [&](const std::filesystem::path& temp) {
+void render_figure(const Figure& figure, const std::filesystem::path& file) {
+  write_file_atomically(file, Publish::replace, [&](const std::filesystem::path& temp) {
     const std::filesystem::path script = temp.string() + ".gp", log = temp.string() + ".log";
     struct Cleanup {
       std::filesystem::path a, b;
@@ -171,7 +183,7 @@ void render_svg(const Figure& figure, const std::filesystem::path& svg) {
         std::filesystem::remove(b, ignored);
       }
     } cleanup{script, log};
-    std::ofstream(script) << gnuplot_script(figure, temp);
+    std::ofstream(script) << gnuplot_script(figure, temp, figure_format(file));
     const int status = run_gnuplot(script, log);
     if (status != 0) {
       const std::string message = read_all(log);

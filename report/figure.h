@@ -1,5 +1,7 @@
 #pragma once
-/// A 2-D line/point/error-bar figure rendered to SVG by gnuplot (Debian package gnuplot-nox),
+/// A 2-D line/point/error-bar figure rendered to SVG or PNG by gnuplot (Debian package
+/// gnuplot-nox; PNG by its cairo terminal, for reports of many dense figures: a browser
+/// decodes a PNG in a fraction of the time it lays out an SVG document),
 /// the maintained plotting tool the reports use instead of drawing code of our own.
 /// The figure's data travel inside the gnuplot script as inline data blocks, so the same
 /// figure gives the same SVG byte for byte. Lines longer than the plot is wide in pixels
@@ -44,14 +46,23 @@ struct Figure {
   double y_max = std::numeric_limits<double>::quiet_NaN();
 };
 
-/// The gnuplot script that draws `figure` into `svg`. Throws std::invalid_argument for a
-/// series whose x, y (and, for error bars, y_error) lengths differ, or a figure with no
-/// series or non-positive size.
-std::string gnuplot_script(const Figure& figure, const std::filesystem::path& svg);
+/// The file format, from the output's extension: ".png" is PNG, anything else SVG.
+enum class FigureFormat { svg, png };
+FigureFormat figure_format(const std::filesystem::path& file);
 
-/// Runs gnuplot on the script and leaves the SVG at `svg` (written atomically). Throws
-/// std::runtime_error with gnuplot's own message when it is missing or fails; no partial
-/// file is left behind.
-void render_svg(const Figure& figure, const std::filesystem::path& svg);
+/// The gnuplot script that draws `figure` into `file` in `format`. Throws
+/// std::invalid_argument for a series whose x, y (and, for error bars, y_error) lengths
+/// differ, or a figure with no series or non-positive size.
+std::string gnuplot_script(const Figure& figure, const std::filesystem::path& file,
+                           FigureFormat format = FigureFormat::svg);
+
+/// Runs gnuplot on the script and leaves the figure at `file` (written atomically), SVG or
+/// PNG by its extension (figure_format). Throws std::runtime_error with gnuplot's own
+/// message when it is missing or fails; no partial file is left behind.
+void render_figure(const Figure& figure, const std::filesystem::path& file);
+/// render_figure, for the callers that write SVG.
+inline void render_svg(const Figure& figure, const std::filesystem::path& svg) {
+  render_figure(figure, svg);
+}
 
 }  // namespace tailsim::report

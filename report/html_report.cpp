@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
+#include <utility>
 
 #include "core/atomic_file.h"
 
@@ -154,15 +156,29 @@ void HtmlReport::end_details() {
   body_ += "</details>\n";
 }
 
-void HtmlReport::figure(const std::filesystem::path& svg, const std::string& caption) {
-  std::ifstream in(svg, std::ios::binary);
+namespace {
+
+// The drawing's size (W, H as text) from the file: gnuplot's SVG writes width="W"
+// height="H" on its <svg> element; a PNG holds them big-endian at bytes 16..23 (its IHDR).
+std::pair<std::string, std::string> drawing_size(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (!in.good() && text.empty()) throw std::runtime_error("report: cannot read " + svg.string());
+  if (!in.good() && text.empty()) throw std::runtime_error("report: cannot read " + file.string());
+  if (file.extension() == ".png") {
+    static constexpr char kSignature[] = "\x89PNG\r\n\x1a\n";
+    if (text.size() < 24 || text.compare(0, 8, kSignature, 8) != 0 ||
+        text.compare(12, 4, "IHDR") != 0)
+      throw std::runtime_error("report: no PNG header in " + file.string());
+    const auto be32 = [&](std::size_t at) {
+      std::uint32_t v = 0;
+      for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(text[at + i]);
+      return std::to_string(v);
+    };
+    return {be32(16), be32(20)};
+  }
   const auto start = text.find("<svg");
   if (start == std::string::npos)
-    throw std::runtime_error("report: no <svg> element in " + svg.string());
-  // The drawing's own size (gnuplot writes width="W" height="H"), so the layout is known
-  // before the image loads.
+    throw std::runtime_error("report: no <svg> element in " + file.string());
   const auto attribute = [&](const char* name) {
     const std::string key = std::string(name) + "=\"";
     const auto at = text.find(key, start);
@@ -170,19 +186,26 @@ void HtmlReport::figure(const std::filesystem::path& svg, const std::string& cap
     const auto end = text.find('"', at + key.size());
     return text.substr(at + key.size(), end - at - key.size());
   };
+  return {attribute("width"), attribute("height")};
+}
+
+}  // namespace
+
+void HtmlReport::figure(const std::filesystem::path& file, const std::string& caption) {
+  const auto [w, h] = drawing_size(file);
   const std::string src =
-      (folder_.empty() ? svg : svg.lexically_proximate(folder_)).generic_string();
-  const std::string w = attribute("width"), h = attribute("height");
+      (folder_.empty() ? file : file.lexically_proximate(folder_)).generic_string();
   if (!in_grid_) body_ += "<div class=\"grid\">\n";
   in_grid_ = true;
   body_ += fmt::format(
-      "<figure><img src=\"{0}\" alt=\"{1}\" loading=\"lazy\"{2}>\n<figcaption>{1} (<a href=\"{0}\">{3}</a>)"
+      "<figure><img src=\"{0}\" alt=\"{1}\" loading=\"lazy\"{2}>\n<figcaption>{1} (<a "
+      "href=\"{0}\">{3}</a>)"
       "</figcaption></figure>\n",
       html_escape(src), html_escape(caption),
       w.empty() || h.empty()
           ? std::string()
           : fmt::format(" width=\"{}\" height=\"{}\"", html_escape(w), html_escape(h)),
-      html_escape(svg.filename().string()));
+      html_escape(file.filename().string()));
 }
 
 std::string HtmlReport::html() const {

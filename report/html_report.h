@@ -1,12 +1,11 @@
 #pragma once
 /// An HTML report a person reads at a glance: a verdict banner, a table of contents made
 /// from the section headings, tables (cells may carry a class, e.g. a heat-map shade),
-/// collapsible detail blocks and figures laid out in a grid. Figures are SVG files shown
-/// with <img loading="lazy">, by a path relative to the report's folder: a browser draws an
-/// image far faster than hundreds of inline SVG trees, fetches only the figures near the
-/// screen, and the page stays small. The report's folder
-/// (the HTML and its figures/) is what stands alone: no scripts, no external references.
-/// All text is escaped.
+/// collapsible detail blocks and figures laid out in a grid. Figures are SVG or PNG files
+/// shown with <img loading="lazy">, by a path relative to the report's folder: a browser
+/// draws an image far faster than hundreds of inline SVG trees, and the page stays small. The
+/// report's folder (the HTML and its figures/) is what stands alone: no scripts, no external
+/// references. All text is escaped.
 
 #include <filesystem>
 #include <string>
@@ -42,9 +41,10 @@ class HtmlReport {
   /// A block closed by default, opened by a click on `summary` (HTML <details>).
   void begin_details(const std::string& summary);
   void end_details();
-  /// Shows the SVG file (std::runtime_error naming it when it cannot be read or holds no
-  /// <svg> element). Consecutive figures share one grid.
-  void figure(const std::filesystem::path& svg, const std::string& caption);
+  /// Shows the SVG or PNG file (std::runtime_error naming it when it cannot be read or holds
+  /// no <svg> element, or no PNG header for a .png). Its drawing size goes in the <img> so
+  /// the layout is known before it loads. Consecutive figures share one grid.
+  void figure(const std::filesystem::path& file, const std::string& caption);
 
   std::string html() const;
   /// Writes html() atomically (core/atomic_file.h), replacing an older report.

@@ -64,9 +64,11 @@ class Document {
   }
   void figure(Figure f, const std::string& name, std::string caption) {
     if (f.series.empty()) return;
-    const fs::path svg = figures_ / (name + ".svg");
-    pending_.emplace_back(std::move(f), svg);
-    ops_.push_back([=](report::HtmlReport& r) { r.figure(svg, caption); });
+    // PNG: the report holds some 200 dense figures, which a browser decodes as PNG in a
+    // third of the time it lays them out as SVG documents (docs/pipeline.md "Report").
+    const fs::path file = figures_ / (name + ".png");
+    pending_.emplace_back(std::move(f), file);
+    ops_.push_back([=](report::HtmlReport& r) { r.figure(file, caption); });
   }
 
   void write(const std::string& title, const fs::path& html, unsigned threads) const {
@@ -74,7 +76,7 @@ class Document {
     simulator::parallel_map(
         pending_.size(),
         [&](std::size_t i) {
-          report::render_svg(pending_[i].first, pending_[i].second);
+          report::render_figure(pending_[i].first, pending_[i].second);
           return 0;
         },
         threads);

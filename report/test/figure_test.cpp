@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -97,6 +98,31 @@ TEST_CASE("gnuplot renders an SVG with the title and legend, the same bytes ever
   CHECK(a.find("simulated \"RK4\"") != std::string::npos);  // gnuplot writes the quotes as is
   CHECK(a == read(dir.path() / "b.svg"));
   CHECK(dir.entries() == std::vector<std::filesystem::path>{"a.svg", "b.svg"});  // no scripts left
+}
+
+// A PNG by its extension: the signature, and the IHDR's size (bytes 16..23, big-endian) is
+// the figure's, drawn by gnuplot's cairo terminal; the same bytes every time.
+TEST_CASE("gnuplot renders a PNG of the figure's size, the same bytes every time") {
+  const test::TempDir dir;
+  Figure f = sine_figure();
+  f.width_px = 500;
+  f.height_px = 300;
+  CHECK(figure_format(dir.path() / "a.png") == FigureFormat::png);
+  CHECK(figure_format(dir.path() / "a.svg") == FigureFormat::svg);
+  render_figure(f, dir.path() / "a.png");
+  render_figure(f, dir.path() / "b.png");
+  const std::string a = read(dir.path() / "a.png");
+  REQUIRE(a.size() > 24);
+  CHECK(a.compare(0, 8, "\x89PNG\r\n\x1a\n", 8) == 0);
+  const auto be32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(a[at + i]);
+    return v;
+  };
+  CHECK(be32(16) == 500u);
+  CHECK(be32(20) == 300u);
+  CHECK(a == read(dir.path() / "b.png"));
+  CHECK(dir.entries() == std::vector<std::filesystem::path>{"a.png", "b.png"});
 }
 
 TEST_CASE("a figure gnuplot cannot draw raises its message and leaves no file") {

@@ -48,6 +48,23 @@ TEST_CASE("the verdict comes first and the contents list every section") {
   CHECK(page.find("<script") == std::string::npos);
 }
 
+TEST_CASE("a PNG figure carries its header's size, and a .png without one is refused") {
+  const test::TempDir dir;
+  // Signature, IHDR length 13, "IHDR", width 640, height 48 (big-endian).
+  const std::string png("\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR\0\0\x02\x80\0\0\0\x30\x08\x02\0\0\0", 29);
+  const auto file = dir.write("plot.png", png);
+  HtmlReport r("t", dir.path());
+  r.figure(file, "q");
+  r.write(dir.path() / "report.html");
+  std::ifstream in(dir.path() / "report.html");
+  const std::string page{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  CHECK(page.find("<img src=\"plot.png\" alt=\"q\" loading=\"lazy\" width=\"640\" "
+                  "height=\"48\">") != std::string::npos);
+  const auto not_png = dir.write("fake.png", "<svg width=\"1\" height=\"1\"/>");
+  HtmlReport s("t", dir.path());
+  CHECK_THROWS_WITH(s.figure(not_png, "x"), Catch::Contains("no PNG header"));
+}
+
 TEST_CASE("figures are images beside the page, by relative path, in one grid per run") {
   const test::TempDir dir;
   std::filesystem::create_directories(dir.path() / "figures");

@@ -3,10 +3,15 @@
 // would meet into a <pre id="browser-check"> element as JSON, for the test to parse from
 // Chromium's --dump-dom output. Test-only: the reports themselves carry no scripts.
 window.addEventListener('load', async () => {
-  // Every figure, lazy or not, is fetched and decoded.
+  // Every figure, lazy or not, is fetched and its size read (the load event; decode() of a
+  // PNG runs off the main thread, outside headless Chromium's virtual time, and would let
+  // the DOM be dumped before it settles).
   const images = [...document.images];
   for (const i of images) i.loading = 'eager';
-  await Promise.all(images.map((i) => i.decode().catch(() => null)));
+  await Promise.all(images.map((i) => i.complete ? null : new Promise((done) => {
+    i.addEventListener('load', done, {once: true});
+    i.addEventListener('error', done, {once: true});
+  })));
   const broken = images.filter((i) => !(i.complete && i.naturalWidth > 0))
                      .map((i) => i.getAttribute('src'));
   const width = document.documentElement.clientWidth;
