@@ -8,6 +8,7 @@ add_library(tailsim_synthetic STATIC
   section_data.cpp
   reference_twin_otter.cpp
   reference_trainer.cpp
+  linear_reference_totals.cpp
   builtin_reference.cpp
   campaign_generator.cpp
 )

@@ -6,6 +6,7 @@
 
 #include "core/units.h"
 #include "database_builder/tail_tables_from_sections.h"
+#include "synthetic/linear_reference_totals.h"
 #include "synthetic/section_data.h"
 
 namespace tailsim::synthetic {
@@ -128,43 +129,29 @@ aircraft::AircraftDefinition reference_trainer_aircraft() {
 
 EstimatedTotals reference_trainer_totals() {
   // Published-like light-single derivatives, per rad (SYNTHETIC; docs/campaign.md).
-  const double cx0 = -0.035, cxa = 0.18, cxa2 = 1.9;
-  const double cz0 = -0.31, cza = -4.8, czq = -3.9, czde = -0.32;
-  const double cm0 = 0.04, cma = -0.89, cmq = -12.4, cmde = -1.00;
-  const LateralEstimates lat{est(-0.31),  est(-0.037), est(0.21),   est(0.0),    est(0.187),
-                             est(-0.089), est(-0.47),  est(0.096),  est(-0.178), est(0.0147),
-                             est(0.065),  est(-0.03),  est(-0.099), est(0.02),   est(-0.0657)};
-  EstimatedTotals t;
-  t.source = "reference SYNTHETIC trainer totals (published-like; synthetic/reference_trainer.h)";
-  for (const double flap_deg : {0.0, 20.0})
-    for (const double ct : {0.0, 0.12}) {
-      TotalsConfiguration c;
-      c.flap = flap_deg * kDegree;
-      c.thrust_coefficient = ct;
-      c.alpha_min = -2.0 * kDegree;
-      c.alpha_max = 12.0 * kDegree;
-      const bool flaps = flap_deg > 0.0;
-      const double dcz = (flaps ? -0.35 : 0.0) - 0.25 * ct;
-      const double dcm = flaps ? -0.05 : 0.0;
-      const double dcx = flaps ? -0.015 : 0.0;
-      for (int d = -2; d <= 12; d += 2) {
-        const double a = d * kDegree;
-        TotalsAtAlpha p;
-        p.alpha = a;
-        p.elevator = -(cm0 + dcm + cma * a) / cmde;
-        p.cx = est(cx0 + dcx + cxa * a + cxa2 * a * a);
-        p.cz = est(cz0 + dcz + cza * a + czde * p.elevator);
-        p.cm = est(cm0 + dcm + cma * a + cmde * p.elevator);
-        p.cz_q = est(czq);
-        p.cm_q = est(cmq);
-        p.cz_elevator = est(czde);
-        p.cm_elevator = est(cmde);
-        p.lateral = lat;
-        c.points.push_back(p);
-      }
-      t.configurations.push_back(std::move(c));
-    }
-  return t;
+  return linear_reference_totals(
+      {.source =
+           "reference SYNTHETIC trainer totals (published-like; synthetic/reference_trainer.h)",
+       .cx0 = -0.035,
+       .cxa = 0.18,
+       .cxa2 = 1.9,
+       .cz0 = -0.31,
+       .cza = -4.8,
+       .czq = -3.9,
+       .czde = -0.32,
+       .cm0 = 0.04,
+       .cma = -0.89,
+       .cmq = -12.4,
+       .cmde = -1.00,
+       .lateral = {est(-0.31), est(-0.037), est(0.21), est(0.0), est(0.187), est(-0.089),
+                   est(-0.47), est(0.096), est(-0.178), est(0.0147), est(0.065), est(-0.03),
+                   est(-0.099), est(0.02), est(-0.0657)},
+       .flaps_deg = {0.0, 20.0},
+       .thrust_coefficients = {0.0, 0.12},
+       .flap_cx = -0.015,
+       .flap_cz = -0.35,
+       .flap_cm = -0.05,
+       .thrust_cz = -0.25});
 }
 
 BuildInputs reference_trainer_inputs() {

@@ -5,9 +5,10 @@
 #include <utility>
 #include <vector>
 
+#include "aircraft/twin_otter.h"
 #include "core/units.h"
 #include "database_builder/tail_tables_from_sections.h"
-#include "aircraft/twin_otter.h"
+#include "synthetic/linear_reference_totals.h"
 #include "synthetic/section_data.h"
 
 namespace tailsim::synthetic {
@@ -69,47 +70,31 @@ SectionTables with_restoring_hinge(SectionTables s, const HingeColumns& h) {
 
 EstimatedTotals reference_twin_otter_totals() {
   // UIUC Smart Icing Systems clean derivatives (reference-facts §8), per rad.
-  const double cx0 = -0.0488, cxa = 0.223, cxa2 = 1.659;
-  const double cz0 = -0.360, cza = -5.660, czq = -19.97, czde = -0.608;
-  const double cm0 = 0.040, cma = -1.310, cmq = -34.2, cmde = -1.740;
-  LateralEstimates lat{est(-0.6),  est(-0.2),  est(0.4),   est(0.0),    est(0.15),
-                       est(-0.08), est(-0.5),  est(0.06),  est(-0.15),  est(0.015),
-                       est(0.1),   est(-0.06), est(-0.18), est(-0.001), est(-0.125)};
-  EstimatedTotals t;
-  t.source = "reference Twin Otter totals (UIUC derivatives; synthetic/reference_twin_otter.h)";
-  for (const double flap_deg : {0.0, 10.0})
-    for (const double ct : {0.0, 0.07, 0.14}) {
-      TotalsConfiguration c;
-      c.flap = flap_deg * kDegree;
-      c.thrust_coefficient = ct;
-      c.alpha_min = -2.0 * kDegree;
-      c.alpha_max = 12.0 * kDegree;
-      const bool flaps = flap_deg > 0.0;
-      const double dcz = (flaps ? -0.30 : 0.0) - 0.2 * ct;
-      const double dcm = flaps ? -0.06 : 0.0;
-      const double dcx = flaps ? -0.012 : 0.0;
-      for (int d = -2; d <= 12; d += 2) {
-        const double a = d * kDegree;
-        TotalsAtAlpha p;
-        p.alpha = a;
-        p.elevator = -(cm0 + dcm + cma * a) / cmde;
-        p.cx = est(cx0 + dcx + cxa * a + cxa2 * a * a);
-        p.cz = est(cz0 + dcz + cza * a + czde * p.elevator);
-        p.cm = est(cm0 + dcm + cma * a + cmde * p.elevator);
-        p.cz_q = est(czq);
-        p.cm_q = est(cmq);
-        p.cz_elevator = est(czde);
-        p.cm_elevator = est(cmde);
-        p.lateral = lat;
-        c.points.push_back(p);
-      }
-      t.configurations.push_back(std::move(c));
-    }
-  return t;
+  return linear_reference_totals(
+      {.source = "reference Twin Otter totals (UIUC derivatives; synthetic/reference_twin_otter.h)",
+       .cx0 = -0.0488,
+       .cxa = 0.223,
+       .cxa2 = 1.659,
+       .cz0 = -0.360,
+       .cza = -5.660,
+       .czq = -19.97,
+       .czde = -0.608,
+       .cm0 = 0.040,
+       .cma = -1.310,
+       .cmq = -34.2,
+       .cmde = -1.740,
+       .lateral = {est(-0.6), est(-0.2), est(0.4), est(0.0), est(0.15), est(-0.08), est(-0.5),
+                   est(0.06), est(-0.15), est(0.015), est(0.1), est(-0.06), est(-0.18), est(-0.001),
+                   est(-0.125)},
+       .flaps_deg = {0.0, 10.0},
+       .thrust_coefficients = {0.0, 0.07, 0.14},
+       .flap_cx = -0.012,
+       .flap_cz = -0.30,
+       .flap_cm = -0.06,
+       .thrust_cz = -0.2});
 }
 
 namespace {
-
 // The runs the reference tail is made from, named as what they are.
 SectionCoverage synthetic_runs(const windtunnel_data::SectionDataSet& sections, const char* ice,
                                double speed) {
