@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/input_error.h"
+#include "synthetic/builtin_reference.h"
 #include "workflows/aircraft_file.h"
 
 namespace tailsim {
@@ -19,7 +20,11 @@ void add_aircraft_options(CLI::App& cmd, AircraftOptions& o, bool weight) {
 }
 
 aircraft::AircraftDefinition command_aircraft(const AircraftOptions& o, const AeroDatabase& db) {
-  aircraft::AircraftDefinition a = workflows::load_aircraft(o.file);
+  // A built-in reference database (--db reference-trainer) is flown as its own aircraft.
+  const std::optional<std::string> builtin =
+      o.file.empty() ? synthetic::builtin_reference_spec(db.identity().name) : std::nullopt;
+  aircraft::AircraftDefinition a =
+      builtin ? synthetic::builtin_reference_aircraft(*builtin) : workflows::load_aircraft(o.file);
   warn_if_built_for_another(db, a);
   return a;
 }

@@ -23,8 +23,9 @@ struct AircraftOptions {
 /// Adds --aircraft and, with `weight`, --weight-lb.
 void add_aircraft_options(CLI::App& cmd, AircraftOptions& o, bool weight = true);
 
-/// The aircraft the options name (InputError for a bad file), checked against the database
-/// it flies (warn_if_built_for_another).
+/// The aircraft the options name (InputError for a bad file); without --aircraft, a
+/// built-in reference database's own aircraft (synthetic/builtin_reference.h), else the
+/// built-in Twin Otter. Checked against the database it flies (warn_if_built_for_another).
 aircraft::AircraftDefinition command_aircraft(const AircraftOptions& o, const AeroDatabase& db);
 
 /// The weight the options give, or the aircraft's analysis weight. InputError (--weight-lb)

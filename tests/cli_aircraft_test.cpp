@@ -193,3 +193,21 @@ TEST_CASE("flying a database as another aircraft than its own is warned about", 
   CHECK(as_own.exit_code == 0);
   CHECK(as_own.err.find("warning") == std::string::npos);
 }
+
+// The built-in trainer is flown as the trainer without --aircraft: the same trim as with
+// its file, and no warning.
+TEST_CASE("a built-in reference database flies as its own aircraft", "[cli][aircraft]") {
+  const std::string trim =
+      "trim --db reference-trainer --kcas 90 --alt-ft 5000 --flap-deg 0 --json";
+  const auto own = run_tailsim(trim);
+  INFO(own.err);
+  REQUIRE(own.exit_code == 0);
+  CHECK(own.err.find("warning") == std::string::npos);
+  const auto with_file = run_tailsim(
+      std::string(trim)
+          .append(" --aircraft ")
+          .append(quoted(fs::path(TAILSIM_SOURCE_DIR) / "data" / "aircraft" / "trainer.toml")));
+  REQUIRE(with_file.exit_code == 0);
+  CHECK(nlohmann::json::parse(own.out)["alpha_deg"] ==
+        nlohmann::json::parse(with_file.out)["alpha_deg"]);
+}
