@@ -10,9 +10,10 @@
 namespace tailsim {
 
 void add_aircraft_options(CLI::App& cmd, AircraftOptions& o, bool weight) {
-  cmd.add_option("--aircraft", o.file,
-                 "Aircraft file (docs/aircraft.md); default the built-in DHC-6 Twin Otter "
-                 "(data/aircraft/dhc6_twin_otter.toml)");
+  cmd.add_option(
+      "--aircraft", o.file,
+      "Aircraft file (docs/aircraft.md); default a built-in reference database's own "
+      "aircraft, else the built-in DHC-6 Twin Otter (data/aircraft/dhc6_twin_otter.toml)");
   if (weight)
     cmd.add_option("--weight-lb", o.weight_lb,
                    "Weight, lbf (default the aircraft's analysis weight; inertias from its "
