@@ -77,6 +77,8 @@ int run_build(const BuildArgs& a) {
                                      {"eta_t_clean", c.eta_clean},
                                      {"cl_max", c.cl_max},
                                      {"stall_alpha_deg", c.stall_alpha / kDegree}});
+    j["elevator_effectiveness"] = {{"trailing_edge_up", built.report.elevator_up_factor},
+                                   {"trailing_edge_down", built.report.elevator_down_factor}};
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     std::printf("tailsim build: wrote %s (%s, %zu configurations)\n", a.out.c_str(),

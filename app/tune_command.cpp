@@ -271,7 +271,9 @@ void add_tune_command(CLI::App& app, int& result) {
   cmd->add_option("--maneuvers", o->files, "CSV, SIDPAC .mat or campaign .h5 maneuver files")
       ->required();
   cmd->add_option("--params", o->params,
-                  "Comma-separated: TABLE (scale factor) or TABLE@DEG (increment at a breakpoint)")
+                  "Comma-separated: TABLE (scale factor), TABLE@DEG (increment at a breakpoint) "
+                  "or CL_t@up / CL_t@down (scale factor on the elevator increment at "
+                  "trailing-edge-up / -down deflections)")
       ->required();
   cmd->add_option("--out", o->out, "Tuned candidate database file (default tuned.h5)");
   cmd->add_option("--threads", o->threads, "Solver threads (default 2)")->check(CLI::Range(1, 64));

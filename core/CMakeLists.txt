@@ -8,6 +8,7 @@ add_library(tailsim_core STATIC
   atmosphere.cpp
   airspeed.cpp
   gridded_table.cpp
+  elevator_increment.cpp
   table_slice.cpp
   hdf5_file.cpp
   table_hdf5.cpp

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/elevator_increment.h"
 #include "core/input_error.h"
 #include "database_builder/build_envelope.h"
 #include "database_builder/downwash_gradient.h"
@@ -346,6 +347,55 @@ std::vector<double> match_eta(const BuildInputs& in, const BuildGrid& g,
   return eta;
 }
 
+// Step 4, per side: the factors of the clean tail's elevator increment, trailing edge up
+// and down, that make eta_t times the tail's one-sided slope at zero deflection equal the
+// totals' per-side Cm slope (database_build.h); 1, 1 without them.
+std::pair<double, double> match_elevator_sides(const BuildInputs& in, const BuildGrid& g,
+                                               const ::tailsim::TailTables& clean_unit,
+                                               const Downwash& dw, const std::vector<double>& eta) {
+  const double h = kTailElevatorStep;
+  double up = 0.0, down = 0.0, w_up = 0.0, w_down = 0.0;
+  const std::size_t nc = g.cts.size();
+  // Weights 1/sigma^2 when every sigma is known, else equal (as eta_t's).
+  bool all_sigma = true;
+  for (const auto& c : in.totals.configurations)
+    for (const auto& p : c.points)
+      if (inside(c, p.alpha) && p.elevator_sides &&
+          !(p.elevator_sides->cm_up.std_error > 0.0 && p.elevator_sides->cm_down.std_error > 0.0))
+        all_sigma = false;
+  const auto weight = [&](const Estimate& e) {
+    return all_sigma ? 1.0 / (e.std_error * e.std_error) : 1.0;
+  };
+  for (std::size_t j = 0; j < g.flaps.size(); ++j) {
+    if (!g.tested(g.flaps[j])) continue;
+    for (std::size_t k = 0; k < nc; ++k) {
+      const TotalsConfiguration& c = *find_configuration(in.totals, g.flaps[j], g.cts[k]);
+      for (const auto& p : c.points) {
+        if (!inside(c, p.alpha) || !p.elevator_sides) continue;
+        const double flow = p.alpha - dw.epsilon(p.alpha, g.flaps[j], k);
+        const auto share = [&](double de) {
+          return tail_share(clean_unit, in.wing, in.tail, eta[j * nc + k], flow, de).cm;
+        };
+        const double s_up = (share(0.0) - share(-h)) / h, s_down = (share(h) - share(0.0)) / h;
+        const ElevatorSides& e = *p.elevator_sides;
+        up += weight(e.cm_up) * e.cm_up.value / s_up;
+        w_up += weight(e.cm_up);
+        down += weight(e.cm_down) * e.cm_down.value / s_down;
+        w_down += weight(e.cm_down);
+      }
+    }
+  }
+  if (w_up == 0.0) return {1.0, 1.0};
+  const std::pair<double, double> f{up / w_up, down / w_down};
+  if (!(f.first > 0.0) || !(f.second > 0.0) || !std::isfinite(f.first) || !std::isfinite(f.second))
+    throw InputError({.channel = "Cmde_up"},
+                     fmt::format("matching the elevator per side gives factors {:g} (trailing "
+                                 "edge up) and {:g} (down)",
+                                 f.first, f.second),
+                     "check the sign and size of the Cmde_up/Cmde_down estimates");
+  return f;
+}
+
 // The database's table axes, and the tables of the wing-body and lateral groups on them.
 struct DatabaseAxes {
   Axis alpha, flap, ct;
@@ -486,7 +536,7 @@ BuildResult build_database(const BuildInputs& in) {
   const TotalsByConfiguration t = configuration_totals(totals, g, o, polars);
 
   // Step 1: the 3-D tail tables; the clean ones at eta_t = 1 for the tail's share.
-  const TailTables clean3d = correct_to_3d(in.section_clean, in.tail_clean);
+  TailTables clean3d = correct_to_3d(in.section_clean, in.tail_clean);
   const TailTables iced3d = correct_to_3d(in.section_iced, in.tail_iced);
   const DatabaseAxes axes{
       clamp_axis("alpha", "rad", g.alpha), clamp_axis("flap", "rad", g.flaps),
@@ -494,11 +544,23 @@ BuildResult build_database(const BuildInputs& in) {
       fmt::format("built from {} (database_builder/database_build.h)", totals.source)};
   const GriddedTable placeholder_eta("eta_t_clean", "1", "", {axes.flap, axes.ct},
                                      std::vector<double>(nf * nc, 1.0));
-  const ::tailsim::TailTables clean_unit = schema_tail_tables(clean3d, placeholder_eta);
+  ::tailsim::TailTables clean_unit = schema_tail_tables(clean3d, placeholder_eta);
 
-  // Steps 3 and 4: downwash, then eta_t (clean; iced = iced_eta_factor x clean).
+  // Steps 3 and 4: downwash, then eta_t (clean; iced = iced_eta_factor x clean), the clean
+  // tail's elevator matched per side where the totals say how.
   const Downwash dw = wing_downwash(in, g, t, axes.flap);
   const std::vector<double> eta = match_eta(in, g, t, clean_unit, dw, report);
+  const auto [up, down] = match_elevator_sides(in, g, clean_unit, dw, eta);
+  if (up != 1.0 || down != 1.0) {
+    // Lift, drag and moment alike: the share's elevator increment scales with them.
+    for (GriddedTable* table : {&clean3d.cl, &clean3d.cd, &clean3d.cm})
+      *table = scaled_elevator_increment(
+          scaled_elevator_increment(*table, ElevatorSide::trailing_edge_up, up),
+          ElevatorSide::trailing_edge_down, down);
+    clean_unit = schema_tail_tables(clean3d, placeholder_eta);
+    report.elevator_up_factor = up;
+    report.elevator_down_factor = down;
+  }
   std::vector<double> eta_iced = eta;
   for (double& e : eta_iced) e *= o.iced_eta_factor;
   const std::string eta_note = "eta_t from Cmde matching (database_builder/database_build.h)";

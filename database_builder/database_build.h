@@ -19,7 +19,13 @@
 ///      speed-independent; clamped past +-16 deg.
 ///   4. eta_t(flap, CT) from Cmde matching: the 1/sigma^2-weighted mean over the fitted
 ///      breakpoints of Cmde / (dCm_tail/dde at eta = 1, +- 5 deg about the reference
-///      elevator); iced = iced_eta_factor x clean.
+///      elevator); iced = iced_eta_factor x clean. Where the totals give Cm's elevator
+///      slope per side of zero deflection (ElevatorSides), the elevator increment of the
+///      clean CL_t, CD_t and Cm_t is scaled on each side (core/elevator_increment.h; the
+///      hinge moment is left as tested) so that eta_t times
+///      the tail's one-sided slope at zero (over 5 deg, at each fitted breakpoint's flow
+///      angle) gives that side's estimate, 1/sigma^2-weighted over the breakpoints and the
+///      configurations that give them (eta_t stays the Cmde match of the unscaled tail).
 ///   5. wing-body = totals - clean tail share at (alpha, eps, reference elevator, eta_t);
 ///      CZq_wb, Cmq_wb = totals - (2/cbar)(l_t + l_lag deps/dalpha) d(tail share)/d(alpha_t)
 ///      (+- 0.5 deg) at the lowest CT: the totals' q derivatives are taken to hold the
@@ -85,6 +91,9 @@ struct ConfigurationReport {
 
 struct BuildReport {
   std::vector<ConfigurationReport> configurations;
+  /// Step 4's factors of the clean tail's elevator increment, trailing edge up and down
+  /// (1, 1: the totals gave no slopes per side).
+  double elevator_up_factor = 1.0, elevator_down_factor = 1.0;
   std::vector<DragPolar> polars;  ///< per tested flap, in flap order
   std::vector<double> alpha;      ///< database alpha breakpoints, rad
 };

@@ -80,6 +80,12 @@ void validate(const EstimatedTotals& totals) {
                                     {&p.cz_elevator, "CZde"},
                                     {&p.cm_elevator, "Cmde"}})
         check(c, *e, name, p.alpha);
+      if (p.elevator_sides) {
+        check(c, p.elevator_sides->cm_up, "Cmde_up", p.alpha);
+        check(c, p.elevator_sides->cm_down, "Cmde_down", p.alpha);
+      }
+      if (p.elevator_sides.has_value() != c.points.front().elevator_sides.has_value())
+        fail(c, "some points give the elevator slopes per side and some do not");
       const LateralEstimates& l = p.lateral;
       for (const Estimate* e :
            {&l.cy_beta, &l.cy_p, &l.cy_r, &l.cy_aileron, &l.cy_rudder, &l.cl_beta, &l.cl_p, &l.cl_r,

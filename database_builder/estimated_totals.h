@@ -8,6 +8,7 @@
 /// excludes the thrust unless `cx_includes_thrust` says otherwise. No dependency on
 /// estimation/: the app converts breakpoint fits into this type.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,13 +26,23 @@ struct LateralEstimates {
   Estimate cn_beta, cn_p, cn_r, cn_aileron, cn_rudder;
 };
 
+/// Cm's elevator slope on each side of zero deflection (1/rad): trailing edge up (de < 0)
+/// and down (de > 0), from an estimation that tested for a difference (a local model whose
+/// doublets cross zero, workflows/campaign_estimation.h). Equal when the data showed none.
+struct ElevatorSides {
+  Estimate cm_up, cm_down;
+};
+
 struct TotalsAtAlpha {
-  double alpha = 0.0;     ///< breakpoint, rad
-  double elevator = 0.0;  ///< reference (flight-test trim) elevator at this alpha, rad
-  Estimate cx, cz, cm;    ///< totals at (alpha, elevator, q = 0)
-  Estimate cz_q, cm_q;    ///< per qhat
-  Estimate cz_elevator, cm_elevator;
+  double alpha = 0.0;                 ///< breakpoint, rad
+  double elevator = 0.0;              ///< reference (flight-test trim) elevator at this alpha, rad
+  Estimate cx, cz, cm;                ///< totals at (alpha, elevator, q = 0)
+  Estimate cz_q, cm_q;                ///< per qhat
+  Estimate cz_elevator, cm_elevator;  ///< about the reference elevator
   LateralEstimates lateral;
+  /// When given, the builder matches the tail's elevator effectiveness to each side
+  /// (database_build.h step 4); every point of a configuration gives them or none does.
+  std::optional<ElevatorSides> elevator_sides;
 };
 
 struct TotalsConfiguration {

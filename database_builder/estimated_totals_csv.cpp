@@ -66,6 +66,11 @@ std::vector<std::string> column_names() {
   return names;
 }
 
+// Optional, all four or none: Cm's elevator slope per side of zero deflection
+// (ElevatorSides); a row's four cells are empty where its configuration has none.
+const std::array<const char*, 4> kSideColumns{"Cmde_up_per_rad", "Cmde_up_se_per_rad",
+                                              "Cmde_down_per_rad", "Cmde_down_se_per_rad"};
+
 Estimate& field(TotalsAtAlpha& p, const Column& c) {
   return c.estimate ? p.*c.estimate : p.lateral.*c.lateral;
 }
@@ -93,7 +98,9 @@ EstimatedTotals read_estimated_totals_csv(const std::filesystem::path& path) {
   std::size_t line_no = 0;
   bool schema = false;
   std::vector<std::string> header;
-  std::vector<int> where;  // cell index of each expected column
+  std::vector<int> where;       // cell index of each expected column
+  std::vector<int> side_where;  // and of the optional side columns
+  bool sides = false;
   const std::vector<std::string> names = column_names();
   std::map<std::pair<double, double>, std::size_t> configs;
   const auto fail = [&](std::optional<std::size_t> column, const std::string& problem,
@@ -134,7 +141,15 @@ EstimatedTotals read_estimated_totals_csv(const std::filesystem::path& path) {
     if (header.empty()) {
       header = cells;
       where.assign(names.size(), -1);
+      side_where.assign(kSideColumns.size(), -1);
       for (std::size_t i = 0; i < cells.size(); ++i) {
+        const auto side = std::find(kSideColumns.begin(), kSideColumns.end(), cells[i]);
+        if (side != kSideColumns.end()) {
+          int& w = side_where[static_cast<std::size_t>(side - kSideColumns.begin())];
+          if (w >= 0) fail(i + 1, fmt::format("column '{}' appears twice", cells[i]), "keep one");
+          w = static_cast<int>(i);
+          continue;
+        }
         const auto it = std::find(names.begin(), names.end(), cells[i]);
         if (it == names.end())
           fail(i + 1, fmt::format("unknown column '{}'", cells[i]),
@@ -146,6 +161,12 @@ EstimatedTotals read_estimated_totals_csv(const std::filesystem::path& path) {
       for (std::size_t k = 0; k < names.size(); ++k)
         if (where[k] < 0)
           fail(std::nullopt, fmt::format("missing column '{}'", names[k]), "add the column");
+      const auto given =
+          std::count_if(side_where.begin(), side_where.end(), [](int w) { return w >= 0; });
+      if (given != 0 && given != static_cast<long>(kSideColumns.size()))
+        fail(std::nullopt, "the Cmde_up/Cmde_down columns are incomplete",
+             "give all four (value and standard error per side) or none");
+      sides = given != 0;
       continue;
     }
     if (cells.size() != header.size())
@@ -182,6 +203,28 @@ EstimatedTotals read_estimated_totals_csv(const std::filesystem::path& path) {
     p.elevator = v[5] * kDegree;
     for (std::size_t k = 0; k < kValues.size(); ++k)
       field(p, kValues[k]) = {v[kKeys.size() + 2 * k], v[kKeys.size() + 2 * k + 1]};
+    if (sides) {
+      std::array<double, 4> sv{};
+      std::size_t empty = 0;
+      for (std::size_t k = 0; k < kSideColumns.size(); ++k) {
+        const auto cell = static_cast<std::size_t>(side_where[k]);
+        const std::string& text = cells[cell];
+        if (text.empty()) {
+          ++empty;
+          continue;
+        }
+        char* end = nullptr;
+        sv[k] = std::strtod(text.c_str(), &end);
+        if (end != text.c_str() + text.size() || !std::isfinite(sv[k]))
+          fail(cell + 1,
+               fmt::format("'{}' in column {} is not a finite number", text, kSideColumns[k]),
+               "write a number, or leave all four Cmde_up/Cmde_down cells of the row empty");
+      }
+      if (empty != 0 && empty != kSideColumns.size())
+        fail(std::nullopt, "a row gives some of its Cmde_up/Cmde_down cells and not others",
+             "give all four or leave all four empty");
+      if (empty == 0) p.elevator_sides = ElevatorSides{{sv[0], sv[1]}, {sv[2], sv[3]}};
+    }
     c.points.push_back(p);
   }
   if (header.empty())
@@ -200,6 +243,11 @@ void write_estimated_totals_csv(const std::filesystem::path& path, const Estimat
                                 totals.source, totals.cx_includes_thrust ? "true" : "false");
   const std::vector<std::string> names = column_names();
   for (std::size_t i = 0; i < names.size(); ++i) out.append(i ? "," : "").append(names[i]);
+  bool sides = false;
+  for (const auto& c : totals.configurations)
+    sides = sides || (!c.points.empty() && c.points.front().elevator_sides.has_value());
+  if (sides)
+    for (const char* name : kSideColumns) out.append(",").append(name);
   out.append("\n");
   for (const auto& c : totals.configurations)
     for (TotalsAtAlpha p : c.points) {
@@ -209,6 +257,15 @@ void write_estimated_totals_csv(const std::filesystem::path& path, const Estimat
       for (const Column& col : kValues) {
         const Estimate& e = field(p, col);
         out.append(fmt::format(",{:.17g},{:.17g}", e.value, e.std_error));
+      }
+      if (sides) {
+        if (p.elevator_sides) {
+          const ElevatorSides& e = *p.elevator_sides;
+          out.append(fmt::format(",{:.17g},{:.17g},{:.17g},{:.17g}", e.cm_up.value,
+                                 e.cm_up.std_error, e.cm_down.value, e.cm_down.std_error));
+        } else {
+          out.append(",,,,");
+        }
       }
       out.append("\n");
     }

@@ -9,7 +9,10 @@
 ///   CX_1 CZ_1 Cm_1 (values at alpha, elevator, q = 0), CZq_per_rad Cmq_per_rad (per qhat),
 ///   CZde_per_rad Cmde_per_rad, CYbeta CYp CYr CYda CYdr Clbeta Clp Clr Clda Cldr
 ///   Cnbeta Cnp Cnr Cnda Cndr (all _per_rad),
-///   and for every value column V its standard error V_se (same unit, e.g. CZq_se_per_rad).
+///   and for every value column V its standard error V_se (same unit, e.g. CZq_se_per_rad);
+///   optionally, all four or none, Cmde_up_per_rad Cmde_up_se_per_rad Cmde_down_per_rad
+///   Cmde_down_se_per_rad (ElevatorSides; empty cells in the rows of a configuration
+///   without them).
 /// Rows of one configuration share alpha_min/alpha_max. Reading is strict: an unknown,
 /// missing or repeated column, a bad number or a wrong schema is an InputError with file,
 /// line and column.

@@ -8,6 +8,7 @@ set(fuzz_targets
   "fuzz_campaign_h5|tailsim_flight_data"
   "fuzz_database_h5|tailsim_core"
   "fuzz_section_csv|tailsim_windtunnel_data"
+  "fuzz_totals_csv|tailsim_database_builder"
   "fuzz_build_toml|tailsim_workflows"
   "fuzz_sim_case_toml|tailsim_workflows"
   "fuzz_pipeline_toml|tailsim_workflows")

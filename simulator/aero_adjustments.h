@@ -1,7 +1,7 @@
 #pragma once
 /// Adjustments of database tables in the scalar T, so that a ceres::Jet can carry
 /// d outputs / d adjustment through the simulation (output-error tuning, docs/output-error.md
-/// "Tuning a database"). Two kinds of term, each with one value:
+/// "Tuning a database"). Three kinds of term, each with one value:
 ///   scale      the looked-up value times the term's value (1 = no change)
 ///   increment  the term's value times a hat function of the table's first axis (alpha or
 ///              alpha_t) at one of its breakpoints: 1 at the breakpoint, falling linearly to 0
@@ -9,13 +9,20 @@
 ///              exactly "add the value to every table entry at that breakpoint" under the
 ///              table's linear interpolation (and clamping) along that axis; a table whose
 ///              first axis extrapolates takes no increments (the tuning refuses it).
-/// A looked-up value v becomes v * prod(scales) + sum(increments). No terms (the default)
-/// leaves every value as looked up: one branch per lookup.
+///   elevator   (tail tables) the elevator increment v(alpha_t, de) - v(alpha_t, 0) times the
+///              term's value, for deflections on the term's side of zero only (trailing edge
+///              up, de < 0, or down, de > 0): the elevator's effectiveness on that side. With
+///              a breakpoint at de = 0 it is exactly "scale every entry's difference from the
+///              de = 0 entry of its alpha_t row, on that side".
+/// A looked-up value v becomes v' * prod(scales) + sum(increments), v' = v with its elevator
+/// increment scaled. No terms (the default) leaves every value as looked up: one branch per
+/// lookup.
 
 #include <optional>
 #include <span>
 #include <string_view>
 
+#include "core/elevator_increment.h"
 #include "core/gridded_table.h"
 
 namespace tailsim::simulator {
@@ -56,14 +63,16 @@ std::optional<AdjustedTable> parse_adjusted_table(std::string_view name);
 /// A lateral-directional table (CY_beta ... Cn_dr), else longitudinal (CX_wb ... Cm_t).
 bool lateral_table(AdjustedTable table);
 
-enum class AdjustmentKind { scale, increment };
+enum class AdjustmentKind { scale, increment, elevator };
 
 /// One term. For an increment, lower/centre/upper are the breakpoint and its neighbours on
 /// the table's first axis (rad); lower = centre (upper = centre) at the first (last) one.
+/// For an elevator term, `side`.
 struct AdjustmentTerm {
   AdjustedTable table = AdjustedTable::cz_wb;
   AdjustmentKind kind = AdjustmentKind::scale;
   double lower = 0.0, centre = 0.0, upper = 0.0;
+  ElevatorSide side = ElevatorSide::trailing_edge_up;
 };
 
 /// The hat function of an increment term at x (first-axis coordinate, rad).
@@ -89,6 +98,25 @@ struct AeroAdjustments {
   std::span<const AdjustmentTerm> terms;
   const T* values = nullptr;
   const T* bias = nullptr;
+
+  /// Whether an elevator term acts on `table` (the build-up then also looks the table up
+  /// at zero elevator).
+  bool scales_elevator(AdjustedTable table) const {
+    for (const AdjustmentTerm& t : terms)
+      if (t.table == table && t.kind == AdjustmentKind::elevator) return true;
+    return false;
+  }
+
+  /// `looked_up` (table `table` at elevator de) with its elevator increment over
+  /// `at_zero_elevator` scaled by the elevator term of de's side, if there is one.
+  T elevator(AdjustedTable table, const T& looked_up, const T& at_zero_elevator,
+             const T& de) const {
+    for (std::size_t i = 0; i < terms.size(); ++i)
+      if (terms[i].table == table && terms[i].kind == AdjustmentKind::elevator &&
+          on_side(terms[i].side, scalar_part(de)))
+        return at_zero_elevator + values[i] * (looked_up - at_zero_elevator);
+    return looked_up;
+  }
 
   /// The adjusted value of `looked_up`, from table `table` at first-axis coordinate x.
   T operator()(AdjustedTable table, const T& looked_up, const T& x) const {

@@ -17,7 +17,8 @@
 /// (downwash_lag.h); the build-up also returns the unlagged eps and d eps/d alpha that drive
 /// it. Templated on the scalar T (double, ceres::Jet): one set of equations for both,
 /// compiled once for double and the library's Jets (aero_buildup.cpp, aero_buildup_jets.h).
-/// `adjust` (aero_adjustments.h; default none) scales or increments chosen tables in T.
+/// `adjust` (aero_adjustments.h; default none) scales or increments chosen tables in T, or
+/// scales a tail table's elevator increment on one side of zero deflection.
 /// A configuration may carry BuildupCorrections (below): the moment transfer to a c.g.
 /// other than the database's moment reference, and constant coefficient increments.
 
@@ -130,15 +131,20 @@ AeroBuildup<T> aero_buildup(const AeroDatabase& db, const FlightCondition<T>& f,
   out.eta_t = shared.eta_held(k.ice) ? T(tail.eta.values()[0]) : tail.eta(flap, ct);
   const T qt = out.eta_t * f.dynamic_pressure;
   const SharedGridQuery<T, 2> at_tail(tail.lift, {out.alpha_tail, c.elevator}, shared.tail(k.ice));
-  out.lift_coefficient_tail = adjust(A::cl_t, at_tail(tail.lift), out.alpha_tail);
+  const auto tail_value = [&](A table, const GriddedTable& t) {
+    T v = at_tail(t);
+    if (adjust.scales_elevator(table))
+      v = adjust.elevator(table, v, t(out.alpha_tail, T(0.0)), c.elevator);
+    return adjust(table, v, out.alpha_tail);
+  };
+  out.lift_coefficient_tail = tail_value(A::cl_t, tail.lift);
   const T lift = qt * g.area * out.lift_coefficient_tail;
-  const T drag = qt * g.area * adjust(A::cd_t, at_tail(tail.drag), out.alpha_tail);
+  const T drag = qt * g.area * tail_value(A::cd_t, tail.drag);
   const T sf = sin(flow), cf = cos(flow);
   const T x_tail = lift * sf - drag * cf;
   const T z_tail = -lift * cf - drag * sf;
   const T m_tail =
-      g.arm * z_tail +
-      qt * g.area * g.chord * adjust(A::cm_t, at_tail(tail.pitching_moment), out.alpha_tail);
+      g.arm * z_tail + qt * g.area * g.chord * tail_value(A::cm_t, tail.pitching_moment);
   out.hinge_coefficient = at_tail(tail.hinge_moment);
   out.hinge_moment = qt * g.elevator_area * g.elevator_chord * out.hinge_coefficient;
 

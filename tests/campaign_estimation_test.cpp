@@ -93,15 +93,19 @@ std::vector<double> smooth(std::mt19937& rng, double amp) {
   return x;
 }
 
+// `down_factor` scales the elevator's effect at trailing-edge-down deflections (de > 0) in
+// CZ and Cm, as a tail whose effectiveness differs by side; `elevator_mean` is where the
+// elevator's random motion (3 deg rms) is centred.
 Maneuver synthetic(std::mt19937& rng, const Truth& truth, double flap, double ct, double alpha0,
-                   const std::string& id, bool with_flap = true) {
+                   const std::string& id, bool with_flap = true, double down_factor = 1.0,
+                   double elevator_mean = -2.0 * kDegree) {
   std::normal_distribution<double> white(0.0, 1.0);
   auto alpha = smooth(rng, 0.9 * kDegree);
   for (auto& a : alpha) a += alpha0;
   const auto beta = smooth(rng, 4.0 * kDegree), phat = smooth(rng, 0.02), qhat = smooth(rng, 0.01),
              rhat = smooth(rng, 0.01);
   auto elevator = smooth(rng, 3.0 * kDegree);
-  for (auto& e : elevator) e -= 2.0 * kDegree;
+  for (auto& e : elevator) e += elevator_mean;
   const auto aileron = smooth(rng, 5.0 * kDegree), rudder = smooth(rng, 5.0 * kDegree);
   std::vector<double> t(kSamples), cx(kSamples), cy(kSamples), cz(kSamples), cl(kSamples),
       cm(kSamples), cn(kSamples);
@@ -110,8 +114,9 @@ Maneuver synthetic(std::mt19937& rng, const Truth& truth, double flap, double ct
     const double a = alpha[i];
     const auto T = [&](const char* n) { return truth.at(n, a, flap, ct); };
     cx[i] = T("CX0") + kNoiseCX * white(rng);
-    cz[i] = T("CZ0") + T("CZq") * qhat[i] + T("CZde") * elevator[i] + kNoiseCZ * white(rng);
-    cm[i] = T("Cm0") + T("Cmq") * qhat[i] + T("Cmde") * elevator[i] + kNoiseCm * white(rng);
+    const double de = std::min(elevator[i], 0.0) + down_factor * std::max(elevator[i], 0.0);
+    cz[i] = T("CZ0") + T("CZq") * qhat[i] + T("CZde") * de + kNoiseCZ * white(rng);
+    cm[i] = T("Cm0") + T("Cmq") * qhat[i] + T("Cmde") * de + kNoiseCm * white(rng);
     const auto lateral = [&](const std::string& c) {
       const auto D = [&](const char* d) { return T(std::string(c).append(d).c_str()); };
       return D("beta") * beta[i] + D("p") * phat[i] + D("r") * rhat[i] + D("da") * aileron[i] +
@@ -442,6 +447,81 @@ TEST_CASE("one speed's maneuvers get one local model over the covered alpha rang
     }
   }
   CHECK(checked >= 3 * 9);  // at least three breakpoints enclose the covered range
+  // The elevator lies on both sides of zero (-2 deg +- 3 deg rms), so the slopes per side
+  // are estimated; the truth has one slope, and both sides give it.
+  for (const auto& p : c.points) {
+    if (p.alpha < c.alpha_min || p.alpha > c.alpha_max) continue;
+    REQUIRE(p.elevator_sides);
+    const double want = truth.at("Cmde", p.alpha, c.flap, c.thrust_coefficient);
+    for (const auto& e : {p.elevator_sides->cm_up, p.elevator_sides->cm_down}) {
+      INFO("alpha " << p.alpha / kDegree << ": " << e.value << " +- " << e.std_error);
+      CHECK(std::abs(e.value - want) < 3.0 * e.std_error);
+    }
+  }
+}
+
+namespace {
+
+bool has_term(const workflows::ConfigurationEstimation& report, const std::string& channel,
+              const std::string& term) {
+  for (const auto& e : report.equations)
+    if (e.channel == channel)
+      for (const auto& t : e.bins.front().fit.terms)
+        if (t.name == term) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("a local model tells the elevator's effectiveness per side of zero", "[campaign]") {
+  // Truth: the trailing-edge-down elevator 30 % less effective than trailing edge up (CZ
+  // and Cm). The delevator_other candidate enters, and each side's slope is its truth.
+  // Four maneuvers: stepwise's PSE rule (sigma_max the response variance, which qhat's
+  // motion makes large here) lets a term in when it lowers the residual sum of squares by
+  // more than that variance; over two maneuvers this difference falls just short.
+  const Truth truth = linear_truth();
+  std::mt19937 rng(12);
+  std::vector<Maneuver> ms;
+  for (int k = 0; k < 4; ++k)
+    ms.push_back(
+        synthetic(rng, truth, 0.0, 0.0, 0.5 * kDegree, "side" + std::to_string(k), true, 0.7));
+  const auto result = workflows::estimate_campaign_totals(ms);
+  const auto& report = result.configurations.front();
+  REQUIRE(report.local_model);
+  CHECK(has_term(report, "Cm", "delevator_other"));
+  const auto& c = result.totals.configurations.front();
+  std::size_t checked = 0;
+  for (const auto& p : c.points) {
+    if (p.alpha < c.alpha_min || p.alpha > c.alpha_max) continue;
+    REQUIRE(p.elevator_sides);
+    const double up = truth.at("Cmde", p.alpha, c.flap, c.thrust_coefficient);
+    const auto& s = *p.elevator_sides;
+    INFO("alpha " << p.alpha / kDegree << ": up " << s.cm_up.value << " +- " << s.cm_up.std_error
+                  << ", down " << s.cm_down.value << " +- " << s.cm_down.std_error);
+    CHECK(std::abs(s.cm_up.value - up) < 3.0 * s.cm_up.std_error);
+    CHECK(std::abs(s.cm_down.value - 0.7 * up) < 3.0 * s.cm_down.std_error);
+    // A 30 % difference is many sigma: the sides are told apart.
+    CHECK(std::abs(s.cm_down.value - s.cm_up.value) > 10.0 * s.cm_down.std_error);
+    ++checked;
+  }
+  CHECK(checked >= 3);
+}
+
+TEST_CASE("a local model with the elevator on one side of zero gives no slopes per side",
+          "[campaign]") {
+  // Elevator -9 deg +- 3 deg rms: a tenth of the samples on the trailing-edge-down side is
+  // not there, so nothing is said per side (the builder keeps the tail's own shape).
+  const Truth truth = linear_truth();
+  std::mt19937 rng(13);
+  std::vector<Maneuver> ms;
+  for (int k = 0; k < 2; ++k)
+    ms.push_back(synthetic(rng, truth, 0.0, 0.0, 0.5 * kDegree, "one" + std::to_string(k), true,
+                           1.0, -9.0 * kDegree));
+  const auto result = workflows::estimate_campaign_totals(ms);
+  REQUIRE(result.configurations.front().local_model);
+  CHECK_FALSE(has_term(result.configurations.front(), "Cm", "delevator_other"));
+  for (const auto& p : result.totals.configurations.front().points)
+    CHECK_FALSE(p.elevator_sides.has_value());
 }
 
 TEST_CASE("each axis's equations come from the maneuvers of that axis", "[campaign]") {

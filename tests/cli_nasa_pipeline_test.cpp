@@ -69,19 +69,16 @@ TEST_CASE("the NASA Twin Otter campaign: rebuilt from real data, replayed, tuned
                                  .append(" --json"));
   INFO(r.err);
   const json j = json::parse(r.out);
-  // The verdict and the exit code agree; a failed candidate is not published.
-  CHECK(r.exit_code == (j["passed"].get<bool>() ? 0 : 1));
-  if (!j["passed"].get<bool>()) {
-    CHECK(j["published_version"].is_null());
-    WARN("the NASA campaign does not pass: " << j["failures"].dump());
-  }
+  // The campaign passes its acceptance (exit 0) and publishes.
+  INFO(j["failures"].dump());
+  CHECK(j["passed"].get<bool>());
+  CHECK(r.exit_code == 0);
 
   // Held out, replayed through the nonlinear simulator with the record's mass, inertia,
   // c.g. and air: real data, each within the issue's mean-U limit 0.12 on its axis's primary
-  // channels; at the estimation flights' condition (237-240 ft/s) below the reference
-  // database's mean on the same replay. totter_9752ed20 (185 ft/s, trim alpha 3.5 deg, outside
-  // the estimated -0.75 .. 1.25 deg) is judged by the same limits in the pipeline; here only
-  // by the absolute one (docs/pipeline.md says why it does not beat the reference).
+  // channels and below the reference database's mean on the same replay, totter_9752ed20
+  // (185 ft/s, trim alpha 3.5 deg, another flight) included; the tuned database no worse
+  // than the candidate on any of them.
   const std::map<std::string, std::string> held_out = {{"totter_f1_014", "lateral"},
                                                        {"totter_pred_data", "longitudinal"},
                                                        {"totter_9752ed20", "longitudinal"},
@@ -99,8 +96,8 @@ TEST_CASE("the NASA Twin Otter campaign: rebuilt from real data, replayed, tuned
                  u_tuned = mean["theil_u_tuned"];
     WARN(id << ": mean U " << u << " (reference " << u_reference << ", tuned " << u_tuned << ")");
     CHECK(u <= 0.12);
-    CHECK(u_tuned <= 0.12);
-    if (id != "totter_9752ed20") CHECK(u < u_reference);
+    CHECK(u < u_reference);
+    CHECK(u_tuned <= u);
     for (const auto& [name, c] : v["channels"].items()) CHECK(c.contains("theil_u_reference"));
   }
 
@@ -178,8 +175,36 @@ TEST_CASE("the NASA Twin Otter campaign: rebuilt from real data, replayed, tuned
   }
   CHECK(std::sqrt(after) < 0.5 * std::sqrt(before));
 
-  // What the pipeline decided about the records: their reference geometry and c.g.
+  // What the pipeline decided about the records: their reference geometry and c.g., and
+  // the elevator matched per side of zero deflection.
   const std::string notes = j["notes"].dump();
   CHECK(notes.find("reference geometry from the estimation records") != std::string::npos);
   CHECK(notes.find("moment reference point") != std::string::npos);
+  CHECK(notes.find("elevator effectiveness matched per side") != std::string::npos);
+
+  // The demo's elevator data lie on both sides of zero and show one effectiveness (the
+  // delevator_other candidate stays out: both sides are SIDPAC's Cm_de, as above), so the
+  // candidate's tail is matched to it on both sides. Output error through the nonlinear
+  // simulator on the same record (another method), tuning the elevator increment per side
+  // from the candidate, then leaves it within 6 %; from the section data's own tail (not
+  // matched per side) it asks for about -10 % trailing edge up and +13 % down.
+  CHECK(t.at("Cmde_up_per_rad") == t.at("Cmde_per_rad"));
+  CHECK(t.at("Cmde_down_per_rad") == t.at("Cmde_per_rad"));
+  const auto tuned = run_tailsim(
+      std::string("tune --db ")
+          .append(quoted(dir.path() / "out" / "candidate.h5"))
+          .append(" --maneuvers ")
+          .append(quoted(fs::path(kCampaign).parent_path() / "../../../shared/data/nasa-twin-otter/"
+                                                             "totter_demo_data.mat"))
+          .append(" --params CL_t@up,CL_t@down --start-window 1 --json --out ")
+          .append(quoted(dir.path() / "sides.h5")));
+  INFO(tuned.err);
+  REQUIRE(tuned.exit_code == 0);
+  const json k = json::parse(tuned.out);
+  for (const char* side : {"CL_t@up", "CL_t@down"}) {
+    const double f = k["params"][side]["value"];
+    WARN(side << ": output error from the candidate " << f << " +- "
+              << k["params"][side]["stderr_corrected"].get<double>());
+    CHECK(std::abs(f - 1.0) < 0.06);
+  }
 }

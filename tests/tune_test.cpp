@@ -6,12 +6,14 @@
 #include <ceres/cost_function.h>
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
 #include <random>
 #include <string>
 
+#include "core/input_error.h"
 #include "estimation/output_error.h"
 #include "synthetic/reference_twin_otter.h"
 #include "tests/synthetic_doublets.h"
@@ -113,6 +115,86 @@ TEST_CASE("the adjusted simulation equals the simulation of the tuned database",
   CHECK((y - y0).cwiseAbs().maxCoeff() > 1e-3);
 }
 
+namespace {
+
+// A doublet about the trim elevator near zero (reference, flaps 0, 62 m/s: -0.3 deg), so the
+// elevator visits both sides of zero and both elevator terms act.
+test::DoubletSpec doublet_across_zero() {
+  test::DoubletSpec d;
+  d.airspeed = 62.0;
+  d.amplitude = 2.0 * units::kDegree;
+  d.duration = 6.0;
+  return d;
+}
+
+// The record's elevator has samples on both sides of zero (else the check is vacuous).
+void require_both_sides(const flight_data::Maneuver& m) {
+  const auto e = m.values("elevator");
+  REQUIRE(std::any_of(e.begin(), e.end(), [](double x) { return x < -0.5 * units::kDegree; }));
+  REQUIRE(std::any_of(e.begin(), e.end(), [](double x) { return x > 0.5 * units::kDegree; }));
+}
+
+}  // namespace
+
+TEST_CASE("an elevator term scales the elevator increment on its side only", "[tune]") {
+  // Hand check of the table edit: with CL_t@up = 0.5 every trailing-edge-up entry lies
+  // halfway between its old value and its row's zero-elevator entry; the zero column and the
+  // trailing-edge-down entries are untouched (and CL_t@down = 2 doubles their increments).
+  const auto params =
+      workflows::parse_tuning_parameters(reference(), "CL_t@up,CL_t@down", IceState::clean);
+  const AeroDatabase tuned =
+      workflows::tuned_database(reference(), params, {0.5, 2.0}, IceState::clean);
+  const GriddedTable& before = reference().tail(IceState::clean).lift;
+  const GriddedTable& after = tuned.tail(IceState::clean).lift;
+  const std::vector<double>& de = before.grid().axis(1).breakpoints;
+  const std::size_t ne = de.size();
+  const auto zero = static_cast<std::size_t>(std::find(de.begin(), de.end(), 0.0) - de.begin());
+  REQUIRE(zero < ne);
+  for (std::size_t i = 0; i < before.values().size(); ++i) {
+    const std::size_t row = i / ne, j = i % ne;
+    const double v = before.values()[i], v0 = before.values()[row * ne + zero];
+    const double expected = de[j] < 0.0   ? v0 + 0.5 * (v - v0)
+                            : de[j] > 0.0 ? v0 + 2.0 * (v - v0)
+                                          : v;
+    CHECK(after.values()[i] == Approx(expected).margin(1e-15));
+  }
+  // The iced tail and the other tables are the reference's.
+  CHECK(tuned.tail(IceState::iced).lift.values() == reference().tail(IceState::iced).lift.values());
+  CHECK(tuned.tail(IceState::clean).drag.values() ==
+        reference().tail(IceState::clean).drag.values());
+  // Only the tail tables have an elevator; a table without a zero breakpoint is refused.
+  CHECK_THROWS_AS(workflows::parse_tuning_parameters(reference(), "Cm_wb@up", IceState::clean),
+                  InputError);
+}
+
+TEST_CASE("with elevator terms the adjusted simulation equals the tuned database's", "[tune]") {
+  // As above for scale factors and increments: the build-up's elevator split (T) and the
+  // table edit (double) are two implementations of one model; here with a scale factor on
+  // the same table, which the build-up applies after the split.
+  const auto params = workflows::parse_tuning_parameters(
+      reference(), "CL_t@up,CL_t@down,CL_t,Cm_wb@2", IceState::clean);
+  const std::vector<double> values{0.85, 1.2, 0.95, -0.01};
+  const AeroDatabase tuned =
+      workflows::tuned_database(reference(), params, values, IceState::clean);
+  std::mt19937_64 rng(4);
+  const flight_data::Maneuver m = test::synthetic_doublet(tuned, doublet_across_zero(), {}, rng);
+  require_both_sides(m);
+  TuningModel model(reference(), params);
+  const estimation::OeRecord rec = model.prepare(m);
+  TuningModel plain(tuned, workflows::parse_tuning_parameters(tuned, "Cmq_wb", IceState::clean));
+  const estimation::OeRecord rec2 = plain.prepare(m);
+  const Eigen::Vector4d shared(0.85, 1.2, 0.95, -0.01);
+  const Eigen::MatrixXd y = model.simulate(rec, shared, rec.local_start);
+  const Eigen::MatrixXd y2 = plain.simulate(rec2, Eigen::VectorXd::Ones(1), rec2.local_start);
+  CHECK((y - y2).cwiseAbs().maxCoeff() < 1e-9);
+  // Each elevator term on its own moves the outputs.
+  for (int k = 0; k < 2; ++k) {
+    Eigen::Vector4d one = shared;
+    one[k] = 1.0;
+    CHECK((y - model.simulate(rec, one, rec.local_start)).cwiseAbs().maxCoeff() > 1e-4);
+  }
+}
+
 TEST_CASE("the Jet Jacobian of the tuning matches central differences", "[tune]") {
   const auto params = workflows::parse_tuning_parameters(reference(), kParams, IceState::clean);
   std::mt19937_64 rng(2);
@@ -125,6 +207,21 @@ TEST_CASE("the Jet Jacobian of the tuning matches central differences", "[tune]"
   std::vector<double> local(rec.local_start.data(), rec.local_start.data() + 6);
   local[1] += 0.002;
   check_jacobian(model, rec, {1.05, 0.95, 1.1, 0.02}, local);
+}
+
+TEST_CASE("the Jet Jacobian with elevator terms matches central differences", "[tune]") {
+  const auto params =
+      workflows::parse_tuning_parameters(reference(), "CL_t@up,CL_t@down,Cmq_wb", IceState::clean);
+  std::mt19937_64 rng(5);
+  test::DoubletSpec d = doublet_across_zero();
+  d.duration = 3.0;
+  const flight_data::Maneuver m = test::synthetic_doublet(reference(), d, {}, rng);
+  require_both_sides(m);
+  TuningModel model(reference(), params);
+  const estimation::OeRecord rec = model.prepare(m);
+  std::vector<double> local(rec.local_start.data(), rec.local_start.data() + 6);
+  local[1] += 0.002;
+  check_jacobian(model, rec, {0.9, 1.1, 1.05}, local);
 }
 
 namespace {
@@ -185,6 +282,23 @@ TEST_CASE("tuning recovers a seeded truth within 3 bounds", "[tune]") {
   WARN("20 doublets x 6 s: "
        << r.result.iterations << " iterations, "
        << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s");
+}
+
+TEST_CASE("tuning recovers seeded elevator effectiveness on each side within 3 bounds", "[tune]") {
+  // Truth: the reference with CL_t's elevator increment scaled by 1 + 0.1 N(0,1) on each side
+  // (and Cmq_wb likewise); 8 doublets about trim elevators near zero (58..70 m/s, -1.0..+0.3
+  // deg) with amplitudes 1.5..3 deg, sensor noise. Started from the reference (scales 1).
+  std::vector<test::DoubletSpec> specs;
+  for (int i = 0; i < 8; ++i) {
+    test::DoubletSpec d;
+    d.id = fmt::format("across{:02d}", i);
+    d.airspeed = 58.0 + 12.0 * (i % 4) / 3.0;
+    d.amplitude = (i % 2 == 0 ? 1.0 : -1.0) * (1.5 + 0.5 * (i % 4)) * units::kDegree;
+    d.duration = 6.0;
+    specs.push_back(d);
+  }
+  const Recovery r = recover("CL_t@up,CL_t@down,Cmq_wb", 3, 17, specs);
+  require_within_3_bounds(r);
 }
 
 TEST_CASE("the lateral tuning's Jet Jacobian matches central differences", "[tune]") {

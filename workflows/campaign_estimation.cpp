@@ -171,25 +171,28 @@ double enclosing_breakpoint(const std::vector<double>& breakpoints, double alpha
 // (delevator, qhat, beta, ... = 0), e.g. qhat + dalpha*qhat dalpha. Standard errors from
 // the corrected covariance (g' C g). The range [lo, hi]; breakpoints outside it are
 // extrapolated.
-estimation::BreakpointFit local_column(const estimation::AlphaBin& bin, const std::string& term,
+estimation::BreakpointFit local_column(const estimation::AlphaBin& bin,
+                                       const std::vector<std::string>& summed,
                                        const std::vector<double>& breakpoints, double lo,
                                        double hi) {
   const auto& terms = bin.fit.terms;
   const Eigen::MatrixXd& cov =
       bin.fit.covariance_corrected.size() > 0 ? bin.fit.covariance_corrected : bin.fit.covariance;
-  // Power of dalpha of each model term that belongs to the column, -1 for the others.
+  // Power of dalpha of each model term that belongs to the column (the sum of the columns
+  // of `summed`: a slope that is the sum of two terms' coefficients), -1 for the others.
   std::vector<int> power(terms.size(), -1);
   int order = 0;
-  for (std::size_t i = 0; i < terms.size(); ++i) {
-    int dalpha = 0, own = 0, other = 0;
-    if (terms[i].name != "bias")
-      for (const auto& factor : split_product(terms[i].name))
-        (factor == "dalpha" ? dalpha : factor == term ? own : other) += 1;
-    if (other == 0 && own == (term == "bias" ? 0 : 1)) {
-      power[i] = dalpha;
-      order = std::max(order, dalpha);
+  for (const std::string& term : summed)
+    for (std::size_t i = 0; i < terms.size(); ++i) {
+      int dalpha = 0, own = 0, other = 0;
+      if (terms[i].name != "bias")
+        for (const auto& factor : split_product(terms[i].name))
+          (factor == "dalpha" ? dalpha : factor == term ? own : other) += 1;
+      if (other == 0 && own == (term == "bias" ? 0 : 1)) {
+        power[i] = dalpha;
+        order = std::max(order, dalpha);
+      }
     }
-  }
   estimation::BreakpointFit f;
   f.order = order;
   f.alpha_min = lo;
@@ -316,12 +319,33 @@ ConfigurationFit estimate_configuration(const Nominal& nominal,
         b < 0 ? 0.0
               : alpha[i] - sum[static_cast<std::size_t>(b)] / count[static_cast<std::size_t>(b)];
   }
+  // A local model whose elevator samples lie on both sides of zero (a tenth of them at
+  // least on each) is offered the deflection past zero on the side away from the reference
+  // elevator: the tail's effectiveness may differ trailing edge up and down (its 3-D tables
+  // do: docs/estimation.md), and the data say whether it does.
+  const auto on_each_side = [&] {
+    const auto up = std::count_if(binned_elevator.begin(), binned_elevator.end(),
+                                  [](double e) { return e < 0.0; });
+    const auto down = std::count_if(binned_elevator.begin(), binned_elevator.end(),
+                                    [](double e) { return e > 0.0; });
+    return 10 * std::min(up, down) >= static_cast<long>(binned_elevator.size());
+  };
+  const bool side_tested = local_model && wanted("Cm") && on_each_side();
+  bool other_down = true;  // the side away from the reference elevator (its mean)
   const auto set_reference_elevator = [&](std::vector<double> polynomial_in_alpha) {
     out.report.reference_elevator = std::move(polynomial_in_alpha);
-    Eigen::VectorXd delevator(n);
-    for (Eigen::Index i = 0; i < n; ++i)
-      delevator[i] = elevator[i] - polynomial(out.report.reference_elevator, alpha[i]);
+    Eigen::VectorXd delevator(n), other(n);
+    double mean = 0.0;
+    for (const double a : binned_alpha) mean += polynomial(out.report.reference_elevator, a);
+    other_down = mean <= 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double ref = polynomial(out.report.reference_elevator, alpha[i]);
+      delevator[i] = elevator[i] - ref;
+      other[i] = other_down ? std::max(elevator[i], 0.0) - std::max(ref, 0.0)
+                            : std::min(elevator[i], 0.0) - std::min(ref, 0.0);
+    }
     local["delevator"] = delevator;
+    local["delevator_other"] = other;
   };
   set_reference_elevator(polynomial_fit(binned_alpha, binned_elevator, elevator_order));
   local["dalpha"] = dalpha;
@@ -354,8 +378,11 @@ ConfigurationFit estimate_configuration(const Nominal& nominal,
     return EquationBins{equation.channel,
                         estimation::estimate_alpha_bins(pool, z, alpha, bin_options)};
   };
-  const std::vector<TotalsEquation> equations =
+  std::vector<TotalsEquation> equations =
       local_model ? local_totals_equations() : totals_equations();
+  if (side_tested)
+    for (TotalsEquation& e : equations)
+      if (e.channel == "CZ" || e.channel == "Cm") e.candidates.push_back("delevator_other");
   // A local model's reference elevator is its own trim line: one speed's doublets say
   // nothing of trim at other alpha, the fitted Cm does (Cm = 0 along
   // delta_e = mean - (Cm_bias + Cm_dalpha dalpha) / Cm_delevator). The tail is separated
@@ -391,7 +418,19 @@ ConfigurationFit estimate_configuration(const Nominal& nominal,
                                      out.report.covered_alpha_max / kDegree, bin.message),
                          "give maneuvers that excite every term of the equation");
       out.report.columns.push_back({source.column, source.channel, source.term,
-                                    local_column(bin, source.term, breakpoints, lo, hi)});
+                                    local_column(bin, {source.term}, breakpoints, lo, hi)});
+    }
+    if (side_tested) {
+      const auto cm = std::find_if(out.report.equations.begin(), out.report.equations.end(),
+                                   [](const auto& e) { return e.channel == "Cm"; });
+      const estimation::AlphaBin& bin = cm->bins.front();
+      const std::vector<std::string> own{"delevator"}, both{"delevator", "delevator_other"};
+      // delevator's coefficient is the slope on the reference elevator's side.
+      out.report.elevator_sides = {
+          {"Cmde_up", "Cm", "delevator",
+           local_column(bin, other_down ? own : both, breakpoints, lo, hi)},
+          {"Cmde_down", "Cm", "delevator",
+           local_column(bin, other_down ? both : own, breakpoints, lo, hi)}};
     }
     out.alpha_min = lo;
     out.alpha_max = hi;
@@ -570,6 +609,10 @@ CampaignEstimation estimate_campaign_totals(const std::vector<Maneuver>& maneuve
         else
           p.lateral.*(sources[s].lateral) = e;
       }
+      if (const auto& sides = fit.report.elevator_sides; !sides.empty())
+        p.elevator_sides =
+            database_builder::ElevatorSides{{sides[0].fit.values[j], sides[0].fit.std_errors[j]},
+                                            {sides[1].fit.values[j], sides[1].fit.std_errors[j]}};
       c.points.push_back(p);
     }
     totals.configurations.push_back(std::move(c));

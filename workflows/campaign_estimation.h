@@ -18,7 +18,9 @@
 /// A configuration whose data fill fewer than four bins (with min_samples each: one speed's
 /// doublets, the NASA maneuvers) cannot be curve-fitted: it gets one local model over the
 /// whole covered range instead (one bin, the reference elevator constant, dalpha*dalpha a
-/// candidate), tabulated on the breakpoints that enclose the covered range.
+/// candidate), tabulated on the breakpoints that enclose the covered range. When at least
+/// a tenth of its elevator samples lie on each side of zero, CZ and Cm also get the
+/// candidate delevator_other, and the totals Cm's elevator slope per side (ElevatorSides).
 /// CX is the measured total, so the totals say cx_includes_thrust.
 
 #include <string>
@@ -92,6 +94,12 @@ struct ConfigurationEstimation {
   std::vector<double> reference_elevator;                   ///< polynomial coefficients in α (rad)
   std::vector<EquationBins> equations;
   std::vector<ColumnFit> columns;
+  /// Cm's elevator slope on each side of zero deflection ("Cmde_up", "Cmde_down": the
+  /// totals' ElevatorSides), when a local model's elevator data lie on both sides of zero:
+  /// the delevator_other candidate (the deflection past zero on the side away from the
+  /// reference elevator) lets the data say whether the sides differ; when it stays out,
+  /// both are the Cmde column.
+  std::vector<ColumnFit> elevator_sides;
 };
 
 struct CampaignEstimation {

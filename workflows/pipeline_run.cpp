@@ -391,6 +391,15 @@ PipelineResult run_pipeline(const PipelineCampaign& campaign, const PipelineOpti
       flight_coverage(estimation, build.inputs.wing, CampaignEstimationOptions{}.ice);
   out.inputs = build.inputs;
   out.built = database_builder::build_database(build.inputs);
+  if (const auto& r = out.built->report;
+      r.elevator_up_factor != 1.0 || r.elevator_down_factor != 1.0) {
+    out.notes.push_back(fmt::format(
+        "elevator effectiveness matched per side of zero deflection (the local model's elevator "
+        "data lie on both sides; Cm's slope per side in totals.csv): the clean tail's elevator "
+        "increment x{:.3f} trailing edge up, x{:.3f} trailing edge down",
+        r.elevator_up_factor, r.elevator_down_factor));
+    o.progress(fmt::format("build     {}", out.notes.back()));
+  }
   out.candidate = o.candidate;
   if (o.candidate.has_parent_path()) std::filesystem::create_directories(o.candidate.parent_path());
   write_aero_database(o.candidate, out.built->database, Publish::replace,

@@ -78,7 +78,9 @@ TuningModel::TuningModel(AeroDatabase db, std::vector<TuningParameter> parameter
       window && std::none_of(parameters_.begin(), parameters_.end(), [](const TuningParameter& p) {
         using A = simulator::AdjustedTable;
         const A t = p.term.table;
-        return t != A::czq_wb && t != A::cmq_wb && !simulator::lateral_table(t);
+        // An elevator term is zero at zero deflection: no constant part to alias a bias.
+        return t != A::czq_wb && t != A::cmq_wb && !simulator::lateral_table(t) &&
+               p.term.kind != simulator::AdjustmentKind::elevator;
       });
   lateral_biases_ = window && axes_ == TuningAxes::both;
   bias_local_ = local_names_.size();

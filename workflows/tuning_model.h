@@ -21,7 +21,8 @@
 /// locals also carry increments on them over the whole maneuver, as SIDPAC's output error
 /// carries biases (else the tables would be tuned to fit a slow trim drift): dCY dCl dCn
 /// with lateral tables; dCX dCZ dCm unless a tuned longitudinal table has a constant part
-/// (CX_wb CZ_wb Cm_wb CL_t CD_t Cm_t: their scale factors would alias the biases).
+/// (CX_wb CZ_wb Cm_wb CL_t CD_t Cm_t: their scale factors would alias the biases; an
+/// elevator term such as CL_t@up has none).
 
 #include <deque>
 #include <string>

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/elevator_increment.h"
 #include "core/input_error.h"
 #include "core/units.h"
 
@@ -76,13 +77,26 @@ std::vector<TuningParameter> parse_tuning_parameters(const AeroDatabase& db,
     for (const TuningParameter& p : out)
       if (p.name == item) throw bad(fmt::format("'{}' is given twice", item), "name it once");
     TuningParameter p{item, {.table = *table}, 1.0};
-    if (at != std::string::npos) {
+    const std::string suffix = at == std::string::npos ? std::string() : item.substr(at + 1);
+    if (suffix == "up" || suffix == "down") {
+      using simulator::AdjustedTable;
+      if (*table != AdjustedTable::cl_t && *table != AdjustedTable::cd_t &&
+          *table != AdjustedTable::cm_t)
+        throw bad(fmt::format("'{}': only the tail tables CL_t CD_t Cm_t have an elevator", item),
+                  "write CL_t@up or CL_t@down");
+      if (!has_zero_elevator(adjusted_table(db, *table, ice)))
+        throw bad(fmt::format("'{}': {} has no breakpoint at zero elevator", item, table_name),
+                  "tune a scale factor of this table instead");
+      p.term.kind = simulator::AdjustmentKind::elevator;
+      p.term.side =
+          suffix == "up" ? ElevatorSide::trailing_edge_up : ElevatorSide::trailing_edge_down;
+    } else if (at != std::string::npos) {
       const std::string deg_text = item.substr(at + 1);
       char* end = nullptr;
       const double deg = std::strtod(deg_text.c_str(), &end);
       if (deg_text.empty() || end != deg_text.c_str() + deg_text.size() || !std::isfinite(deg))
         throw bad(fmt::format("'{}': '{}' is not a breakpoint in degrees", item, deg_text),
-                  "write TABLE@DEG, e.g. CZ_wb@4");
+                  "write TABLE@DEG, e.g. CZ_wb@4, or CL_t@up / CL_t@down");
       const Axis& axis = adjusted_table(db, *table, ice).grid().axis(0);
       if (axis.out_of_range == OutOfRange::extrapolate)
         throw bad(fmt::format("'{}': the first axis of {} extrapolates", item, table_name),
@@ -116,9 +130,15 @@ AeroDatabase tuned_database(const AeroDatabase& db, const std::vector<TuningPara
   TailTables clean = db.tail(IceState::clean), iced = db.tail(IceState::iced);
   LateralTables lat = db.lateral();
   TailTables& tail = ice == IceState::clean ? clean : iced;
+  // An elevator term commutes with a scale factor and with an increment (constant along
+  // the elevator axis), so the list's order is the build-up's for it.
   for (std::size_t k = 0; k < parameters.size(); ++k) {
     const simulator::AdjustmentTerm& term = parameters[k].term;
     GriddedTable* t = table_in(wb, tail, lat, term.table);
+    if (term.kind == simulator::AdjustmentKind::elevator) {
+      *t = scaled_elevator_increment(*t, term.side, values[k]);
+      continue;
+    }
     std::vector<double> v = t->values();
     if (term.kind == simulator::AdjustmentKind::scale) {
       for (double& x : v) x *= values[k];

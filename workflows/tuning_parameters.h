@@ -5,6 +5,9 @@
 ///   "Cmq_wb"      scale factor on table Cmq_wb (start 1)
 ///   "CZ_wb@4"     increment of CZ_wb at its first-axis breakpoint 4 deg (alpha, or alpha_t
 ///                 for the tail tables CL_t, CD_t, Cm_t; start 0, in the table's unit)
+///   "CL_t@up"     scale factor on the elevator increment of a tail table (CL_t, CD_t, Cm_t)
+///   "CL_t@down"   at trailing-edge-up (de < 0) or -down (de > 0) deflections: the elevator's
+///                 effectiveness on that side (start 1; the table needs a breakpoint at 0)
 /// Table names are the database's (CX_wb CZ_wb Cm_wb CZq_wb Cmq_wb CL_t CD_t Cm_t CY_beta
 /// ... Cn_dr). The tail tables are those of the maneuvers' ice state.
 

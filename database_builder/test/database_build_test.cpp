@@ -130,6 +130,56 @@ TEST_CASE("eta_t matches Cmde on average and iced eta is 1.2 x clean", "[build]"
   }
 }
 
+TEST_CASE("Cm's elevator slope per side is matched by the clean tail, through the build-up",
+          "[build]") {
+  // The reference totals with Cm's elevator slope per side of zero deflection, trailing edge
+  // up -1.9 and down -1.5 /rad. The simulator's build-up's one-sided slopes at zero
+  // (over 5 deg), divided into the estimates and averaged over every fitted breakpoint of
+  // every configuration, are 1 on each side, as for eta_t; without the sides the built tail
+  // is about 30 % stronger trailing edge up than down, so the check is not vacuous. The
+  // totals are still given back exactly, and the iced tail is the unscaled one.
+  const double h = 5.0 * kDegree;
+  const auto one_sided = [&](const AeroDatabase& db, const TotalsConfiguration& c, double a) {
+    const double zero = buildup(db, a, 0.0, c.flap, c.thrust_coefficient).cm;
+    return std::pair{(zero - buildup(db, a, -h, c.flap, c.thrust_coefficient).cm) / h,
+                     (buildup(db, a, h, c.flap, c.thrust_coefficient).cm - zero) / h};
+  };
+  const BuildInputs plain = reference_twin_otter_inputs();
+  BuildInputs in = plain;
+  for (auto& c : in.totals.configurations)
+    for (auto& p : c.points) p.elevator_sides = ElevatorSides{{-1.9, 0.02}, {-1.5, 0.03}};
+  const BuildResult built = build_database(in);
+  const BuildResult unscaled = build_database(plain);
+  CHECK(built.report.elevator_up_factor != built.report.elevator_down_factor);
+  CHECK(unscaled.report.elevator_up_factor == 1.0);
+  double up = 0.0, down = 0.0, w_up = 0.0, w_down = 0.0, asymmetry = 0.0;
+  int points = 0;
+  for (const auto& c : in.totals.configurations)
+    for (const auto& p : c.points) {
+      if (p.alpha < c.alpha_min || p.alpha > c.alpha_max) continue;
+      const auto [s_up, s_down] = one_sided(built.database, c, p.alpha);
+      up += p.elevator_sides->cm_up.value / s_up / (0.02 * 0.02);
+      w_up += 1.0 / (0.02 * 0.02);
+      down += p.elevator_sides->cm_down.value / s_down / (0.03 * 0.03);
+      w_down += 1.0 / (0.03 * 0.03);
+      const auto [u_up, u_down] = one_sided(unscaled.database, c, p.alpha);
+      asymmetry = std::max(asymmetry, u_up / u_down);
+      const Coefficients b =
+          buildup(built.database, p.alpha, p.elevator, c.flap, c.thrust_coefficient);
+      CHECK(std::abs(b.cm - p.cm.value) < 1e-9 * std::max(std::abs(p.cm.value), b.tail_scale));
+      ++points;
+    }
+  REQUIRE(points == 48);
+  CHECK(up / w_up == Approx(1.0).epsilon(1e-12));
+  CHECK(down / w_down == Approx(1.0).epsilon(1e-12));
+  CHECK(asymmetry > 1.2);
+  CHECK(built.database.tail(IceState::iced).lift.values() ==
+        unscaled.database.tail(IceState::iced).lift.values());
+  // The elevator's eta_t is the seed's Cmde match of the unscaled tail.
+  CHECK(built.database.tail(IceState::clean).eta.values() ==
+        unscaled.database.tail(IceState::clean).eta.values());
+}
+
 TEST_CASE("rate derivatives: wing-body + tail q and lag effects give back CZq and Cmq", "[build]") {
   const BuildInputs in = reference_twin_otter_inputs();
   const AeroDatabase db = build_database(in).database;

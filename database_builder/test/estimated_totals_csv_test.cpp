@@ -47,6 +47,13 @@ void same(const EstimatedTotals& a, const EstimatedTotals& b) {
       }
       CHECK(p.lateral.cn_rudder.value == q.lateral.cn_rudder.value);
       CHECK(p.lateral.cy_beta.value == q.lateral.cy_beta.value);
+      REQUIRE(p.elevator_sides.has_value() == q.elevator_sides.has_value());
+      if (p.elevator_sides) {
+        CHECK(p.elevator_sides->cm_up.value == q.elevator_sides->cm_up.value);
+        CHECK(p.elevator_sides->cm_up.std_error == q.elevator_sides->cm_up.std_error);
+        CHECK(p.elevator_sides->cm_down.value == q.elevator_sides->cm_down.value);
+        CHECK(p.elevator_sides->cm_down.std_error == q.elevator_sides->cm_down.std_error);
+      }
     }
   }
 }
@@ -74,6 +81,29 @@ TEST_CASE("estimated totals round trip through CSV", "[totals_csv]") {
   const auto path = dir.path() / "t.csv";
   write_estimated_totals_csv(path, t);
   same(read_estimated_totals_csv(path), t);
+}
+
+TEST_CASE("Cm's elevator slopes per side round trip, and a partial set is refused",
+          "[totals_csv]") {
+  const test::TempDir dir;
+  EstimatedTotals t = reference_twin_otter_totals();
+  // One configuration with slopes per side, the others without: their cells stay empty.
+  for (auto& p : t.configurations[1].points)
+    p.elevator_sides = ElevatorSides{{-1.9 + p.alpha, 0.021}, {-1.5, 0.034}};
+  const auto path = dir.path() / "sides.csv";
+  write_estimated_totals_csv(path, t);
+  same(read_estimated_totals_csv(path), t);
+  const std::string text = text_of(path);
+  CHECK(text.find("Cmde_down_se_per_rad") != std::string::npos);
+  // Three of the four columns.
+  std::string partial = text;
+  partial.replace(partial.find(",Cmde_down_se_per_rad"), 21, "");
+  const auto bad = dir.write("partial.csv", partial);
+  CHECK_THROWS_WITH(read_estimated_totals_csv(bad), Catch::Contains("incomplete"));
+  // Without any, the file has none of the columns (the shipped format, unchanged).
+  const auto none = dir.path() / "none.csv";
+  write_estimated_totals_csv(none, reference_twin_otter_totals());
+  CHECK(text_of(none).find("Cmde_up") == std::string::npos);
 }
 
 TEST_CASE("the totals CSV is read strictly", "[totals_csv]") {
