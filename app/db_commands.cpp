@@ -26,6 +26,7 @@
 #include "database_builder/registry_path.h"
 #include "database_builder/semantic_version.h"
 #include "database_builder/table_diff.h"
+#include "synthetic/builtin_reference.h"
 #include "tailsim_version.h"
 
 namespace tailsim::cli {
@@ -294,6 +295,19 @@ void add_registry_option(CLI::App& command, std::string& registry) {
   command.add_option("--registry", registry,
                      "Registry of published versions, for a --db given as X.Y.Z (default "
                      "./tables)");
+}
+
+void add_database_options(CLI::App& command, std::string& db, std::string& registry,
+                          const std::string& what) {
+  std::string builtin;
+  for (const std::string& spec : synthetic::builtin_reference_specs())
+    builtin.append(builtin.empty() ? "" : ", ").append(spec);
+  command
+      .add_option("--db", db,
+                  what + ": " + builtin +
+                      " (built-in), a published X.Y.Z (see --registry) or a database .h5 file")
+      ->required();
+  add_registry_option(command, registry);
 }
 
 void add_db_commands(CLI::App& app, int& result) {

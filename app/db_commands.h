@@ -21,4 +21,9 @@ void add_db_commands(CLI::App& app, int& result);
 /// where a --db given as a version X.Y.Z is looked up.
 void add_registry_option(CLI::App& command, std::string& registry);
 
+/// Adds the required `--db SPEC` (workflows/database_source.h: a built-in reference, a
+/// published X.Y.Z or a file; its help opens with `what`) and `--registry DIR`.
+void add_database_options(CLI::App& command, std::string& db, std::string& registry,
+                          const std::string& what = "Database");
+
 }  // namespace tailsim::cli

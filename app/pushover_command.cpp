@@ -243,11 +243,7 @@ void add_pushover_command(CLI::App& app, int& result) {
       "pushover",
       "Zero-g or alternate pushover (Hiltner 1998 Ch. 6): min alpha_t, load factor, flags "
       "(docs/analyses.md)");
-  cmd->add_option(
-         "--db", o->db,
-         "Database: 'reference', a published X.Y.Z (see --registry) or a database .h5 file")
-      ->required();
-  add_registry_option(*cmd, o->registry);
+  add_database_options(*cmd, o->db, o->registry);
   cmd->add_option("--flap-deg", o->flap_deg, "Flap deflection, deg")->capture_default_str();
   cmd->add_option("--kcas", o->kcas, "Calibrated airspeed, kt (required without --battery)");
   o->ice_option = cmd->add_option("--ice", o->ice, "Tail ice state")

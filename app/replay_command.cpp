@@ -47,11 +47,7 @@ void add_replay_command(CLI::App& app, int& result) {
   auto* cmd = app.add_subcommand(
       "replay",
       "Replay maneuvers through the model with their measured surfaces; fit metrics per channel");
-  cmd->add_option(
-         "--db", o->db,
-         "Aerodynamic database: reference, a published X.Y.Z (see --registry) or a database .h5")
-      ->required();
-  add_registry_option(*cmd, o->registry);
+  add_database_options(*cmd, o->db, o->registry, "Aerodynamic database");
   cmd->add_option("FILE", o->files, "CSV, SIDPAC .mat or tailsim campaign .h5 files")->required();
   cmd->add_flag("--trim-start", o->trim_start,
                 "Start from a trim at the measured initial airspeed, altitude and flight-path "

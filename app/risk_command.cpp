@@ -259,11 +259,7 @@ void add_risk_command(CLI::App& app, int& result) {
       "risk",
       "Monte Carlo of the database's uncertainty through a pushover battery: probability of "
       "tail stall, hinge break, lightening, divergence (docs/risk.md)");
-  cmd->add_option(
-         "--db", o->db,
-         "Database: 'reference', a published X.Y.Z (see --registry) or a database .h5 file")
-      ->required();
-  add_registry_option(*cmd, o->registry);
+  add_database_options(*cmd, o->db, o->registry);
   cmd->add_option("--samples", o->samples, "Number of realisations of the database")->required();
   cmd->add_option("--seed", o->seed, "Seed: sample i draws from (seed, i)")->capture_default_str();
   o->threads_option = cmd->add_option(

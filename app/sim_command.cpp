@@ -163,11 +163,7 @@ void add_sim_command(CLI::App& app, int& result) {
   auto o = std::make_shared<SimOptions>();
   auto* cmd = app.add_subcommand(
       "sim", "Run a simulation case (trim point plus input tables) through the 6-DOF model");
-  cmd->add_option(
-         "--db", o->db,
-         "Aerodynamic database: reference, a published X.Y.Z (see --registry) or a database .h5")
-      ->required();
-  add_registry_option(*cmd, o->registry);
+  add_database_options(*cmd, o->db, o->registry, "Aerodynamic database");
   cmd->add_option("--case", o->case_file, "Case file, TOML or .json (docs/simulator.md)")
       ->required();
   cmd->add_option("--out", o->out, "Write the histories to FILE.csv or FILE.h5");

@@ -82,10 +82,7 @@ int run_trim(const TrimPointOptions& o) {
 }  // namespace
 
 void add_trim_point_options(CLI::App& cmd, TrimPointOptions& o, bool full) {
-  cmd.add_option("--db", o.db,
-                 "Database: 'reference', a published X.Y.Z (see --registry) or a database .h5 file")
-      ->required();
-  add_registry_option(cmd, o.registry);
+  add_database_options(cmd, o.db, o.registry);
   cmd.add_option("--kcas", o.kcas, "Calibrated airspeed, kt")->required();
   cmd.add_option("--alt-ft", o.alt_ft, "Pressure altitude (standard day), ft")->required();
   cmd.add_option("--flap-deg", o.flap_deg, "Flap deflection, deg")->required();

@@ -263,11 +263,7 @@ void add_tune_command(CLI::App& app, int& result) {
       "tune",
       "Tune database tables (scale factors, per-breakpoint increments) by output error "
       "with the nonlinear simulator; write the tuned candidate");
-  cmd->add_option(
-         "--db", o->db,
-         "Starting database: reference, a published X.Y.Z (see --registry) or a database .h5")
-      ->required();
-  add_registry_option(*cmd, o->registry);
+  add_database_options(*cmd, o->db, o->registry, "Starting database");
   cmd->add_option("--maneuvers", o->files, "CSV, SIDPAC .mat or campaign .h5 maneuver files")
       ->required();
   cmd->add_option("--params", o->params,

@@ -187,11 +187,7 @@ void add_vn_command(CLI::App& app, int& result) {
       "vn",
       "Tail-stall-limited V-n diagram: nz at the tail stall and hinge-moment break by "
       "trims at steady pitch rate (docs/analyses.md)");
-  cmd->add_option(
-         "--db", o->db,
-         "Database: 'reference', a published X.Y.Z (see --registry) or a database .h5 file")
-      ->required();
-  add_registry_option(*cmd, o->registry);
+  add_database_options(*cmd, o->db, o->registry);
   cmd->add_option("--flap-deg", o->flap_deg, "Flap deflection(s), deg")->required();
   cmd->add_option("--ct", o->ct, "Thrust coefficient(s) T/(qbar S): fixed, gamma free")->required();
   cmd->add_option("--ice", o->ice, "Tail ice state")

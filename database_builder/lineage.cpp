@@ -115,12 +115,11 @@ std::vector<LineageStep> read_lineage(const fs::path& file) {
   return chain;
 }
 
-std::vector<LineageStep> reference_lineage() {
+std::vector<LineageStep> reference_lineage(std::string_view spec, std::string_view model) {
   LineageStep s;
   s.operation = kOperationReference;
-  s.parameters = {
-      {"model", "the built-in reference Twin Otter (UIUC totals, synthetic OSU-like tail)"}};
-  s.file = "reference (built-in)";
+  s.parameters = {{"model", std::string(model)}};
+  s.file = std::string(spec) + " (built-in)";
   s.acceptance = "not recorded";
   return {s};
 }

@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/aero_database.h"
@@ -59,8 +60,13 @@ struct LineageStep {
 /// SHA-256 computed here) and every recorded older step. InputError if it cannot be read.
 std::vector<LineageStep> read_lineage(const std::filesystem::path& file);
 
-/// The chain of the built-in reference database: one step, operation "reference".
-std::vector<LineageStep> reference_lineage();
+/// The chain of a built-in reference database: one step, operation "reference", its file
+/// "<spec> (built-in)" and `model` saying what it is.
+std::vector<LineageStep> reference_lineage(
+    std::string_view spec = "reference",
+    std::string_view model =
+        "the built-in reference Twin Otter (UIUC totals, synthetic OSU-like "
+        "tail)");
 
 /// Writes /lineage below `root`: `own` (its sha256, file, acceptance and provenance are not
 /// stored: the file holds them itself) and `parents` (the parent's chain, newest first).

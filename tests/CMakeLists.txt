@@ -101,7 +101,8 @@ tailsim_add_test(NAME tune_test
 tailsim_add_test(NAME cli_tune_test
   SOURCES cli_tune_test.cpp
   LIBS tailsim_workflows nlohmann_json::nlohmann_json)
-target_compile_definitions(cli_tune_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>")
+target_compile_definitions(cli_tune_test PRIVATE TAILSIM_EXE="$<TARGET_FILE:tailsim>"
+  TAILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_tune_test tailsim)
 tailsim_add_test(NAME replay_record_test
   SOURCES replay_record_test.cpp

@@ -5,6 +5,7 @@
 // against coreutils' sha256sum) and bad usage (unknown table, not a breakpoint).
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -175,4 +176,28 @@ TEST_CASE("tailsim tune names a bad parameter and writes nothing", "[cli][tune]"
   CHECK_FALSE(fs::exists(out));
   const auto usage = run_tailsim("tune --db reference --params Cmq_wb");
   CHECK(usage.exit_code == 2);
+}
+
+TEST_CASE("tailsim tune starts from the built-in trainer reference", "[cli][tune]") {
+  // `--db reference-trainer` names the SYNTHETIC trainer's built-in truth; tuning it against
+  // one of its own campaign's maneuvers (flown on it) leaves the scale near 1 and records
+  // the built-in parent in the lineage.
+  const test::TempDir dir;
+  const fs::path maneuver = fs::path(TAILSIM_SOURCE_DIR) / "data" / "campaigns" / "trainer" /
+                            "f00_ct000_clean_lon_e3211_95kt.csv";
+  const fs::path out = dir.path() / "trainer.h5";
+  const auto r = run_tailsim(std::string("tune --db reference-trainer --params Cmq_wb --json ")
+                                 .append("--start-window 1 --maneuvers ")
+                                 .append(quoted(maneuver))
+                                 .append(" --out ")
+                                 .append(quoted(out)));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  const double value = j["params"]["Cmq_wb"]["value"];
+  const double sigma = j["params"]["Cmq_wb"]["stderr_corrected"];
+  CHECK(std::abs(value - 1.0) < 3.0 * sigma);
+  const auto log = run_tailsim(std::string("db log ").append(quoted(out)));
+  CHECK(log.exit_code == 0);
+  CHECK(log.out.find("reference-trainer (built-in)") != std::string::npos);
 }

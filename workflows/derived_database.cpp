@@ -1,13 +1,14 @@
 #include "workflows/derived_database.h"
 
 #include <algorithm>
+#include <optional>
 
 #include "core/hdf5_file.h"
 #include "database_builder/registry.h"
 #include "database_builder/registry_path.h"
 #include "database_builder/semantic_version.h"
 #include "database_builder/sha256.h"
-#include "synthetic/reference_twin_otter.h"
+#include "synthetic/builtin_reference.h"
 
 namespace tailsim::workflows {
 namespace {
@@ -18,11 +19,13 @@ namespace db = database_builder;
 }  // namespace
 
 ParentDatabase load_parent_database(std::string_view spec, const fs::path& registry) {
-  if (spec == "reference")
-    return {synthetic::reference_twin_otter(),
-            {"", "", "reference (built-in)"},
-            db::reference_lineage(),
-            {}};
+  if (const std::optional<std::string> builtin = synthetic::builtin_reference_spec(spec)) {
+    AeroDatabase d = synthetic::builtin_reference(*builtin);
+    std::vector<db::LineageStep> chain =
+        *builtin == "reference" ? db::reference_lineage()
+                                : db::reference_lineage(*builtin, d.identity().description);
+    return {std::move(d), {"", "", *builtin + " (built-in)"}, std::move(chain), {}};
+  }
   const fs::path file = db::parse_semantic_version(spec)
                             ? db::Registry(registry).resolve(spec)
                             : db::check_database_file(fs::path{std::string(spec)});

@@ -505,6 +505,9 @@ void candidate_tables(Document& d, const PipelineResult& r) {
   d.heading("Candidate database");
   d.paragraph(fmt::format("{}: {} ({}).", r.candidate.string(), db.identity().name,
                           db.identity().source_notes));
+  // What the pipeline decided about the data on the way (adopted geometry, moment
+  // reference, mass, the elevator matched per side).
+  for (const std::string& note : r.notes) d.paragraph("The pipeline decided: " + note + ".");
   if (r.inputs) {
     d.figure(family(r.inputs->section_clean.cl, "Tail section lift, clean (wind-tunnel data)", 1.0,
                     "Cl (1)", 1.0 / kDegree, "deg"),
